@@ -1,0 +1,86 @@
+"""Contact value chi(phi) of the pair correlation function of hard spheres.
+
+Two closures:
+
+* Carnahan-Starling, ``chi_CS = (1 - phi/2) / (1 - phi)**3`` (used by the paper's
+  gas models);
+* the Clisby-McCoy resummation of the virial series (physics.md section 4.8):
+  a Pade approximant of ``chi = (Z - 1) / (4 phi)`` built from the virial
+  coefficients B2..B10 (Clisby & McCoy, J. Stat. Phys. 122, 15 (2006)).
+  The default is the [4/4] approximant; [3/5] and [5/3] are available.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+from scipy.interpolate import pade
+
+__all__ = ["chi_cs", "chi_cm", "chi", "CLOSURES", "REDUCED_VIRIAL_COEFFICIENTS"]
+
+#: Reduced virial coefficients B_k / B_2**(k-1) of hard spheres, k = 3..10
+#: (B3, B4 exact; B5..B10 from Clisby & McCoy 2006), as quoted in physics.md 4.8.
+REDUCED_VIRIAL_COEFFICIENTS = (
+    0.625,
+    0.2869495,
+    0.110252,
+    0.03888198,
+    0.01302354,
+    0.0041832,
+    0.0013094,
+    0.0004035,
+)
+
+CLOSURES = ("carnahan_starling", "clisby_mccoy")
+
+
+def chi_cs(phi):
+    """Carnahan-Starling contact value ``(1 - phi/2)/(1 - phi)**3`` (dimensionless)."""
+    phi = np.asarray(phi, dtype=float)
+    return (1.0 - 0.5 * phi) / (1.0 - phi) ** 3
+
+
+def chi_series_coefficients() -> np.ndarray:
+    """Taylor coefficients ``c_j`` of ``chi = sum_j c_j phi**j``, j = 0..8.
+
+    With ``Z = 1 + sum_k b_k phi**k`` and ``b_k = 4**k B_{k+1} / B_2**k``
+    (packing-fraction virial series, ``B_2 = 4 v`` per sphere volume ``v``),
+    ``chi = (Z - 1)/(4 phi)`` gives ``c_j = b_{j+1} / 4``.
+    """
+    b = [4.0] + [4.0 ** (k + 2) * bk for k, bk in enumerate(REDUCED_VIRIAL_COEFFICIENTS)]
+    return np.asarray(b) / 4.0
+
+
+@lru_cache(maxsize=None)
+def _pade(m: int, n: int):
+    p, q = pade(chi_series_coefficients()[: m + n + 1], n, m)
+    return p, q
+
+
+def chi_cm(phi, order: tuple[int, int] = (4, 4)):
+    """Clisby-McCoy contact value: Pade[m/n] resummation of the virial series.
+
+    Parameters
+    ----------
+    phi : array_like
+        Packing fraction.
+    order : (int, int)
+        Numerator and denominator degrees ``(m, n)``, ``m + n <= 8``.
+        The default [4/4] has no real pole (physics.md 4.8 table: 6.0060 at phi = 0.5).
+    """
+    m, n = order
+    if m + n > 8:
+        raise ValueError("Pade order m + n must not exceed 8 (nine virial terms known)")
+    p, q = _pade(m, n)
+    phi = np.asarray(phi, dtype=float)
+    return p(phi) / q(phi)
+
+
+def chi(phi, closure: str = "carnahan_starling"):
+    """Contact value for the named ``closure`` (one of :data:`CLOSURES`)."""
+    if closure == "carnahan_starling":
+        return chi_cs(phi)
+    if closure == "clisby_mccoy":
+        return chi_cm(phi)
+    raise ValueError(f"closure must be one of {CLOSURES}, got {closure!r}")

@@ -1,0 +1,1 @@
+"""Closed-form granular-gas models (paper section II)."""

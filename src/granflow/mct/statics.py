@@ -1,0 +1,161 @@
+"""Percus-Yevick statics of hard spheres on midpoint wavenumber grids (physics.md §3).
+
+Units: diameter ``sigma = 1``; wavenumbers in ``1/sigma``; ``c(q)`` in ``sigma^3``;
+number density ``n = 6 phi / pi``.
+
+The direct correlation function of the Percus-Yevick closure (Wertheim 1963, Thiele 1963) is,
+inside the core, ``c(r) = a + b r + d r^3`` (``r < 1``, zero outside) with
+
+    a = -(1 + 2 phi)^2 / (1 - phi)^4,   b = 6 phi (1 + phi/2)^2 / (1 - phi)^4,   d = phi a / 2,
+
+and its Fourier transform ``c(q) = 4 pi int_0^1 r^2 c(r) sin(q r)/(q r) dr`` has the closed form
+quoted in physics.md §3 (coefficients A, B, D there are a, b, d here).  The closed form cancels
+catastrophically as q -> 0; below :data:`SERIES_BELOW` the exact power series
+
+    c(q) = 4 pi sum_n (-1)^n q^(2n) / (2n+1)! [a/(2n+3) + b/(2n+4) + d/(2n+6)]
+
+is used instead (term-by-term transform of the polynomial c(r)).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from math import factorial
+
+import numpy as np
+
+__all__ = [
+    "number_density", "py_coefficients", "direct_correlation", "direct_correlation_derivative",
+    "structure_factor", "structure_factor_derivative", "midpoint_grid", "Grid", "STANDARD_GRID",
+    "grid_from_name", "SERIES_BELOW",
+]
+
+#: below this q the closed forms are replaced by their Taylor series (relative error < 1e-15 either way).
+SERIES_BELOW = 0.3
+_N_SERIES = 12
+
+
+def number_density(phi: float) -> float:
+    """Number density ``n = 6 phi / (pi sigma^3)`` (physics.md §2), units ``sigma^-3``."""
+    return 6.0 * phi / np.pi
+
+
+def py_coefficients(phi: float) -> tuple[float, float, float]:
+    """Coefficients ``(a, b, d)`` of the PY direct correlation ``c(r) = a + b r + d r^3`` for r < 1.
+
+    physics.md §3 (A, B, D); Wertheim, PRL 10, 321 (1963).  Dimensionless (sigma = 1).
+    """
+    denom = (1.0 - phi) ** 4
+    a = -((1.0 + 2.0 * phi) ** 2) / denom
+    b = 6.0 * phi * (1.0 + 0.5 * phi) ** 2 / denom
+    d = -phi * (1.0 + 2.0 * phi) ** 2 / (2.0 * denom)
+    return a, b, d
+
+
+def _series_coefficients(phi: float) -> np.ndarray:
+    """Taylor coefficients of ``c(q)`` in powers of ``q^2`` (exact transform of the polynomial c(r))."""
+    a, b, d = py_coefficients(phi)
+    n = np.arange(_N_SERIES)
+    fact = np.array([float(factorial(2 * k + 1)) for k in n])
+    return 4.0 * np.pi * (-1.0) ** n / fact * (a / (2 * n + 3) + b / (2 * n + 4) + d / (2 * n + 6))
+
+
+def _closed_form(q: np.ndarray, phi: float) -> tuple[np.ndarray, np.ndarray]:
+    """Closed forms of c(q) and dc/dq (physics.md §3), valid away from q = 0."""
+    a, b, d = py_coefficients(phi)
+    cos, sin = np.cos(q), np.sin(q)
+    q2 = q * q
+    # c(q) = 4 pi g(q) / q^6
+    g = (24 * d - 2 * b * q2
+         - (24 * d - 2 * (b + 6 * d) * q2 + (a + b + d) * q2 * q2) * cos
+         + q * (-24 * d + (a + 2 * b + 4 * d) * q2) * sin)
+    # dg/dq, differentiated term by term
+    poly_cos = 24 * d - 2 * (b + 6 * d) * q2 + (a + b + d) * q2 * q2
+    dpoly_cos = -4 * (b + 6 * d) * q + 4 * (a + b + d) * q2 * q
+    poly_sin = -24 * d * q + (a + 2 * b + 4 * d) * q2 * q
+    dpoly_sin = -24 * d + 3 * (a + 2 * b + 4 * d) * q2
+    dg = (-4 * b * q - dpoly_cos * cos + poly_cos * sin + dpoly_sin * sin + poly_sin * cos)
+    c = 4 * np.pi * g / q2 ** 3
+    dc = 4 * np.pi * (dg / q2 ** 3 - 6 * g / (q2 ** 3 * q))
+    return c, dc
+
+
+def _series(q: np.ndarray, phi: float) -> tuple[np.ndarray, np.ndarray]:
+    """Power series of c(q) and dc/dq in q^2 (accurate for small q)."""
+    coef = _series_coefficients(phi)
+    q2 = q * q
+    c = np.polynomial.polynomial.polyval(q2, coef)
+    # d/dq sum c_n q^(2n) = sum 2 n c_n q^(2n-1) = q * sum 2 (n+1) c_(n+1) q^(2n)
+    dcoef = 2.0 * np.arange(1, _N_SERIES) * coef[1:]
+    dc = q * np.polynomial.polynomial.polyval(q2, dcoef)
+    return c, dc
+
+
+def _c_and_dc(q, phi: float) -> tuple[np.ndarray, np.ndarray]:
+    q = np.asarray(q, dtype=float)
+    small = np.abs(q) < SERIES_BELOW
+    q_safe = np.where(small, 1.0, q)
+    c, dc = _closed_form(q_safe, phi)
+    cs, dcs = _series(q, phi)
+    return np.where(small, cs, c), np.where(small, dcs, dc)
+
+
+def direct_correlation(q, phi: float) -> np.ndarray:
+    """PY direct correlation function ``c(q)`` (physics.md §3), units ``sigma^3``."""
+    return _c_and_dc(q, phi)[0]
+
+
+def direct_correlation_derivative(q, phi: float) -> np.ndarray:
+    """``dc/dq`` of the PY direct correlation function (analytic), units ``sigma^4``."""
+    return _c_and_dc(q, phi)[1]
+
+
+def structure_factor(q, phi: float) -> np.ndarray:
+    """Static structure factor ``S(q) = 1 / (1 - n c(q))`` (Ornstein-Zernike, physics.md §3). Dimensionless."""
+    return 1.0 / (1.0 - number_density(phi) * direct_correlation(q, phi))
+
+
+def structure_factor_derivative(q, phi: float) -> np.ndarray:
+    """``S'(q) = n c'(q) S(q)^2`` (physics.md §3), units ``sigma``."""
+    c, dc = _c_and_dc(q, phi)
+    n = number_density(phi)
+    s = 1.0 / (1.0 - n * c)
+    return n * dc * s * s
+
+
+def midpoint_grid(m: int, dq: float) -> np.ndarray:
+    """Midpoint wavenumber grid ``q_i = (i + 1/2) dq``, ``i = 0..m-1`` (physics.md §4.2), units ``1/sigma``."""
+    if m < 1 or not dq > 0:
+        raise ValueError("need m >= 1 and dq > 0")
+    return (np.arange(m) + 0.5) * dq
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A midpoint wavenumber grid: ``m`` points spaced ``dq`` (units ``1/sigma``)."""
+
+    m: int
+    dq: float
+
+    @property
+    def q(self) -> np.ndarray:
+        return midpoint_grid(self.m, self.dq)
+
+
+#: the standard grid of Franosch et al., PRE 55, 7153 (1997): q = 0.2 ... 39.8 (physics.md §4.2).
+STANDARD_GRID = Grid(100, 0.4)
+
+_NAMED_GRIDS = {"standard": STANDARD_GRID, "coarse": Grid(50, 0.8), "fine": Grid(200, 0.2)}
+
+
+def grid_from_name(grid) -> Grid:
+    """Resolve ``"standard"`` / ``"coarse"`` / ``"fine"``, a :class:`Grid`, or ``(m, dq)``."""
+    if isinstance(grid, Grid):
+        return grid
+    if isinstance(grid, str):
+        try:
+            return _NAMED_GRIDS[grid]
+        except KeyError:
+            raise ValueError(f"unknown grid {grid!r}; choose one of {sorted(_NAMED_GRIDS)} or (M, dq)") from None
+    m, dq = grid
+    return Grid(int(m), float(dq))

@@ -36,8 +36,12 @@ CLOSURES = ("carnahan_starling", "clisby_mccoy")
 
 
 def chi_cs(phi):
-    """Carnahan-Starling contact value ``(1 - phi/2)/(1 - phi)**3`` (dimensionless)."""
-    phi = np.asarray(phi, dtype=float)
+    """Carnahan-Starling contact value ``(1 - phi/2)/(1 - phi)**3`` (dimensionless).
+
+    Accepts complex ``phi`` (used to take virial coefficients by Cauchy's formula).
+    """
+    phi = np.asarray(phi)
+    phi = phi.astype(np.result_type(phi, float))
     return (1.0 - 0.5 * phi) / (1.0 - phi) ** 3
 
 

@@ -1,0 +1,51 @@
+"""Build labelled datasets from model arrays, with CF attributes on every variable."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+__all__ = ["Variable", "to_dataset"]
+
+
+@dataclass(frozen=True)
+class Variable:
+    """CF metadata of one output variable.
+
+    Attributes
+    ----------
+    long_name : str
+        Human-readable name (used for axis labels).
+    units : str
+        UDUNITS string; ``"1"`` for dimensionless quantities.
+    description : str
+        What it is, citing the equation (paper label or source).
+    """
+
+    long_name: str
+    units: str
+    description: str
+
+    def attrs(self) -> dict[str, str]:
+        return {"long_name": self.long_name, "units": self.units, "description": self.description}
+
+
+def to_dataset(values: dict[str, np.ndarray], metadata: dict[str, Variable],
+               dims: tuple[str, ...] = ("eps", "phi"), attrs: dict | None = None) -> xr.Dataset:
+    """Wrap broadcastable arrays into a Dataset with dimensions ``dims``.
+
+    Every array is broadcast to the common shape; every variable must have
+    metadata, and non-finite values raise unless the metadata says where NaN
+    is meaningful (``"undefined"`` in the description).
+    """
+    shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+    data = {}
+    for name, value in values.items():
+        meta = metadata[name]
+        arr = np.broadcast_to(np.asarray(value, dtype=float), shape).copy()
+        if not np.all(np.isfinite(arr)) and "undefined" not in meta.description:
+            raise FloatingPointError(f"variable {name!r} has non-finite values")
+        data[name] = (dims, arr, meta.attrs())
+    return xr.Dataset(data, attrs=dict(attrs or {}))

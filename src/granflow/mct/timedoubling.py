@@ -1,0 +1,383 @@
+"""Fuchs et al. (1991) time-doubling solver for damped second-order memory equations.
+
+Solves, for every wavenumber component ``q`` at once (physics.md §6, mct-solvers.md §1),
+
+    A_q(t) Phi_q''(t) + B_q(t) Phi_q'(t) + W_q(t) Phi_q(t) + int_0^t m_q(t - t') Phi_q'(t') dt' = 0,
+    Phi_q(0) = phi0_q,  Phi_q'(0) = 0,
+
+with the memory kernel a functional ``m(t) = kernel(Phi(t), t)``.  Time is dimensionless in whatever
+unit the coefficients carry (for granular MCT, ``A = 1/Omega_q^2``, ``B = nu_q/Omega_q^2``, ``W = 1``).
+
+Algorithm (Fuchs, Goetze, Hofacker, Latz, J. Phys.: Condens. Matter 3, 5047 (1991)):
+
+* blocks of ``N`` equidistant points ``t_i = i h``; each block solves ``i = N/2 .. N-1`` and then halves
+  the grid (decimation), doubling ``h``;
+* memory integral split at ``floor(i/2)``: integration by parts on ``[0, t_ibar]`` and cell moments
+  ``dPhi_k = (1/h) int_{t_(k-1)}^{t_k} Phi``, ``dM_k`` likewise (physics.md §6 step 2);
+* second-order backward stencils for ``Phi'`` and ``Phi''`` (step 3);
+* the implicit equation for ``Phi_i`` (step 4) solved by fixed-point iteration with Anderson
+  acceleration, starting from a quadratic extrapolation;
+* decimation moves the moments exactly: ``dPhi_j <- (dPhi_(2j-1) + dPhi_(2j)) / 2`` (step 6);
+* the first points come from the short-time Taylor expansion (step 5).
+
+The error of the scheme decreases as ``N^-2`` at fixed ``h0``.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Callable, Protocol
+
+import numpy as np
+
+__all__ = ["Kernel", "MemoryEquation", "SolverSettings", "SolveReport", "Solution", "solve", "STATUSES"]
+
+log = logging.getLogger(__name__)
+
+#: possible values of :attr:`SolveReport.status`; the first two count as converged.
+STATUSES = ("converged", "decayed", "max_iterations", "non_finite")
+
+
+class Kernel(Protocol):
+    """A memory kernel ``m = kernel(phi, t)``: a 1-d array of length M for the correlator ``phi`` at time ``t``.
+
+    Time enters explicitly, so a sheared (advected) kernel plugs into the same solver.
+    """
+
+    def __call__(self, phi: np.ndarray, t: float) -> np.ndarray: ...
+
+
+Coefficients = Callable[[float], tuple[np.ndarray, np.ndarray, np.ndarray]]
+
+
+@dataclass
+class MemoryEquation:
+    """``A Phi'' + B Phi' + W Phi + int_0^t m(t-t') Phi'(t') dt' = 0`` (physics.md §6).
+
+    Parameters
+    ----------
+    A, B, W : array_like, shape (M,) or scalar
+        Constant coefficients (``A = 0`` gives first-order, Brownian-type dynamics; then ``B > 0``).
+    kernel : Kernel
+        Memory functional ``m(phi, t)``.
+    phi0 : array_like, optional
+        Initial value ``Phi(0)`` (default 1); ``Phi'(0) = 0``.
+    coefficients : callable, optional
+        ``coefficients(t) -> (A, B, W)`` for time-dependent coefficients; overrides A, B, W at t > 0
+        (A, B, W still give the t = 0 values for the short-time start).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    W: np.ndarray
+    kernel: Kernel
+    phi0: np.ndarray | float = 1.0
+    coefficients: Coefficients | None = None
+
+    def __post_init__(self):
+        a, b, w, p0 = np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, dtype=float))
+                                            for x in (self.A, self.B, self.W, self.phi0)))
+        self.A, self.B, self.W, self.phi0 = (np.array(x) for x in (a, b, w, p0))
+        if np.any(self.A < 0) or np.any(self.B < 0) or np.any((self.A == 0) & (self.B == 0)):
+            raise ValueError("need A >= 0, B >= 0 and A + B > 0 for every component")
+
+    @property
+    def size(self) -> int:
+        return self.A.size
+
+    def at(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The coefficients (A, B, W) at time t."""
+        if self.coefficients is None:
+            return self.A, self.B, self.W
+        a, b, w = self.coefficients(t)
+        return tuple(np.broadcast_to(np.asarray(x, dtype=float), self.A.shape) for x in (a, b, w))
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    """Settings of :func:`solve` (defaults as discussed in physics.md §5).
+
+    Parameters
+    ----------
+    points_per_block : int
+        N, points per block (a multiple of 4, at least 16); error ~ N^-2.
+    h0 : float
+        Initial time step.
+    t_max : float
+        Solve until t >= t_max.
+    rtol, atol : float
+        Point converged when ``|Phi^(k+1) - Phi^(k)| <= atol + rtol |Phi^(k+1)|`` for every component.
+    max_iterations : int
+        Iterations allowed per time point; beyond it the solve stops with status ``max_iterations``.
+    decay_threshold : float or None
+        Stop early (status ``decayed``) once ``|Phi_q| < decay_threshold`` for all q at the end of a block.
+    start_points : int
+        Points of the first block filled from the short-time Taylor expansion (at least 4).
+    anderson_depth : int
+        History length of the Anderson acceleration (0: plain fixed-point iteration).
+    """
+
+    points_per_block: int = 64
+    h0: float = 1e-9
+    t_max: float = 1e10
+    rtol: float = 1e-9
+    atol: float = 1e-12
+    max_iterations: int = 10_000
+    decay_threshold: float | None = None
+    start_points: int = 8
+    anderson_depth: int = 4
+
+    def __post_init__(self):
+        n = self.points_per_block
+        if n < 16 or n % 4:
+            raise ValueError("points_per_block must be a multiple of 4 and at least 16")
+        if not (4 <= self.start_points <= n // 2):
+            raise ValueError("start_points must lie in [4, points_per_block/2]")
+        if not (self.h0 > 0 and self.t_max > self.h0):
+            raise ValueError("need 0 < h0 < t_max")
+        if self.max_iterations < 1 or self.rtol < 0 or self.atol < 0 or self.rtol + self.atol <= 0:
+            raise ValueError("need max_iterations >= 1 and positive tolerances")
+
+    def as_attrs(self) -> dict:
+        """JSON/netCDF-friendly dict (None becomes 'none')."""
+        return {k: ("none" if v is None else v) for k, v in asdict(self).items()}
+
+
+@dataclass
+class SolveReport:
+    """How a solve went: iterations per point, last fixed-point change per point, status."""
+
+    status: str
+    iterations: np.ndarray
+    residual: np.ndarray
+    blocks: int
+    elapsed: float
+    message: str = ""
+
+    @property
+    def converged(self) -> bool:
+        return self.status in ("converged", "decayed")
+
+    @property
+    def max_iterations(self) -> int:
+        return int(self.iterations.max()) if self.iterations.size else 0
+
+    @property
+    def max_residual(self) -> float:
+        return float(self.residual.max()) if self.residual.size else 0.0
+
+    @property
+    def mean_iterations(self) -> float:
+        return float(self.iterations.mean()) if self.iterations.size else 0.0
+
+
+@dataclass
+class Solution:
+    """Stored points of a solve: the whole first block, then the upper half of every later block.
+
+    Attributes
+    ----------
+    t : ndarray (T,)
+    phi, m : ndarray (T, M)
+        Correlator and memory kernel.
+    index : ndarray (T,)
+        Index i of each point inside its block (its parity matters for the memory split).
+    report : SolveReport
+    """
+
+    t: np.ndarray
+    phi: np.ndarray
+    m: np.ndarray
+    index: np.ndarray
+    report: SolveReport
+    settings: SolverSettings = field(repr=False, default=None)
+
+
+def _short_time(eq: MemoryEquation, t: np.ndarray, m0: np.ndarray) -> np.ndarray:
+    """Taylor expansion of Phi at small t (physics.md §6 step 5).
+
+    Second order (A > 0): ``Phi = phi0 [1 - W t^2/(2A) + B W t^3/(6A^2)]``.
+    First order (A = 0): ``Phi = phi0 [1 - (W/B) t + (W + m0) W t^2 / (2 B^2)]``.
+    """
+    a, b, w, p0 = eq.A, eq.B, eq.W, eq.phi0
+    t = t[:, None]
+    second = a > 0
+    a_safe = np.where(second, a, 1.0)
+    b_safe = np.where(b > 0, b, 1.0)
+    newton = 1.0 - w * t ** 2 / (2 * a_safe) + b * w * t ** 3 / (6 * a_safe ** 2)
+    brown = 1.0 - (w / b_safe) * t + (w + m0) * w * t ** 2 / (2 * b_safe ** 2)
+    return p0 * np.where(second, newton, brown)
+
+
+class _Block:
+    """Arrays of one block: Phi, m and their cell moments (index k = cell [t_(k-1), t_k])."""
+
+    def __init__(self, n: int, size: int):
+        self.phi = np.zeros((n, size))
+        self.m = np.zeros((n, size))
+        self.dphi = np.zeros((n, size))
+        self.dm = np.zeros((n, size))
+
+    def set_moments(self, i: int) -> None:
+        """Trapezoid moments of the cell ending at point i."""
+        self.dphi[i] = 0.5 * (self.phi[i - 1] + self.phi[i])
+        self.dm[i] = 0.5 * (self.m[i - 1] + self.m[i])
+
+    def history(self, i: int) -> np.ndarray:
+        """R_i: the memory integral at t_i without the terms in Phi_i and m_i (physics.md §6 step 4)."""
+        phi, m, dphi, dm = self.phi, self.m, self.dphi, self.dm
+        ib = i // 2
+        r = m[i - ib] * phi[ib] - dphi[1] * m[i - 1] - dm[1] * phi[i - 1]
+        if ib >= 2:   # k = 2..ib: (m_(i-k+1) - m_(i-k)) dPhi_k
+            r += np.einsum("kq,kq->q", m[i - ib + 1:i][::-1] - m[i - ib:i - 1][::-1], dphi[2:ib + 1])
+        j = i - ib
+        if j >= 2:    # k = 2..i-ib: (Phi_(i-k+1) - Phi_(i-k)) dM_k
+            r += np.einsum("kq,kq->q", phi[i - j + 1:i][::-1] - phi[i - j:i - 1][::-1], dm[2:j + 1])
+        return r
+
+    def decimate(self) -> None:
+        """Halve the grid (h -> 2h): points 2j -> j, moments averaged exactly (physics.md §6 step 6)."""
+        half = self.phi.shape[0] // 2
+        self.phi[:half] = self.phi[0:2 * half:2]
+        self.m[:half] = self.m[0:2 * half:2]
+        self.dphi[1:half] = 0.5 * (self.dphi[1:2 * half - 1:2] + self.dphi[2:2 * half:2])
+        self.dm[1:half] = 0.5 * (self.dm[1:2 * half - 1:2] + self.dm[2:2 * half:2])
+
+
+class _Anderson:
+    """Anderson acceleration (type II) of a fixed-point map x -> g(x) (Walker & Ni, SIAM JNA 49, 1715 (2011))."""
+
+    def __init__(self, depth: int):
+        self.depth = depth
+        self.dx: list[np.ndarray] = []
+        self.df: list[np.ndarray] = []
+        self.x_prev = None
+        self.f_prev = None
+
+    def step(self, x: np.ndarray, gx: np.ndarray) -> np.ndarray:
+        f = gx - x
+        if self.depth == 0:
+            return gx
+        if self.x_prev is not None:
+            self.dx.append(x - self.x_prev)
+            self.df.append(f - self.f_prev)
+            if len(self.dx) > self.depth:
+                self.dx.pop(0)
+                self.df.pop(0)
+        self.x_prev, self.f_prev = x, f
+        if not self.dx:
+            return gx
+        dF = np.stack(self.df, axis=1)
+        gamma = np.linalg.lstsq(dF, f, rcond=None)[0]
+        new = gx - (np.stack(self.dx, axis=1) + dF) @ gamma
+        if not np.all(np.isfinite(new)):
+            self.dx.clear()
+            self.df.clear()
+            return gx
+        return new
+
+
+def _solve_point(eq, block, i, t, h, settings):
+    """Solve the implicit equation for Phi_i (physics.md §6 step 4). Returns (iterations, change, ok)."""
+    a, b, w = eq.at(t)
+    phi = block.phi
+    den = 2 * a / h ** 2 + 1.5 * b / h + w + block.dm[1]
+    cm = phi[0] - block.dphi[1]
+    rhs = (a * (5 * phi[i - 1] - 4 * phi[i - 2] + phi[i - 3]) / h ** 2
+           + b * (4 * phi[i - 1] - phi[i - 2]) / (2 * h) - block.history(i))
+    x = 3 * phi[i - 1] - 3 * phi[i - 2] + phi[i - 3]
+    acc = _Anderson(settings.anderson_depth)
+    change = np.inf
+    for it in range(1, settings.max_iterations + 1):
+        mx = eq.kernel(x, t)
+        gx = (cm * mx + rhs) / den
+        diff = np.abs(gx - x)
+        change = float(diff.max())
+        if not np.isfinite(change):
+            return it, change, "non_finite"
+        if np.all(diff <= settings.atol + settings.rtol * np.abs(gx)):
+            phi[i] = gx
+            block.m[i] = eq.kernel(gx, t)
+            return it, change, "ok"
+        x = acc.step(x, gx)
+    phi[i] = x
+    block.m[i] = eq.kernel(x, t)
+    return settings.max_iterations, change, "max_iterations"
+
+
+def solve(eq: MemoryEquation, settings: SolverSettings | None = None, **overrides) -> Solution:
+    """Solve a memory equation by the Fuchs et al. (1991) time-doubling scheme (physics.md §6).
+
+    Parameters
+    ----------
+    eq : MemoryEquation
+    settings : SolverSettings, optional
+    **overrides
+        Fields of :class:`SolverSettings` to replace.
+
+    Returns
+    -------
+    Solution
+        Never raises on non-convergence: the solve stops at the failing point and
+        ``solution.report.status`` says why (``max_iterations``, ``non_finite``).
+    """
+    settings = settings or SolverSettings()
+    if overrides:
+        settings = SolverSettings(**{**asdict(settings), **overrides})
+    n, size = settings.points_per_block, eq.size
+    half = n // 2
+    h = settings.h0
+    block = _Block(n, size)
+    start = time.perf_counter()
+
+    t_start = np.arange(settings.start_points) * h
+    m0 = eq.kernel(eq.phi0.copy(), 0.0)
+    block.phi[:settings.start_points] = _short_time(eq, t_start, m0)
+    for i in range(settings.start_points):
+        block.m[i] = m0 if i == 0 else eq.kernel(block.phi[i].copy(), t_start[i])
+        if i:
+            block.set_moments(i)
+
+    ts, phis, ms, idx, iters, resid = [], [], [], [], [], []
+    for i in range(settings.start_points):
+        ts.append(t_start[i]); phis.append(block.phi[i].copy()); ms.append(block.m[i].copy())
+        idx.append(i); iters.append(0); resid.append(0.0)
+
+    status, message, blocks = "converged", "", 0
+    first = settings.start_points
+    while status == "converged":
+        for i in range(first, n):
+            t = i * h
+            if t > settings.t_max:
+                break
+            it, change, ok = _solve_point(eq, block, i, t, h, settings)
+            block.set_moments(i)
+            ts.append(t); phis.append(block.phi[i].copy()); ms.append(block.m[i].copy())
+            idx.append(i); iters.append(it); resid.append(change)
+            if ok != "ok":
+                status = ok
+                message = f"{ok} at t = {t:.6g} (block {blocks}, point {i}, last change {change:.3g})"
+                break
+        else:
+            blocks += 1
+            log.debug("block %d done: h = %.3g, t = %.3g, max iterations %d, elapsed %.3f s",
+                      blocks, h, (n - 1) * h, max(iters[-(n - first):]), time.perf_counter() - start)
+            if (n - 1) * h >= settings.t_max:
+                break
+            if settings.decay_threshold is not None and np.all(np.abs(block.phi[n - 1]) < settings.decay_threshold):
+                status, message = "decayed", f"all |Phi| < {settings.decay_threshold:g} at t = {(n - 1) * h:.6g}"
+                break
+            block.decimate()
+            h *= 2
+            first = half
+            continue
+        break
+    if status in ("max_iterations", "non_finite"):
+        log.warning("time-doubling solve stopped: %s", message)
+    report = SolveReport(status=status, iterations=np.asarray(iters, dtype=np.int64),
+                         residual=np.asarray(resid), blocks=blocks,
+                         elapsed=time.perf_counter() - start, message=message)
+    return Solution(t=np.asarray(ts), phi=np.asarray(phis), m=np.asarray(ms),
+                    index=np.asarray(idx), report=report, settings=settings)

@@ -1,0 +1,30 @@
+# granflow: reproduce O. Coquand, arXiv:2408.17353, as a Snakemake + xarray pipeline.
+# Full reproduction: `snakemake -j2`; one figure: `snakemake results/figures/<scene>.png`.
+from snakemake.utils import min_version, validate
+
+min_version("9")
+
+
+configfile: "config.yaml"
+
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+
+wildcard_constraints:
+    model="[a-z][a-z0-9_]*",
+    scene="[A-Za-z][A-Za-z0-9_]*",
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/kinetic.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        all_targets(),

@@ -1,0 +1,186 @@
+"""Dataset storage: atomic netCDF writes with provenance, and the matching reader.
+
+Every result file of the pipeline goes through :func:`write_dataset`, which
+attaches CF-style global attributes (``Conventions``, ``title``, ``source``,
+``history``, ``references``) and provenance (``config_sha256``,
+``config_yaml``, ``git_commit``, ``software_versions``, ``creation_time``),
+encodes coordinates without ``_FillValue`` and writes to a temporary file in
+the destination directory before renaming it into place, so a reader never
+sees a half-written file.  :func:`read_dataset` loads a file fully into memory
+and closes it (safe before a rerun overwrites it).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import hashlib
+import json
+import os
+import platform
+import subprocess
+import tempfile
+from importlib import metadata
+from pathlib import Path
+
+import xarray as xr
+import yaml
+
+__all__ = [
+    "ENGINE",
+    "PAPER_REFERENCE",
+    "config_sha256",
+    "canonical_json",
+    "git_commit",
+    "software_versions",
+    "provenance_attrs",
+    "write_dataset",
+    "read_dataset",
+]
+
+#: The one netCDF engine used for reading and writing (pipeline.md section 3.4).
+ENGINE = "netcdf4"
+
+PAPER_REFERENCE = (
+    "O. Coquand, Rheology of granular gases and liquids across the liquid-gas transition, "
+    "arXiv:2408.17353"
+)
+
+_VERSIONED = ("numpy", "scipy", "xarray", "netCDF4", "dask", "snakemake", "matplotlib", "granflow")
+
+
+def canonical_json(obj) -> str:
+    """Serialise ``obj`` as canonical JSON (sorted keys, no whitespace, numpy scalars as floats)."""
+
+    def default(value):
+        if hasattr(value, "tolist"):
+            return value.tolist()
+        raise TypeError(f"cannot serialise {type(value).__name__} in a config slice")
+
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), default=default)
+
+
+def config_sha256(config) -> str:
+    """SHA-256 hex digest of the canonical JSON of a config slice."""
+    return hashlib.sha256(canonical_json(config).encode("utf-8")).hexdigest()
+
+
+def git_commit(path: str | os.PathLike | None = None) -> str:
+    """The commit hash of the git checkout holding ``path`` (default: this package), or ``"unknown"``.
+
+    A ``-dirty`` suffix marks uncommitted changes to tracked files.
+    """
+    where = Path(path) if path is not None else Path(__file__).resolve().parent
+    if where.is_file():
+        where = where.parent
+    try:
+        commit = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True, timeout=10, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=where, capture_output=True, text=True, timeout=10, check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return f"{commit}-dirty" if dirty else (commit or "unknown")
+
+
+def software_versions() -> dict[str, str]:
+    """Versions of python and of the scientific stack the results depend on."""
+    versions = {"python": platform.python_version()}
+    for name in _VERSIONED:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    return versions
+
+
+def provenance_attrs(config=None, *, title: str = "granflow result", history: str | None = None) -> dict[str, str]:
+    """Global attributes for a result file.
+
+    Parameters
+    ----------
+    config : mapping, optional
+        The slice of the workflow configuration that determines the file;
+        stored as YAML (``config_yaml``) and hashed (``config_sha256``).
+    title : str
+        Short description of the file's content.
+    history : str, optional
+        What produced the file; a time-stamped line is prepended.
+
+    Returns
+    -------
+    dict of str
+        Attribute values are all strings (netCDF accepts no dicts or None).
+    """
+    config = {} if config is None else config
+    now = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
+    versions = software_versions()
+    return {
+        "Conventions": "CF-1.13",
+        "title": title,
+        "source": f"granflow {versions['granflow']}",
+        "history": f"{now}: {history or 'written by granflow.io.write_dataset'}",
+        "references": PAPER_REFERENCE,
+        "config_sha256": config_sha256(config),
+        "config_yaml": yaml.safe_dump(json.loads(canonical_json(config)), sort_keys=True),
+        "git_commit": git_commit(),
+        "software_versions": json.dumps(versions, sort_keys=True),
+        "creation_time": now,
+    }
+
+
+def _encoding(ds: xr.Dataset) -> dict[str, dict]:
+    encoding: dict[str, dict] = {}
+    for name, var in ds.variables.items():
+        if name in ds.coords:
+            encoding[name] = {"_FillValue": None}
+        elif var.dtype.kind == "f":
+            encoding[name] = {"zlib": True, "complevel": 4, "shuffle": True}
+    return encoding
+
+
+def write_dataset(ds: xr.Dataset, path, config=None, *, title: str | None = None, history: str | None = None) -> Path:
+    """Write ``ds`` to netCDF at ``path`` atomically, with provenance attributes.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        In-memory dataset (it is not modified; a copy gets the attributes).
+    path : str or path-like
+        Destination; parent directories are created.
+    config : mapping, optional
+        Config slice recorded in ``config_yaml`` / ``config_sha256``.
+    title, history : str, optional
+        Override the ``title`` (default: the dataset's own ``title`` attribute
+        or ``"granflow result"``) and describe the producing step.
+
+    Returns
+    -------
+    pathlib.Path
+        The written path.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    out = ds.drop_encoding() if hasattr(ds, "drop_encoding") else ds.copy()
+    out = out.copy()
+    out.attrs = {**{k: v for k, v in ds.attrs.items() if v is not None},
+                 **provenance_attrs(config, title=title or str(ds.attrs.get("title", "granflow result")),
+                                    history=history)}
+    out.attrs = {k: (json.dumps(v) if isinstance(v, (dict, bool)) else v) for k, v in out.attrs.items()}
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        out.to_netcdf(tmp, engine=ENGINE, encoding=_encoding(out))
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def read_dataset(path) -> xr.Dataset:
+    """Load a result file fully into memory (the file is closed on return)."""
+    return xr.load_dataset(path, engine=ENGINE)

@@ -1,0 +1,57 @@
+"""Progress reporting for pipeline jobs: ``logging`` to a log file and stderr, with elapsed time.
+
+Snakemake does not redirect a script's output to its ``log:`` file
+(pipeline.md section 5.1); :func:`configure_logging` does that, and every line
+carries the seconds elapsed since the job started.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["configure_logging"]
+
+
+class _ElapsedFormatter(logging.Formatter):
+    def __init__(self, start: float):
+        super().__init__("%(asctime)s [%(elapsed)8.2fs] %(levelname)s %(name)s: %(message)s", "%H:%M:%S")
+        self._start = start
+
+    def format(self, record: logging.LogRecord) -> str:
+        record.elapsed = time.perf_counter() - self._start
+        return super().format(record)
+
+
+def configure_logging(log_path=None, name: str = "granflow", level: int = logging.INFO) -> logging.Logger:
+    """Return a logger writing to ``log_path`` (if given) and stderr, each line with elapsed time.
+
+    Parameters
+    ----------
+    log_path : str or path-like, optional
+        Log file (``snakemake.log[0]``); its directory is created and the file truncated.
+    name : str
+        Logger name.
+    level : int
+        Logging level.
+
+    Returns
+    -------
+    logging.Logger
+    """
+    formatter = _ElapsedFormatter(time.perf_counter())
+    handlers: list[logging.Handler] = [logging.StreamHandler(sys.stderr)]
+    if log_path is not None:
+        Path(log_path).parent.mkdir(parents=True, exist_ok=True)
+        handlers.append(logging.FileHandler(log_path, mode="w"))
+    root = logging.getLogger()
+    for handler in list(root.handlers):
+        root.removeHandler(handler)
+    for handler in handlers:
+        handler.setFormatter(formatter)
+        root.addHandler(handler)
+    root.setLevel(level)
+    logging.getLogger("matplotlib").setLevel(logging.WARNING)
+    return logging.getLogger(name)

@@ -1,0 +1,50 @@
+# Helpers shared by the rules: scene config -> inputs, grids and code hashes.
+# Keep this cheap: it runs at every parse (no model evaluation here).
+import hashlib
+import importlib.util
+from pathlib import Path
+
+from granflow import scenes as gf_scenes
+
+SCENES = gf_scenes.load_scenes(config)
+GAS_MODELS = [m for m in gf_scenes.GAS_MODELS if m in config["models"]]
+_PKG_DIR = Path(importlib.util.find_spec("granflow").submodule_search_locations[0])
+
+
+def code_hash(*relpaths):
+    """SHA-256 of package source files (params: an edit of the code reruns the job)."""
+    digest = hashlib.sha256()
+    for rel in relpaths:
+        for path in sorted(_PKG_DIR.glob(rel)):
+            digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def model_grid(model):
+    """The (phi, eps) values a model dataset holds, as plain lists (rule params)."""
+    return {
+        "phi": gf_scenes.model_phi(config, model).tolist(),
+        "eps": gf_scenes.model_eps(config, model).tolist(),
+        "conventions": list(config["conventions"]),
+    }
+
+
+def transitions_settings():
+    """Everything that determines transitions.nc (rule params)."""
+    tr = config["transitions"]
+    return {
+        "cases_models": GAS_MODELS,
+        "eps": gf_scenes.transition_eps(config).tolist(),
+        "phi_range": list(tr.get("phi_range", [0.001, 0.6])),
+        "n_scan": int(tr.get("n_scan", 1200)),
+        "conventions": list(tr.get("conventions", ["paper", "consistent"])),
+    }
+
+
+def all_targets():
+    """Every model dataset, the transitions and both formats of every scene figure."""
+    targets = [gf_scenes.model_path(m) for m in GAS_MODELS]
+    targets.append(gf_scenes.transitions_path())
+    for name in SCENES:
+        targets += [gf_scenes.figure_path(name, "png"), gf_scenes.figure_path(name, "pdf")]
+    return targets

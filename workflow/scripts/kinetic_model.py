@@ -1,0 +1,26 @@
+"""Snakemake adapter: evaluate one gas model over its grid and write results/kinetic/<model>.nc."""
+
+import time
+
+import numpy as np
+
+import granflow
+from granflow.io import write_dataset
+from granflow.progress import configure_logging
+
+log = configure_logging(snakemake.log[0], "kinetic_model")  # noqa: F821 (injected by Snakemake)
+model = snakemake.wildcards.model  # noqa: F821
+grid = snakemake.params.grid  # noqa: F821
+phi, eps = np.asarray(grid["phi"]), np.asarray(grid["eps"])
+log.info("model %s: %d phi x %d eps x conventions %s", model, phi.size, eps.size, grid["conventions"])
+start = time.perf_counter()
+ds = granflow.sweep(model, phi, eps, conventions=grid["conventions"])
+ds.attrs["title"] = f"granflow gas model {model}: every convention and variant on the (eps, phi) grid"
+log.info("evaluated %s in %.2f s: %s", model, time.perf_counter() - start, dict(ds.sizes))
+for name, var in ds.data_vars.items():
+    n_bad = int((~np.isfinite(var.values)).sum())
+    if n_bad:
+        log.warning("%s: %d of %d values are not finite", name, n_bad, var.size)
+write_dataset(ds, snakemake.output[0], config={"model": model, **grid},  # noqa: F821
+              history=f"snakemake rule kinetic_model, model={model}")
+log.info("wrote %s", snakemake.output[0])  # noqa: F821

@@ -1,0 +1,115 @@
+"""Command line: ``python -m granflow`` / ``granflow``.
+
+Subcommands
+-----------
+eval MODEL --phi PHI (--eps EPS | --d D) [--convention C] [--variant V] [--json]
+    One point of a model; ``--json`` prints its variables and coordinates as one JSON object.
+glass-transition --eps EPS [--grid NAME] [--json]
+    The MCT glass transition at restitution ``eps`` (``granflow.mct.glass.glass_transition``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import Sequence
+
+__all__ = ["main", "build_parser", "point_record"]
+
+
+def _float(value) -> float | None:
+    value = float(value)
+    return value if math.isfinite(value) else None
+
+
+def point_record(ds) -> dict:
+    """A 0-d Dataset as a flat dict: coordinates and variables as floats (NaN/inf -> null), strings kept."""
+    record: dict = {}
+    for name, var in {**ds.coords, **ds.data_vars}.items():
+        if var.ndim:
+            raise ValueError(f"{name} is not a single value (dims {var.dims}); give scalar --phi/--eps")
+        value = var.values.item()
+        record[name] = value if isinstance(value, str) else _float(value)
+    for key in ("model", "convention", "variant"):
+        if key in ds.attrs and key not in record:
+            record[key] = str(ds.attrs[key])
+    return record
+
+
+def _cmd_eval(args) -> int:
+    from .api import evaluate
+
+    options = {k: v for k, v in (("convention", args.convention), ("variant", args.variant)) if v is not None}
+    ds = evaluate(args.model, args.phi, eps=args.eps, d=args.d, **options)
+    record = point_record(ds)
+    if args.json:
+        print(json.dumps(record, sort_keys=False))
+    else:
+        for name, value in record.items():
+            attrs = ds[name].attrs if name in ds.variables else {}
+            print(f"{name:>12} = {value}  {attrs.get('long_name', '')}")
+    return 0
+
+
+def _jsonable(obj):
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if hasattr(obj, "tolist"):
+        return _jsonable(obj.tolist())
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    return obj
+
+
+def _cmd_glass_transition(args) -> int:
+    from .mct.glass import glass_transition
+
+    result = _jsonable(glass_transition(eps=args.eps, grid=args.grid))
+    if args.json:
+        print(json.dumps(result))
+    else:
+        for key, value in result.items():
+            print(f"{key:>16} = {value}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of :func:`main`."""
+    parser = argparse.ArgumentParser(
+        prog="granflow",
+        description="Rheology of sheared inelastic hard spheres (arXiv:2408.17353): models and pipeline helpers.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    ev = sub.add_parser("eval", help="evaluate one model at one (phi, eps) point")
+    ev.add_argument("model", help="dilute_elastic, sheared_enskog, maxwell, bgk, ...")
+    ev.add_argument("--phi", type=float, required=True, help="packing fraction, 0 < phi < 1")
+    group = ev.add_mutually_exclusive_group(required=True)
+    group.add_argument("--eps", type=float, help="restitution coefficient, 0 <= eps < 1")
+    group.add_argument("--d", type=float, help="inelasticity d = 1 - eps (for near-elastic work)")
+    ev.add_argument("--convention", choices=("paper", "consistent"), help="normalisation (default paper)")
+    ev.add_argument("--variant", help="model variant (default: the model's first)")
+    ev.add_argument("--json", action="store_true", help="print one JSON object")
+    ev.set_defaults(func=_cmd_eval)
+
+    gt = sub.add_parser("glass-transition", help="MCT glass transition phi_c(eps)")
+    gt.add_argument("--eps", type=float, required=True, help="restitution coefficient")
+    gt.add_argument("--grid", default="standard", help="wave-number grid name (default standard)")
+    gt.add_argument("--json", action="store_true", help="print one JSON object")
+    gt.set_defaults(func=_cmd_glass_transition)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status (errors in the inputs give 2)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except ValueError as exc:
+        print(f"granflow: error: {exc}", file=sys.stderr)
+        return 2

@@ -1,0 +1,69 @@
+"""Command line: eval --json, help, error handling."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import granflow
+from granflow.cli import main
+
+
+def test_eval_json_matches_evaluate(capsys):
+    assert main(["eval", "sheared_enskog", "--phi", "0.2", "--eps", "0.85", "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    ds = granflow.evaluate("sheared_enskog", 0.2, 0.85)
+    assert record["phi"] == 0.2 and record["eps"] == 0.85
+    for name in ds.data_vars:
+        assert record[name] == pytest.approx(float(ds[name]), rel=1e-14), name
+    assert record["mu"] == pytest.approx(record["tau"] / record["pressure"], rel=1e-12)
+
+
+@pytest.mark.parametrize("model", ["dilute_elastic", "sheared_enskog", "maxwell", "bgk"])
+def test_eval_every_gas_model_and_option(capsys, model):
+    variant = granflow.api.model_variants(model)[-1]
+    argv = ["eval", model, "--phi", "0.3", "--d", "0.01", "--convention", "consistent", "--variant", variant, "--json"]
+    assert main(argv) == 0
+    record = json.loads(capsys.readouterr().out)
+    expected = granflow.evaluate(model, 0.3, d=0.01, convention="consistent", variant=variant)
+    assert record["mu"] == pytest.approx(float(expected["mu"]), rel=1e-14)
+    assert record["d"] == pytest.approx(0.01) and np.isfinite(record["mu"])
+
+
+def test_bad_input_exits_with_2(capsys):
+    assert main(["eval", "maxwell", "--phi", "0.2", "--eps", "1.5", "--json"]) == 2
+    assert "restitution" in capsys.readouterr().err
+
+
+def test_help_lists_subcommands():
+    out = subprocess.run([sys.executable, "-m", "granflow", "--help"], capture_output=True, text=True, check=True).stdout
+    assert "eval" in out and "glass-transition" in out
+
+
+def test_module_entry_point_prints_one_json_object():
+    out = subprocess.run([sys.executable, "-m", "granflow", "eval", "dilute_elastic", "--phi", "0.2", "--eps", "0.85",
+                          "--json"], capture_output=True, text=True, check=True).stdout
+    assert out.count("\n") == 1 and json.loads(out)["model"] == "dilute_elastic"
+
+
+def test_glass_transition_prints_the_solver_result(capsys, monkeypatch):
+    """The CLI passes eps and grid through and prints the solver's dict as JSON (solver faked here)."""
+    import types
+
+    calls = []
+
+    def glass_transition(eps, grid):
+        calls.append((eps, grid))
+        return {"eps": eps, "grid": grid, "phi_c": np.float64(0.516), "lambda": 0.735}
+
+    fake = types.ModuleType("granflow.mct.glass")
+    fake.glass_transition = glass_transition
+    monkeypatch.setitem(sys.modules, "granflow.mct.glass", fake)
+    import granflow.mct
+
+    monkeypatch.setattr(granflow.mct, "glass", fake, raising=False)
+    assert main(["glass-transition", "--eps", "0.85", "--json"]) == 0
+    assert calls == [(0.85, "standard")]
+    assert json.loads(capsys.readouterr().out) == {"eps": 0.85, "grid": "standard", "phi_c": 0.516, "lambda": 0.735}

@@ -1,0 +1,52 @@
+"""Dry runs (``snakemake -n``): the whole default workflow, and that one scene runs only what it declares."""
+
+import pytest
+
+from granflow.scenes import GAS_MODELS, load_scenes
+
+from .conftest import REPO, job_counts, run_snakemake
+
+pytestmark = pytest.mark.workflow
+
+
+def _config():
+    import yaml
+
+    return yaml.safe_load((REPO / "config.yaml").read_text())
+
+
+def test_dry_run_of_the_default_workflow(tmp_path):
+    result = run_snakemake(tmp_path, "-n")
+    assert result.returncode == 0, result.stderr + result.stdout
+    counts = job_counts(result.stdout)
+    scenes = load_scenes(_config())
+    assert counts.pop("kinetic_model") == len(GAS_MODELS)
+    assert counts.pop("transitions") == 1
+    assert counts.pop("all") == 1
+    assert counts == {f"figure_{name}": 1 for name in scenes}
+    for figure in ("figLun1", "figLun2", "figPS1", "figPS2", "figMuS1", "figMuS2", "figMuMu3",
+                   *(f"figIMMMu{k}{i}" for k in ("", "e", "v") for i in (1, 2, 3))):
+        assert f"figure_{figure}" in counts, figure
+
+
+def test_one_scene_runs_only_its_declared_jobs(tmp_path):
+    result = run_snakemake(tmp_path, "-n", "results/figures/figMuS1.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    assert job_counts(result.stdout) == {"kinetic_model": 1, "figure_figMuS1": 1}
+    assert "results/kinetic/sheared_enskog.nc" in result.stdout
+    for other in ("dilute_elastic", "maxwell", "bgk", "transitions"):
+        assert f"results/kinetic/{other}.nc" not in result.stdout
+
+
+def test_scene_with_markers_also_needs_the_transitions(tmp_path):
+    result = run_snakemake(tmp_path, "-n", "results/figures/figMuMu3.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    assert job_counts(result.stdout) == {"kinetic_model": 2, "transitions": 1, "figure_figMuMu3": 1}
+
+
+def test_schema_rejects_a_bad_config(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("scenes:\n  figX:\n    figure: figX\n    models: [no_such_model]\n    eps: [0.85]\n")
+    result = run_snakemake(tmp_path / "run", "-n", configfiles=[bad])
+    assert result.returncode != 0
+    assert "no_such_model" in result.stderr + result.stdout

@@ -1,0 +1,74 @@
+"""A real run of every gas-model scene with small grids in a temporary directory."""
+
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from granflow.scenes import GAS_MODELS, load_scenes
+
+from .conftest import REPO, run_snakemake
+
+pytestmark = pytest.mark.workflow
+
+PROVENANCE = ("Conventions", "title", "source", "history", "references", "config_sha256", "config_yaml",
+              "git_commit", "software_versions", "creation_time")
+
+
+@pytest.fixture(scope="module")
+def workflow_run(tmp_path_factory):
+    workdir = tmp_path_factory.mktemp("gas_run")
+    result = run_snakemake(workdir, "--cores", "2", configfiles=[REPO / "tests/workflow/config.test.yaml"],
+                           timeout=900)
+    assert result.returncode == 0, result.stderr[-6000:]
+    return workdir
+
+
+def test_model_datasets_open_with_provenance(workflow_run):
+    for model in GAS_MODELS:
+        with xr.open_dataset(workflow_run / f"results/kinetic/{model}.nc") as ds:
+            assert {"convention", "variant", "eps", "phi"} <= set(ds.dims), model
+            assert list(ds.convention.values) == ["paper", "consistent"]
+            assert ds.sizes["phi"] == 41
+            assert 0.85 in ds.eps.values
+            assert "mu" in ds and ds.mu.attrs["long_name"] and "units" in ds.mu.attrs
+            assert np.isfinite(ds.mu.values).all(), model
+            for key in PROVENANCE:
+                assert ds.attrs.get(key), (model, key)
+            assert json.loads(ds.attrs["software_versions"])["granflow"]
+
+
+def test_eps_grid_holds_every_scene_eps(workflow_run):
+    import yaml
+
+    scenes = load_scenes(yaml.safe_load((REPO / "config.yaml").read_text()))
+    for scene in scenes.values():
+        if not scene.model_datasets:
+            continue
+        for model in scene.models:
+            with xr.open_dataset(workflow_run / f"results/kinetic/{model}.nc") as ds:
+                assert all(np.isclose(ds.eps.values, e, rtol=0, atol=1e-12).any() for e in scene.eps), (scene.name, model)
+
+
+def test_transitions_dataset(workflow_run):
+    with xr.open_dataset(workflow_run / "results/kinetic/transitions.nc") as tr:
+        assert {"convention", "case", "eps"} <= set(tr.dims)
+        assert "phi_min" in tr and "config_sha256" in tr.attrs
+        assert set(tr.case_model.values) == set(GAS_MODELS)
+
+
+def test_every_scene_figure_exists(workflow_run):
+    import yaml
+
+    for name in load_scenes(yaml.safe_load((REPO / "config.yaml").read_text())):
+        for ext in ("png", "pdf"):
+            path = workflow_run / f"results/figures/{name}.{ext}"
+            assert path.exists() and path.stat().st_size > 5000, path
+        assert (workflow_run / f"results/logs/figures/{name}.log").read_text().strip()
+
+
+def test_rerun_is_a_no_op(workflow_run):
+    result = run_snakemake(workflow_run, "-n", configfiles=[REPO / "tests/workflow/config.test.yaml"])
+    assert result.returncode == 0
+    assert "Nothing to be done" in result.stdout + result.stderr

@@ -19,9 +19,12 @@ def test_triangle_sums_match_brute_force():
 def test_fast_kernel_equals_naive_triple_sum(phi, eps, grid):
     kern = GranularMCTKernel(phi, eps, grid)
     rng = np.random.default_rng(2)
+    has_numba = kern.use_numba
     for f in (np.ones(kern.q.size), rng.uniform(0, 1, kern.q.size), np.exp(-((kern.q - 7) / 3) ** 2)):
-        fast, slow = kern(f, 0.0), naive_kernel(kern, f)
-        np.testing.assert_allclose(fast, slow, rtol=1e-11, atol=1e-12 * np.abs(slow).max())
+        slow = naive_kernel(kern, f)
+        for compiled in (True, False):   # numba loop and numpy bincount paths
+            kern.use_numba = compiled and has_numba
+            np.testing.assert_allclose(kern(f, 0.0), slow, rtol=1e-11, atol=1e-12 * np.abs(slow).max())
 
 
 def test_naive_triple_sum_domain_is_the_triangle_condition():

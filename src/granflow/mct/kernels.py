@@ -31,6 +31,11 @@ import numpy as np
 
 from . import statics
 
+try:  # numba is optional: the numpy path below computes the same sums (both are tested)
+    from numba import njit
+except ImportError:  # pragma: no cover - exercised only without numba
+    njit = None
+
 __all__ = [
     "granular_vertex_factor", "GranularMCTKernel", "naive_kernel", "triangle_sums",
     "F1Kernel", "F2Kernel", "F12Kernel", "ExponentialKernel",
@@ -63,6 +68,35 @@ class _TriangleIndex:
         loss = np.zeros((self.stack, m))
         loss[:, 1:] = e[:, :m - 1]                 # j + l = i - 1 leaves the domain at step i
         return np.cumsum(gain - loss, axis=1)
+
+
+def _weighted_triangle_kernel(y, powers, left, right):
+    """``out_i = sum_n powers[n, i] sum_{(j,l) in D(i)} y[n, j, l] left_j right_l`` in O(M^2) (loop form).
+
+    Bengtzelius recursion: ``T(0) = trace``, then ``T(i) = T(i-1) + sum_{|j-l| = i} - sum_{j+l = i-1}``,
+    each (anti-)diagonal reduced in a register.
+    """
+    n_terms, m = y.shape[0], y.shape[1]
+    out = np.zeros(m)
+    for n in range(n_terms):
+        yn = y[n]
+        total = 0.0
+        for j in range(m):
+            total += yn[j, j] * left[j] * right[j]
+        out[0] += powers[n, 0] * total
+        for i in range(1, m):
+            acc = 0.0
+            for j in range(m - i):
+                acc += yn[j, j + i] * left[j] * right[j + i] + yn[j + i, j] * left[j + i] * right[j]
+            for j in range(i):
+                acc -= yn[j, i - 1 - j] * left[j] * right[i - 1 - j]
+            total += acc
+            out[i] += powers[n, i] * total
+    return out
+
+
+if njit is not None:
+    _weighted_triangle_kernel = njit(cache=True, fastmath={"reassoc", "contract"}, nogil=True)(_weighted_triangle_kernel)
 
 
 def triangle_sums(z: np.ndarray) -> np.ndarray:
@@ -112,6 +146,7 @@ class GranularMCTKernel:
         self._y = np.stack([base * (cj + cl), base * u * cj, base * u ** 2 * (cj - cl)])
         self._powers = np.stack([q ** 4, 2 * q ** 2, np.ones(m)])
         self._index = _TriangleIndex(m, 3)
+        self.use_numba = njit is not None
 
     def outer_weight(self, t: float) -> np.ndarray:
         """The advected vertex factor ``w_j(t)``; ``c(k_j)`` for the quiescent kernel (physics.md §4.3)."""
@@ -119,7 +154,10 @@ class GranularMCTKernel:
 
     def __call__(self, phi: np.ndarray, t: float = 0.0) -> np.ndarray:
         """``m_q[Phi]`` at time t (O(M^2))."""
+        phi = np.ascontiguousarray(phi, dtype=float)
         left = self.outer_weight(t) * phi
+        if self.use_numba:
+            return 2.0 * self.prefactor * _weighted_triangle_kernel(self._y, self._powers, left, phi)
         z = self._y * (left[:, None] * phi[None, :])[None]
         return 2.0 * self.prefactor * np.einsum("ni,ni->i", self._powers, self._index.sums(z))
 

@@ -117,6 +117,8 @@ class SolverSettings:
         Points of the first block filled from the short-time Taylor expansion (at least 4).
     anderson_depth : int
         History length of the Anderson acceleration (0: plain fixed-point iteration).
+    plain_iterations : int
+        Plain fixed-point iterations before Anderson acceleration starts (most points converge in 2-3).
     """
 
     points_per_block: int = 64
@@ -128,6 +130,7 @@ class SolverSettings:
     decay_threshold: float | None = None
     start_points: int = 8
     anderson_depth: int = 4
+    plain_iterations: int = 2
 
     def __post_init__(self):
         n = self.points_per_block
@@ -298,10 +301,11 @@ def _solve_point(eq, block, i, t, h, settings):
         if not np.isfinite(change):
             return it, change, "non_finite"
         if np.all(diff <= settings.atol + settings.rtol * np.abs(gx)):
+            # m is kept from the last iterate x (within tolerance of gx): saves a kernel call per point
             phi[i] = gx
-            block.m[i] = eq.kernel(gx, t)
+            block.m[i] = mx
             return it, change, "ok"
-        x = acc.step(x, gx)
+        x = acc.step(x, gx) if it > settings.plain_iterations else gx
     phi[i] = x
     block.m[i] = eq.kernel(x, t)
     return settings.max_iterations, change, "max_iterations"

@@ -77,7 +77,8 @@ def chi_cm(phi, order: tuple[int, int] = (4, 4)):
     if m + n > 8:
         raise ValueError("Pade order m + n must not exceed 8 (nine virial terms known)")
     p, q = _pade(m, n)
-    phi = np.asarray(phi, dtype=float)
+    phi = np.asarray(phi)
+    phi = phi.astype(np.result_type(phi, float))
     return p(phi) / q(phi)
 
 

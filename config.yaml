@@ -16,7 +16,7 @@ conventions: [paper, consistent]
 
 # Named packing-fraction grids (the paper plots phi in [0, 0.6]).
 phi_grids:
-  paper: {start: 0.001, stop: 0.6, num: 300}
+  paper: {start: 0.002, stop: 0.6, num: 300}
 
 # Minima of mu(phi) (dilute gas -> dense gas) for every gas model, variant and convention:
 # results/kinetic/transitions.nc. The eps grid is dense towards the elastic limit; the eps of
@@ -96,6 +96,7 @@ scenes:
     eps: [0.9999]
     phi: paper
     outputs: [mu]
+    ylabel: "effective friction coefficient mu = tau / P"
   figIMMMu2:
     <<: *imm_bare
     figure: figIMMMu2
@@ -142,6 +143,7 @@ scenes:
     phi: paper
     outputs: [mu]
     transitions: true
+    ylabel: "effective friction coefficient mu = tau / P"
   figMuMu2:
     <<: *mumu
     figure: figMuMu2

@@ -114,7 +114,7 @@ def _distinct_curves(data: SceneData) -> list[Curve]:
 def _label_parts(curve: Curve, ds: xr.Dataset) -> dict[str, str]:
     return {
         "model": MODEL_LABELS.get(curve.model, curve.model),
-        "variable": ds[curve.variable].attrs.get("long_name", curve.variable),
+        "variable": curve.variable,
         "variant": curve.variant or "",
         "convention": f"{curve.convention} convention",
         "eps": f"ε = {curve.eps:g}",
@@ -124,6 +124,7 @@ def _label_parts(curve: Curve, ds: xr.Dataset) -> dict[str, str]:
 def curve_label(curve: Curve, ds: xr.Dataset, varying) -> str:
     """Legend text naming only the ``varying`` parts (model, variable, variant, convention, eps)."""
     parts = _label_parts(curve, ds)
+    parts["variable"] = ds[curve.variable].attrs.get("long_name", curve.variable)
     return ", ".join(parts[k] for k in ("model", "variable", "variant", "convention", "eps")
                      if k in varying and parts[k]) or parts["model"]
 

@@ -72,7 +72,7 @@ properties:
     required: [paper]
     additionalProperties: {$ref: "#/$defs/grid"}
     default:
-      paper: {start: 0.001, stop: 0.6, num: 300}
+      paper: {start: 0.002, stop: 0.6, num: 300}
   transitions:
     description: regime transitions (minima of mu(phi)) written to results/kinetic/transitions.nc
     type: object

@@ -203,10 +203,11 @@ def draw_curves(data: SceneData):
 
 
 def draw_regimes(data: SceneData):
-    """Curves with the transitions marked and the dilute-gas / dense-gas regimes shaded."""
+    """Curves, with the dilute-gas / dense-gas regimes of the first curve (its minimum of mu) shaded."""
     fig, ax, drawn = plot_curves(data)
-    mark_transitions(data, ax, drawn)
-    points = [p for c in drawn if c.variable == "mu" for p in _transition_points(data, c)]
+    first = dict(list(drawn.items())[:1])
+    mark_transitions(data, ax, first)
+    points = [p for c in first if c.variable == "mu" for p in _transition_points(data, c)]
     if points:
         phi_t = points[0][0]
         lo, hi = ax.get_xlim()
@@ -259,30 +260,36 @@ def draw_convention_audit(data: SceneData):
 
 
 def draw_regime_map(data: SceneData):
-    """phi of the minimum of mu(phi) against 1 - eps: one panel per convention, a line per case."""
+    """phi of the minima of mu(phi) against 1 - eps: a row per convention, a column per model, a line per variant.
+
+    The first minimum is drawn bold, further minima thin; a line that ends marks the
+    threshold eps where the minimum disappears.
+    """
     tr, scene = data.transitions, data.scene
     conventions = [c for c in scene.conventions if c in tr["convention"].values]
-    fig, axes = plt.subplots(1, len(conventions), figsize=(5.2 * len(conventions), 4.6), sharey=True,
-                             layout="constrained", squeeze=False)
-    models = list(scene.models)
-    for ax, conv in zip(axes[0], conventions):
-        for c in range(tr.sizes["case"]):
-            case = tr.isel(case=c).sel(convention=conv)
-            model, variant = str(case["case_model"].values), str(case["case_variant"].values)
-            if model not in models:
-                continue
-            style = _LINESTYLES[list(case_variants(tr, model)).index(variant) % len(_LINESTYLES)]
-            for m in range(case.sizes.get("minimum", 1)):
-                phi_min = case["phi_min"].isel(minimum=m) if "minimum" in case.dims else case["phi_min"]
-                ax.plot(1.0 - case["eps"], phi_min,
-                        ls=style, color=f"C{models.index(model)}", lw=1.5 if m == 0 else 0.8,
-                        label=f"{MODEL_LABELS.get(model, model)}, {variant}" if m == 0 else None)
-        ax.set_xscale("log")
-        ax.set_xlabel("inelasticity 1 - ε")
-        ax.set_title(f"{conv} convention", fontsize=10)
-        ax.grid(alpha=0.3, which="both")
-    axes[0, 0].set_ylabel(axis_label(tr["phi_min"].attrs, "phi_min"))
-    axes[0, -1].legend(fontsize=7, ncol=2)
+    models = [m for m in scene.models if m in set(tr["case_model"].values.tolist())]
+    fig, axes = plt.subplots(len(conventions), len(models), figsize=(3.5 * len(models), 3.2 * len(conventions)),
+                             sharex=True, sharey=True, layout="constrained", squeeze=False)
+    one_minus_eps = 1.0 - tr["eps"]
+    for row, conv in enumerate(conventions):
+        for col, model in enumerate(models):
+            ax = axes[row, col]
+            for k, variant in enumerate(case_variants(tr, model)):
+                case = int(np.flatnonzero((tr["case_model"].values == model) & (tr["case_variant"].values == variant))[0])
+                phi_min = tr["phi_min"].sel(convention=conv).isel(case=case)
+                minima = phi_min.transpose("minimum", ...) if "minimum" in phi_min.dims else phi_min.expand_dims("minimum")
+                for m in range(minima.sizes["minimum"]):
+                    ax.plot(one_minus_eps, minima.isel(minimum=m), ls=_LINESTYLES[k % len(_LINESTYLES)],
+                            color=f"C{k}", lw=1.8 if m == 0 else 0.8, label=variant if m == 0 else None)
+            ax.set_xscale("log")
+            ax.grid(alpha=0.3, which="both")
+            ax.set_title(f"{MODEL_LABELS.get(model, model)}, {conv}", fontsize=10)
+            if row == len(conventions) - 1:
+                ax.set_xlabel("inelasticity 1 - ε")
+            if col == 0:
+                ax.set_ylabel(axis_label(tr["phi_min"].attrs, "phi_min"))
+            if row == 0:
+                ax.legend(fontsize=8)
     fig.suptitle(f"{scene.figure}: {scene.title}", fontsize=11)
     return fig
 

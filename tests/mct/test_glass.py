@@ -1,0 +1,74 @@
+"""Glass transition: schematic exact results, the PY hard-sphere anchor, phi_c(eps) and near-critical solves."""
+
+import json
+
+import numpy as np
+import pytest
+
+from granflow.mct import glass
+from granflow.mct.dynamics import solver_coefficients
+from granflow.mct.kernels import F2Kernel, F12Kernel, GranularMCTKernel
+from granflow.mct.timedoubling import MemoryEquation, solve
+
+PHI_C_STANDARD = 0.51591213   # Franosch et al. PRE 55, 7153 (1997) / mctspy, standard grid
+
+
+def test_f2_critical_coupling_and_lambda():
+    crit = glass.critical_point(F2Kernel, 3.0, 5.1, size=1, xtol=1e-6)  # midpoint 4 exactly would converge only as 1/n
+    assert crit["resolved"] and crit["x_c"] == pytest.approx(4.0, abs=1e-6)
+    assert crit["f_c"][0] == pytest.approx(0.5, abs=1e-3)
+    assert glass.exponent_parameter(F2Kernel(crit["hi"]), crit["f_c"])["lambda"] == pytest.approx(0.5, abs=1e-3)
+
+
+def test_f2_nep_above_critical_matches_closed_form():
+    for v in (4.04, 5.0):
+        res = glass.nonergodicity_parameter(F2Kernel(v), size=1)
+        assert res.f[0] == pytest.approx((1 + np.sqrt(1 - 4 / v)) / 2, abs=1e-9)
+
+
+def test_f12_critical_line():
+    # critical line v1 = (2 lam - 1)/lam^2, v2 = 1/lam^2, f_c = 1 - lam; at v2 = 2: lam = 1/sqrt 2
+    crit = glass.critical_point(lambda v1: F12Kernel(v1, 2.0), 0.5, 1.0, size=1, xtol=1e-7)
+    lam = 1 / np.sqrt(2)
+    assert crit["resolved"] and crit["x_c"] == pytest.approx((2 * lam - 1) / lam ** 2, abs=1e-7)
+    assert crit["f_c"][0] == pytest.approx(1 - lam, abs=1e-4)
+    assert glass.exponent_parameter(F12Kernel(crit["hi"], 2.0), crit["f_c"])["lambda"] == pytest.approx(lam, abs=1e-3)
+
+
+@pytest.fixture(scope="module")
+def elastic_transition():
+    return glass.glass_transition(eps=1.0, grid="standard", lo=0.50, hi=0.53, xtol=1e-6)
+
+
+def test_hard_sphere_phi_c_and_lambda_standard_grid(elastic_transition):
+    res = elastic_transition
+    assert res["phi_c"] == pytest.approx(PHI_C_STANDARD, abs=5e-5)
+    assert res["lambda"] == pytest.approx(0.735, abs=0.005)
+    assert res["eigenvalue"] == pytest.approx(1.0, abs=3e-3)
+    assert res["f_c_peak"] == pytest.approx(0.849, abs=3e-3)     # mct-solvers.md §4, f_c at q = 7.0
+    assert (res["M"], res["dq"], res["eps"], res["resolved"]) == (100, 0.4, 1.0, True)
+    json.dumps(res)
+
+
+def test_phi_c_rises_as_eps_falls(elastic_transition):
+    values = [elastic_transition["phi_c"]]
+    for eps in (0.85, 0.5, 0.2):
+        values.append(glass.glass_transition(eps=eps, lo=0.50, hi=0.60, xtol=1e-4)["phi_c"])
+    assert np.all(np.diff(values) > 2e-4), values
+
+
+@pytest.mark.parametrize("offset", [-1e-4, 1e-4])
+def test_correlator_near_phi_c_is_finite_and_iterations_bounded(offset):
+    phi = PHI_C_STANDARD + offset
+    kern = GranularMCTKernel(phi, 1.0)
+    a, b, w = solver_coefficients(kern.q, kern.s, phi, 1.0)
+    sol = solve(MemoryEquation(a, b, w, kern), points_per_block=64, h0=1e-9, t_max=1e10)
+    assert sol.report.converged and np.all(np.isfinite(sol.phi))
+    assert sol.report.max_iterations < 200
+    peak = int(np.argmax(kern.s))
+    if offset > 0:   # glass: the long-time limit is the NEP
+        f = glass.nonergodicity_parameter(kern).f
+        np.testing.assert_allclose(sol.phi[-1], f, atol=2e-3)
+        assert f[peak] > 0.8
+    else:            # liquid: decays (through a long plateau)
+        assert abs(sol.phi[-1, peak]) < 1e-3 and sol.phi[sol.t > 1, peak].max() > 0.8

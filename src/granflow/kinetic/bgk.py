@@ -29,11 +29,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..inelasticity import one_minus_eps2
-from ..variables import Variable, to_dataset
+from ..variables import Variable
 from . import closures
 from . import maxwell
 
-__all__ = ["VARIANTS", "psi_roots", "moments", "evaluate"]
+__all__ = ["VARIANTS", "psi_roots", "moments", "values", "evaluate"]
 
 VARIANTS = closures.CLOSURES
 
@@ -79,12 +79,13 @@ _META = {
 }
 
 
-def evaluate(phi, d, *, convention="paper", variant="bare"):
-    """Dataset of the BGK-type model on the grid ``(eps, phi)``; ``variant`` is the pressure closure."""
-    phi = np.asarray(phi, dtype=float)[None, :]
-    d = np.asarray(d, dtype=float)[:, None]
+def values(phi, d, convention="paper", variant="bare") -> dict[str, np.ndarray]:
+    """The model's variables on the broadcast grid of ``phi`` and ``d = 1 - eps`` (see :func:`evaluate`)."""
     p = closures.pressure(phi, d, variant, convention)
     m = moments(phi, d, p, convention)
-    values = {"mu": m["mu"], "tau": m["tau_xy"], "pressure": p, "psi": m["psi"], "shear_rate": m["shear_rate"]}
-    return to_dataset(values, _META, attrs={"model": "bgk", "convention": convention, "variant": variant,
-                                            "closure": closures.DESCRIPTIONS[variant], "chi": "carnahan_starling"})
+    return {"mu": m["mu"], "tau": m["tau_xy"], "pressure": p, "psi": m["psi"], "shear_rate": m["shear_rate"]}
+
+
+def evaluate(phi, d, *, convention="paper", variant="bare"):
+    """Dataset of the BGK-type model on the grid ``(eps, phi)``; ``variant`` is the pressure closure."""
+    return closures.closure_dataset(values, _META, "bgk", phi, d, convention, variant)

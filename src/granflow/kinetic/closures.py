@@ -17,9 +17,10 @@ import numpy as np
 
 from ..contact import chi_cs
 from ..inelasticity import one_minus_eps2
+from ..variables import to_dataset
 from . import sheared_enskog as see
 
-__all__ = ["CLOSURES", "pressure", "DESCRIPTIONS"]
+__all__ = ["CLOSURES", "pressure", "DESCRIPTIONS", "closure_dataset"]
 
 CLOSURES = ("bare", "eps_expanded", "virial")
 
@@ -41,3 +42,12 @@ def pressure(phi, d, closure: str, convention: str = "paper"):
     if closure == "virial":
         return see.pressure_virial(phi, one_minus_eps2(d), convention)
     raise ValueError(f"pressure closure must be one of {CLOSURES}, got {closure!r}")
+
+
+def closure_dataset(values, metadata, model: str, phi, d, convention: str, variant: str):
+    """Dataset on the grid ``(eps, phi)`` of a closure model's ``values(phi, d, convention, variant)``."""
+    if variant not in CLOSURES:
+        raise ValueError(f"{model} variant (pressure closure) must be one of {CLOSURES}, got {variant!r}")
+    v = values(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention, variant)
+    return to_dataset(v, metadata, attrs={"model": model, "convention": convention, "variant": variant,
+                                          "closure": DESCRIPTIONS[variant], "chi": "carnahan_starling"})

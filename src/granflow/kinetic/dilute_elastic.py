@@ -27,7 +27,7 @@ from ..contact import chi_cs
 from ..inelasticity import check_convention, one_minus_eps2
 from ..variables import Variable, to_dataset
 
-__all__ = ["VARIANTS", "evaluate", "lun_functions", "mu", "mu_virial2_coefficients", "minimum_u"]
+__all__ = ["VARIANTS", "evaluate", "values", "lun_functions", "mu", "mu_virial2_coefficients", "minimum_u"]
 
 VARIANTS = ("full", "boltzmann", "virial2")
 
@@ -118,12 +118,35 @@ _META = {
                    "variant full: chi = Carnahan-Starling; boltzmann: chi = 1; virial2: mu expanded to O(phi^2)"),
     "temperature": Variable("granular temperature T/(sigma^2 gammadot^2)", "1",
                             "T-bar = F2/((1-eps^2) F5) (paper eq. T-bar); undefined (NaN) for variant virial2"),
-    "pressure": Variable("pressure P/(rho_p sigma^2 gammadot^2)", "1",
-                         "P-bar = F1 F2/(phi (1-eps^2) F5) (paper eq. P-bar); undefined (NaN) for variant virial2"),
-    "tau": Variable("shear stress tau/(rho_p sigma^2 gammadot^2)", "1",
-                    "tau-bar = F2^(3/2)/(c phi sqrt((1-eps^2) F5)), c = 2 (paper) or 1 (consistent) "
+    "pressure": Variable("pressure P/(rho sigma^2 gammadot^2)", "1",
+                         "P-bar = F1 F2/(phi (1-eps^2) F5) (paper eq. P-bar), rho = rho_p phi the bulk mass density (Lun: P = rho_p F1 T); undefined (NaN) for variant virial2"),
+    "tau": Variable("shear stress tau/(rho sigma^2 gammadot^2)", "1",
+                    "tau-bar = F2^(3/2)/(c phi sqrt((1-eps^2) F5)), c = 2 (paper) or 1 (consistent), rho = rho_p phi "
                     "(paper eq. tau-bar, physics.md K3); undefined (NaN) for variant virial2"),
 }
+
+
+def values(phi, d, convention="paper", variant="full") -> dict[str, np.ndarray]:
+    """The model's variables on the broadcast grid of ``phi`` and ``d = 1 - eps`` (see :func:`evaluate`)."""
+    if variant not in VARIANTS:
+        raise ValueError(f"dilute_elastic variant must be one of {VARIANTS}, got {variant!r}")
+    phi = np.asarray(phi, dtype=float)
+    d = np.asarray(d, dtype=float)
+    if variant == "virial2":
+        m0, m1, m2 = mu_virial2_coefficients(d, convention)
+        nan = np.full(np.broadcast_shapes(phi.shape, d.shape), np.nan)
+        return {"mu": m0 + phi * (m1 + phi * m2), "temperature": nan, "pressure": nan, "tau": nan}
+    chi = chi_cs(phi) if variant == "full" else np.ones_like(phi)
+    c5, c = _convention_constants(convention)
+    x = one_minus_eps2(d)
+    f1, f2, _ = lun_functions(phi, d, chi)
+    f5 = c5 * chi * phi * phi
+    return {
+        "mu": mu(phi, d, convention, chi=chi),
+        "temperature": f2 / (x * f5),
+        "pressure": f1 * f2 / (phi * x * f5),
+        "tau": f2 ** 1.5 / (c * phi * np.sqrt(x * f5)),
+    }
 
 
 def evaluate(phi, d, *, convention="paper", variant="full"):
@@ -136,25 +159,6 @@ def evaluate(phi, d, *, convention="paper", variant="full"):
     convention : {"paper", "consistent"}
     variant : {"full", "boltzmann", "virial2"}
     """
-    if variant not in VARIANTS:
-        raise ValueError(f"dilute_elastic variant must be one of {VARIANTS}, got {variant!r}")
-    phi = np.asarray(phi, dtype=float)[None, :]
-    d = np.asarray(d, dtype=float)[:, None]
-    if variant == "virial2":
-        m0, m1, m2 = mu_virial2_coefficients(d, convention)
-        nan = np.full(np.broadcast_shapes(phi.shape, d.shape), np.nan)
-        values = {"mu": m0 + phi * (m1 + phi * m2), "temperature": nan, "pressure": nan, "tau": nan}
-    else:
-        chi = chi_cs(phi) if variant == "full" else np.ones_like(phi)
-        c5, c = _convention_constants(convention)
-        x = one_minus_eps2(d)
-        f1, f2, _ = lun_functions(phi, d, chi)
-        f5 = c5 * chi * phi * phi
-        values = {
-            "mu": mu(phi, d, convention, chi=chi),
-            "temperature": f2 / (x * f5),
-            "pressure": f1 * f2 / (phi * x * f5),
-            "tau": f2 ** 1.5 / (c * phi * np.sqrt(x * f5)),
-        }
-    return to_dataset(values, _META, attrs={"model": "dilute_elastic", "convention": convention,
-                                            "variant": variant, "chi": "carnahan_starling" if variant != "boltzmann" else "1"})
+    v = values(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention, variant)
+    return to_dataset(v, _META, attrs={"model": "dilute_elastic", "convention": convention, "variant": variant,
+                                       "chi": "1" if variant == "boltzmann" else "carnahan_starling"})

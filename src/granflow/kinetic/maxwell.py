@@ -22,11 +22,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..inelasticity import check_convention, one_minus_eps2
-from ..variables import Variable, to_dataset
+from ..variables import Variable
 from . import closures
 from . import sheared_enskog as see
 
-__all__ = ["VARIANTS", "nu_m_ratio", "nu_m_printed", "moments", "evaluate"]
+__all__ = ["VARIANTS", "nu_m_ratio", "nu_m_printed", "moments", "values", "evaluate"]
 
 VARIANTS = closures.CLOSURES
 
@@ -82,14 +82,15 @@ _META = {
 }
 
 
-def evaluate(phi, d, *, convention="paper", variant="bare"):
-    """Dataset of the inelastic Maxwell model on the grid ``(eps, phi)``; ``variant`` is the pressure closure."""
-    phi = np.asarray(phi, dtype=float)[None, :]
-    d = np.asarray(d, dtype=float)[:, None]
+def values(phi, d, convention="paper", variant="bare") -> dict[str, np.ndarray]:
+    """The model's variables on the broadcast grid of ``phi`` and ``d = 1 - eps`` (see :func:`evaluate`)."""
     p = closures.pressure(phi, d, variant, convention)
     m = moments(phi, d, p, convention)
-    values = {"mu": m["mu"], "tau": m["tau_xy"], "tau_xx": m["tau_xx"], "tau_yy": m["tau_yy"],
-              "pressure": p, "pressure_0": closures.pressure(phi, d, "bare"), "nu_m": m["nu_m"],
-              "shear_rate": m["shear_rate"]}
-    return to_dataset(values, _META, attrs={"model": "maxwell", "convention": convention, "variant": variant,
-                                            "closure": closures.DESCRIPTIONS[variant], "chi": "carnahan_starling"})
+    return {"mu": m["mu"], "tau": m["tau_xy"], "tau_xx": m["tau_xx"], "tau_yy": m["tau_yy"],
+            "pressure": p, "pressure_0": closures.pressure(phi, d, "bare"), "nu_m": m["nu_m"],
+            "shear_rate": m["shear_rate"]}
+
+
+def evaluate(phi, d, *, convention="paper", variant="bare"):
+    """Dataset of the inelastic Maxwell model on the grid ``(eps, phi)``; ``variant`` is the pressure closure."""
+    return closures.closure_dataset(values, _META, "maxwell", phi, d, convention, variant)

@@ -29,6 +29,7 @@ be taken by Cauchy's integral formula (:func:`pressure_virial`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -37,7 +38,7 @@ from ..inelasticity import check_convention, one_minus_eps2
 from ..variables import Variable, to_dataset
 
 __all__ = ["VARIANTS", "OMEGA0", "Coefficients", "coefficients", "a1_squared", "state",
-           "pressure_total", "pressure_eps_expanded", "pressure_virial", "taylor_coefficients", "evaluate"]
+           "pressure_total", "pressure_eps_expanded", "pressure_virial", "taylor_coefficients", "values", "evaluate"]
 
 VARIANTS = ("total", "kinetic", "collisional")
 
@@ -164,17 +165,38 @@ def taylor_coefficients(f, order: int, radius: float = 0.05, n: int = 64) -> np.
     return np.real(fft[: order + 1]) / radius**k
 
 
+@lru_cache(maxsize=None)
+def virial_pressure_coefficients(convention: str = "paper", order: int = 4) -> np.ndarray:
+    """Matrix ``p[k, j]`` with ``P^tot = sum_k sum_j p[k, j] x^j phi^k + O(phi^(order+1))``.
+
+    ``P^tot`` is ``P0`` plus ``a*^2/3`` times a function of phi, and ``a*^2`` is a
+    cubic in ``x`` (:func:`a_star_squared`), so every Taylor coefficient in phi is a
+    cubic polynomial in x (physics.md K).  The phi-coefficients come from Cauchy's
+    formula (radius of convergence in phi about 0.2, the nearest complex zero of
+    tau1; contour radius 0.05); the x-polynomials are interpolated exactly from
+    four values of x.
+    """
+    check_convention(convention)
+    nodes = np.array([0.25, 0.5, 0.75, 1.0])
+    coeffs = taylor_coefficients(lambda z: pressure_total(z, nodes, convention), order)  # (order+1, 4)
+    vandermonde = np.vander(nodes, 4, increasing=True)
+    return np.linalg.solve(vandermonde, coeffs.T).T
+
+
 def pressure_virial(phi, x, convention="paper", order: int = 4):
     """Virial expansion of ``P^tot`` through ``phi^order`` at fixed ``x = 1 - eps^2`` (physics.md K).
 
-    The coefficients are exact Taylor coefficients of :func:`pressure_total`
-    (polynomials in x), obtained by Cauchy's formula; the radius of convergence
-    in phi is about 0.2 (nearest complex zero of tau1), the contour radius 0.05.
+    Non-perturbative in eps: the coefficients are the exact cubic polynomials in x of
+    :func:`virial_pressure_coefficients`.
     """
+    p = virial_pressure_coefficients(convention, order)
     x = np.asarray(x, dtype=float)
-    coeffs = taylor_coefficients(lambda z: pressure_total(z, x, convention), order)
     phi = np.asarray(phi, dtype=float)
-    return sum(coeffs[k] * phi**k for k in range(order + 1))
+    coeff_k = [p[k, 0] + x * (p[k, 1] + x * (p[k, 2] + x * p[k, 3])) for k in range(order + 1)]
+    total = coeff_k[order]
+    for k in range(order - 1, -1, -1):
+        total = coeff_k[k] + phi * total
+    return total
 
 
 def state(phi, d, convention="paper") -> dict[str, np.ndarray]:
@@ -222,6 +244,22 @@ _META = {
 }
 
 
+def values(phi, d, convention="paper", variant="total") -> dict[str, np.ndarray]:
+    """The model's variables on the broadcast grid of ``phi`` and ``d = 1 - eps`` (see :func:`evaluate`)."""
+    if variant not in VARIANTS:
+        raise ValueError(f"sheared_enskog variant must be one of {VARIANTS}, got {variant!r}")
+    s = state(phi, d, convention)
+    p_tot = s["pressure_0"] + s["delta_p_kinetic"] + s["delta_p_collisional"]
+    if variant == "total":
+        tau, pressure = s["tau_total"], p_tot
+    else:
+        tau = s[f"tau_{variant}"]
+        pressure = s["pressure_0"] + s[f"delta_p_{variant}"]
+    out = {"mu": tau / p_tot, "tau": tau, "pressure": pressure}
+    out.update({k: s[k] for k in ("a_star", "pressure_0", "viscosity", "pe_max_1", "pe_max_2")})
+    return out
+
+
 def evaluate(phi, d, *, convention="paper", variant="total"):
     """Dataset of the sheared Enskog expansion on the grid ``(eps, phi)``.
 
@@ -234,16 +272,6 @@ def evaluate(phi, d, *, convention="paper", variant="total"):
         Which contributions enter ``tau``, ``pressure`` and the numerator of ``mu``
         (the denominator of ``mu`` is always ``P^tot``, as in the paper's figMuS2).
     """
-    if variant not in VARIANTS:
-        raise ValueError(f"sheared_enskog variant must be one of {VARIANTS}, got {variant!r}")
-    s = state(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention)
-    p_tot = s["pressure_0"] + s["delta_p_kinetic"] + s["delta_p_collisional"]
-    if variant == "total":
-        tau, pressure = s["tau_total"], p_tot
-    else:
-        tau = s[f"tau_{variant}"]
-        pressure = s["pressure_0"] + s[f"delta_p_{variant}"]
-    values = {"mu": tau / p_tot, "tau": tau, "pressure": pressure}
-    values.update({k: s[k] for k in ("a_star", "pressure_0", "viscosity", "pe_max_1", "pe_max_2")})
-    return to_dataset(values, _META, attrs={"model": "sheared_enskog", "convention": convention,
-                                            "variant": variant, "chi": "carnahan_starling"})
+    v = values(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention, variant)
+    return to_dataset(v, _META, attrs={"model": "sheared_enskog", "convention": convention,
+                                       "variant": variant, "chi": "carnahan_starling"})

@@ -11,6 +11,10 @@ GAS_MODELS = [m for m in gf_scenes.GAS_MODELS if m in config["models"]]
 _PKG_DIR = Path(importlib.util.find_spec("granflow").submodule_search_locations[0])
 
 
+#: Package sources the gas-model datasets depend on (an edit reruns their jobs).
+GAS_MODEL_CODE = ("kinetic/*.py", "api.py", "contact.py", "inelasticity.py", "variables.py", "io.py")
+
+
 def code_hash(*relpaths):
     """SHA-256 of package source files (params: an edit of the code reruns the job)."""
     digest = hashlib.sha256()

@@ -7,8 +7,7 @@ rule kinetic_model:
         "results/kinetic/{model}.nc",
     params:
         grid=lambda wc: model_grid(wc.model),
-        code=lambda wc: code_hash(f"kinetic/{wc.model}.py", "kinetic/__init__.py", "api.py",
-                                  "contact.py", "inelasticity.py", "io.py"),
+        code=code_hash(*GAS_MODEL_CODE),
     log:
         "results/logs/kinetic_model/{model}.log",
     benchmark:
@@ -24,7 +23,7 @@ rule transitions:
         "results/kinetic/transitions.nc",
     params:
         settings=transitions_settings(),
-        code=code_hash("transitions.py", "kinetic/*.py", "api.py", "contact.py", "inelasticity.py", "io.py"),
+        code=code_hash("transitions.py", *GAS_MODEL_CODE),
     log:
         "results/logs/transitions.log",
     benchmark:

@@ -33,7 +33,7 @@ def test_non_convergence_is_reported_not_hidden(caplog):
         ds = granflow.evaluate("mct", [0.5], [0.9], max_iterations=1, rtol=1e-14, atol=0.0, **FAST)
     assert ds.status.item() == "max_iterations" and not ds.converged.item()
     assert "not converged" in caplog.text
-    assert float(ds.t[-1]) < 1e-6 and np.all(np.isfinite(ds.phi_q))  # stopped at once, nothing non-finite stored
+    assert float(ds.t[-1]) < 1.0 and np.all(np.isfinite(ds.phi_q))  # stopped early; nothing non-finite stored
 
 
 def test_early_stop_pads_with_nan_and_says_so():

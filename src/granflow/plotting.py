@@ -262,8 +262,8 @@ def draw_convention_audit(data: SceneData):
 def draw_regime_map(data: SceneData):
     """phi of the minima of mu(phi) against 1 - eps: a row per convention, a column per model, a line per variant.
 
-    The first minimum is drawn bold, further minima thin; a line that ends marks the
-    threshold eps where the minimum disappears.
+    The first minimum is drawn bold, further minima thin; crosses mark the threshold eps
+    (``eps_threshold``, ``phi_threshold``) where a minimum appears or disappears.
     """
     tr, scene = data.transitions, data.scene
     conventions = [c for c in scene.conventions if c in tr["convention"].values]
@@ -281,6 +281,9 @@ def draw_regime_map(data: SceneData):
                 for m in range(minima.sizes["minimum"]):
                     ax.plot(one_minus_eps, minima.isel(minimum=m), ls=_LINESTYLES[k % len(_LINESTYLES)],
                             color=f"C{k}", lw=1.8 if m == 0 else 0.8, label=variant if m == 0 else None)
+                if "eps_threshold" in tr and "phi_threshold" in tr:
+                    ax.plot(1.0 - tr["eps_threshold"].sel(convention=conv).isel(case=case),
+                            tr["phi_threshold"].sel(convention=conv).isel(case=case), "x", color=f"C{k}", ms=7)
             ax.set_xscale("log")
             ax.grid(alpha=0.3, which="both")
             ax.set_title(f"{MODEL_LABELS.get(model, model)}, {conv}", fontsize=10)

@@ -67,3 +67,12 @@ def test_glass_transition_prints_the_solver_result(capsys, monkeypatch):
     assert main(["glass-transition", "--eps", "0.85", "--json"]) == 0
     assert calls == [(0.85, "standard")]
     assert json.loads(capsys.readouterr().out) == {"eps": 0.85, "grid": "standard", "phi_c": 0.516, "lambda": 0.735}
+
+
+def test_glass_transition_end_to_end():
+    """The real solver through ``python -m granflow``: phi_c(eps = 0.85) above the elastic 0.51591213."""
+    out = subprocess.run([sys.executable, "-m", "granflow", "glass-transition", "--eps", "0.85", "--json"],
+                         capture_output=True, text=True, check=True, timeout=600).stdout
+    result = json.loads(out)
+    assert result["eps"] == 0.85
+    assert 0.51591213 < result["phi_c"] < 0.6

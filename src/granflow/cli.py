@@ -6,6 +6,9 @@ eval MODEL --phi PHI (--eps EPS | --d D) [--convention C] [--variant V] [--json]
     One point of a model; ``--json`` prints its variables and coordinates as one JSON object.
 glass-transition --eps EPS [--grid NAME] [--json]
     The MCT glass transition at restitution ``eps`` (``granflow.mct.glass.glass_transition``).
+figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
+    Redraw one scene's figure from existing results without Snakemake (runs its
+    ``workflow/scripts/fig_<scene>.py`` with a stand-in ``snakemake`` object).
 """
 
 from __future__ import annotations
@@ -77,6 +80,46 @@ def _cmd_glass_transition(args) -> int:
     return 0
 
 
+def _merge(base: dict, update: dict) -> dict:
+    """Merge ``update`` into ``base`` recursively (later config files win, as in Snakemake)."""
+    for key, value in update.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merge(base[key], value)
+        else:
+            base[key] = value
+    return base
+
+
+def _cmd_figure(args) -> int:
+    import runpy
+    from pathlib import Path
+    from types import SimpleNamespace
+
+    import yaml
+
+    from .scenes import figure_path, load_scenes, scene_inputs
+
+    config: dict = {}
+    for path in args.config or ["config.yaml"]:
+        _merge(config, yaml.safe_load(Path(path).read_text()))
+    scene = load_scenes(config).get(args.scene)
+    if scene is None:
+        raise ValueError(f"no scene {args.scene!r} in {args.config or 'config.yaml'}")
+    missing = [p for p in scene_inputs(config, scene.name) if not Path(p).exists()]
+    if missing:
+        raise ValueError(f"missing results {missing}; build them with snakemake first")
+    smk = SimpleNamespace(
+        config=config,
+        params=SimpleNamespace(scene=scene.name),
+        input=scene_inputs(config, scene.name),
+        output=SimpleNamespace(png=figure_path(scene.name, "png"), pdf=figure_path(scene.name, "pdf")),
+        log=[f"results/logs/figures/{scene.name}.log"],
+    )
+    runpy.run_path(str(Path(args.workflow_dir) / "scripts" / scene.script_name), init_globals={"snakemake": smk})
+    print(smk.output.png)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of :func:`main`."""
     parser = argparse.ArgumentParser(
@@ -101,6 +144,12 @@ def build_parser() -> argparse.ArgumentParser:
     gt.add_argument("--grid", default="standard", help="wave-number grid name (default standard)")
     gt.add_argument("--json", action="store_true", help="print one JSON object")
     gt.set_defaults(func=_cmd_glass_transition)
+
+    fg = sub.add_parser("figure", help="redraw one scene's figure from existing results (no Snakemake)")
+    fg.add_argument("scene", help="scene name of config.yaml, e.g. figMuS1")
+    fg.add_argument("--config", action="append", help="workflow config file(s), merged in order (default config.yaml)")
+    fg.add_argument("--workflow-dir", default="workflow", help="directory holding scripts/ (default workflow)")
+    fg.set_defaults(func=_cmd_figure)
     return parser
 
 

@@ -51,6 +51,7 @@ MODEL_LABELS = {
 }
 
 _EPS_TOL = 1e-9
+_PHI_TOL = 1e-9
 _LINESTYLES = ("-", ":", "--", "-.")
 
 
@@ -94,7 +95,7 @@ def curve_data(ds: xr.Dataset, curve: Curve, phi=None) -> xr.DataArray:
     """The variable of ``curve`` as a function of phi, restricted to the scene's ``phi`` values."""
     da = _select(ds[curve.variable], curve)
     if phi is not None:
-        da = da.sel(phi=np.asarray(phi), method="nearest")
+        da = da.sel(phi=np.asarray(phi), method="nearest", tolerance=_PHI_TOL)
     return da
 
 

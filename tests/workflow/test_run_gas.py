@@ -72,3 +72,18 @@ def test_rerun_is_a_no_op(workflow_run):
     result = run_snakemake(workflow_run, "-n", configfiles=[REPO / "tests/workflow/config.test.yaml"])
     assert result.returncode == 0
     assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_cli_redraws_one_figure_without_snakemake(workflow_run):
+    import subprocess
+    import sys
+
+    png = workflow_run / "results/figures/figLun1.png"
+    png.unlink()
+    result = subprocess.run([sys.executable, "-m", "granflow", "figure", "figLun1",
+                             "--config", str(workflow_run / "config.yaml"),
+                             "--config", str(REPO / "tests/workflow/config.test.yaml"),
+                             "--workflow-dir", str(REPO / "workflow")],
+                            cwd=workflow_run, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert png.exists() and png.stat().st_size > 5000

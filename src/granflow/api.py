@@ -29,6 +29,7 @@ MODELS: dict[str, str] = {
     "maxwell": "granflow.kinetic.maxwell:evaluate",
     "bgk": "granflow.kinetic.bgk:evaluate",
     "mct": "granflow.mct.model:evaluate",
+    "gitt": "granflow.gitt.rheology:evaluate",
 }
 
 

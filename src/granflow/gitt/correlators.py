@@ -1,0 +1,91 @@
+"""Sheared correlators: the granular MCT equation under isotropic shear (paper eqMCT, physics.md §4.3).
+
+    Phi_q'' + nu_q Phi_q' + Omega_q^2 [Phi_q + int_0^t m_q(t - t') Phi_q'(t') dt'] = 0,
+
+with the sheared kernel of :mod:`.kernel`, ``nu_q = (1+eps)/3 omega_c [1 - j0(q) + 2 j2(q)]`` (the
+binary-collision part m^(1), always present, physics.md §4.1) and
+``Omega_q^2 = q^2/S_q [(1+eps)/2 + (1-eps)/2 S_q]``.  With ``coefficients="advected"`` both are
+taken at ``q(t)`` (the seed's eqMCT as printed, a time-dependent-coefficient equation).
+
+Units: sigma = m = T = 1; ``gammadot = Pe omega_c``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..contact import chi as contact_value
+from ..mct import statics
+from ..mct.dynamics import enskog_damping, sound_frequency_squared
+from ..mct.timedoubling import MemoryEquation, Solution, SolverSettings, solve
+from .kernel import ShearedGranularKernel, advection_factor
+from .switches import Switches
+
+__all__ = ["DEFAULT_SETTINGS", "collision_frequency", "ShearedSolve", "solve_sheared"]
+
+#: solver defaults for GITT: h0 well below 1/max(nu_q, Omega_q) ~ 1/60, stop once every |Phi_q| < 1e-6
+#: (the stress integrands are quadratic in Phi: the neglected tail is below 1e-12 of the integrand scale).
+DEFAULT_SETTINGS = {"points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "decay_threshold": 1e-6}
+
+
+def collision_frequency(phi: float, chi: str = "clisby_mccoy") -> float:
+    """``omega_c = 24 phi chi / sqrt(pi)`` (Enskog collision frequency, physics.md §2 and item 18), units sqrt(T/m)/sigma."""
+    return 24.0 * phi * float(contact_value(phi, chi)) / np.sqrt(np.pi)
+
+
+@dataclass
+class ShearedSolve:
+    """A sheared correlator solve and what the stress integrals need.
+
+    Attributes
+    ----------
+    kernel : ShearedGranularKernel
+        Holds the grid (``q``), ``s``, ``c`` and the density ``n``.
+    solution : Solution
+        Stored ``t`` and ``phi`` (T, M), with the solver report.
+    gammadot, omega_c, pe : float
+    """
+
+    kernel: ShearedGranularKernel
+    solution: Solution
+    gammadot: float
+    omega_c: float
+    pe: float
+
+
+def _coefficients_at(q, phi, eps, chi):
+    """``(A, B, W) = (1/Omega^2, nu/Omega^2, 1)`` at wavenumbers ``q`` (any, e.g. advected)."""
+    s = statics.structure_factor(q, phi)
+    omega2 = sound_frequency_squared(q, s, eps)
+    nu = enskog_damping(q, phi, eps, chi)
+    return 1.0 / omega2, nu / omega2, np.ones_like(omega2)
+
+
+def solve_sheared(phi: float, eps: float, pe: float, switches: Switches | None = None, grid="standard",
+                  settings: SolverSettings | None = None) -> ShearedSolve:
+    """Solve the sheared granular MCT equation at one (phi, eps, Pe).
+
+    Parameters
+    ----------
+    phi, eps : float
+    pe : float
+        Peclet number ``gammadot/omega_c`` (>= 0; 0 is the quiescent problem).
+    switches : Switches
+        ``coefficients``, ``c_advected`` and ``chi`` are used here.
+    grid : str, Grid or (M, dq)
+    settings : SolverSettings
+        Default :data:`DEFAULT_SETTINGS`.
+    """
+    switches = switches or Switches()
+    settings = settings or SolverSettings(**DEFAULT_SETTINGS)
+    omega_c = collision_frequency(phi, switches.chi)
+    gammadot = float(pe) * omega_c
+    kern = ShearedGranularKernel(phi, eps, gammadot, grid, switches.c_advected)
+    a, b, w = _coefficients_at(kern.q, phi, eps, switches.chi)
+    moving = None
+    if switches.coefficients == "advected" and gammadot > 0:
+        moving = lambda t: _coefficients_at(kern.q * advection_factor(gammadot, t), phi, eps, switches.chi)
+    sol = solve(MemoryEquation(a, b, w, kern, coefficients=moving), settings)
+    return ShearedSolve(kernel=kern, solution=sol, gammadot=gammadot, omega_c=omega_c, pe=float(pe))

@@ -1,0 +1,201 @@
+"""GITT rheology at fixed Peclet number: ``granflow.evaluate("gitt", phi, eps, pe, effect=...)``.
+
+For each (phi, eps, Pe) (units sigma = m = T = 1, ``Pe = gammadot/omega_c``) one sheared
+correlator solve (:mod:`.correlators`) gives the kernel stress and pressure integrals
+(:mod:`.stress`); the Enskog stress is closed form.  ``effect`` selects the stress terms
+(figMuSto): ``full`` = tau^K + tau^E, ``kernel`` = tau^K, ``enskog`` = tau^E (no solve at all;
+the pressure is then P0).  ``mu = tau-bar / P-bar``.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import xarray as xr
+
+from ..mct.timedoubling import SolverSettings
+from ..parallel import map_points
+from ..variables import Variable
+from .correlators import DEFAULT_SETTINGS, solve_sheared
+from .stress import bare_pressure, kernel_integrals, tau_enskog
+from .switches import EFFECTS, Switches
+
+__all__ = ["Accuracy", "point", "evaluate", "VARIANTS", "DECAYED_BELOW"]
+
+log = logging.getLogger(__name__)
+
+#: the GITT model has no variants (its alternatives are the switches and ``effect``).
+VARIANTS: tuple[str, ...] = ()
+
+#: a solve counts as complete for the stress integrals when max_q |Phi_q(t_end)| is below this.
+DECAYED_BELOW = 1e-3
+
+
+@dataclass(frozen=True)
+class Accuracy:
+    """Numerical knobs of one GITT evaluation: the wavenumber grid and the solver settings."""
+
+    grid: object = "standard"
+    solver: SolverSettings = SolverSettings(**DEFAULT_SETTINGS)
+
+    @classmethod
+    def from_options(cls, options: dict) -> tuple["Accuracy", dict]:
+        """Split ``options`` into (Accuracy, the rest): ``grid`` and SolverSettings fields."""
+        names = set(SolverSettings.__dataclass_fields__)
+        solver = {**DEFAULT_SETTINGS, **{k: options[k] for k in options if k in names}}
+        rest = {k: v for k, v in options.items() if k not in names and k != "grid"}
+        return cls(grid=options.get("grid", "standard"), solver=SolverSettings(**solver)), rest
+
+    def as_attrs(self) -> dict:
+        from ..mct.statics import grid_from_name
+
+        g = grid_from_name(self.grid)
+        return {"grid_M": g.m, "grid_dq": g.dq, **{f"solver_{k}": v for k, v in self.solver.as_attrs().items()}}
+
+
+def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Switches | None = None,
+          accuracy: Accuracy | None = None, keep_correlators: bool = False) -> dict:
+    """GITT rheology at one (phi, eps, Pe).
+
+    Returns
+    -------
+    dict
+        ``mu, tau, tau_kernel, tau_enskog, pressure, pressure_0, pressure_kernel`` (reduced by nT),
+        ``omega_c``, ``status`` (solver status or ``closed_form``), ``converged``, ``phi_end``
+        (max_q |Phi_q| at the last time), ``blocks``, ``kernel_calls`` proxy ``iterations``,
+        ``max_iterations``, ``wall_time``; with ``keep_correlators`` also ``t`` and ``phi_q``.
+    """
+    if effect not in EFFECTS:
+        raise ValueError(f"effect must be one of {EFFECTS}, got {effect!r}")
+    switches = switches or Switches()
+    accuracy = accuracy or Accuracy()
+    start = time.perf_counter()
+    p0 = float(bare_pressure(phi, switches.chi))
+    t_e = float(tau_enskog(phi, pe))
+    out = {"tau_enskog": t_e, "pressure_0": p0, "tau_kernel": 0.0, "pressure_kernel": 0.0,
+           "status": "closed_form", "converged": True, "phi_end": 0.0, "blocks": 0, "iterations": 0,
+           "max_iterations": 0}
+    if effect != "enskog":
+        run = solve_sheared(phi, eps, pe, switches, accuracy.grid, accuracy.solver)
+        rep = run.solution.report
+        k = kernel_integrals(run, eps, switches)
+        phi_end = float(np.max(np.abs(run.solution.phi[-1])))
+        out.update(tau_kernel=k["tau_kernel"], pressure_kernel=k["pressure_kernel_1"] + k["pressure_kernel_2"],
+                   status=rep.status, converged=bool(rep.converged and phi_end < DECAYED_BELOW), phi_end=phi_end,
+                   blocks=rep.blocks, iterations=int(rep.iterations.sum()), max_iterations=rep.max_iterations,
+                   omega_c=run.omega_c)
+        if keep_correlators:
+            out.update(t=run.solution.t, phi_q=run.solution.phi, q=run.kernel.q)
+        if not out["converged"]:
+            log.warning("gitt phi=%g eps=%g Pe=%g: %s, max|Phi(t_end)| = %.2g (%s)", phi, eps, pe, rep.status,
+                        phi_end, rep.message)
+    else:
+        from .correlators import collision_frequency
+
+        out["omega_c"] = collision_frequency(phi, switches.chi)
+    tau = out["tau_enskog"] * (effect != "kernel") + out["tau_kernel"]
+    pressure = p0 + out["pressure_kernel"]
+    out.update(tau=tau, pressure=pressure, mu=tau / pressure, wall_time=time.perf_counter() - start)
+    if not np.isfinite(out["mu"]):
+        out.update(converged=False, status="non_finite")
+        log.warning("gitt phi=%g eps=%g Pe=%g: non-finite mu", phi, eps, pe)
+    return out
+
+
+_META = {
+    "mu": Variable("effective friction tau/P", "1", "mu = tau-bar/P-bar (GITT, eqTauGITT and the pressure equation)"),
+    "tau": Variable("shear stress tau/(nT)", "1", "tau-bar of the selected effect: full = tau^K + tau^E, kernel = tau^K, enskog = tau^E"),
+    "tau_kernel": Variable("kernel shear stress tau^K/(nT)", "1",
+                           "(1+eps) gammadot/(120 pi^2 n) int dt int dk k^4 S'(k) S'(k(t))/S(k)^2 Phi^2 / sqrt(1+gamma^2/3) (eqTauGITT, physics.md 4.4); 0 for effect enskog"),
+    "tau_enskog": Variable("Enskog shear stress tau^E/(nT)", "1", "(5/4) Pe eta*_E(phi) (physics.md item 15)"),
+    "pressure": Variable("pressure P/(nT)", "1", "P0 + the two kernel integrals (physics.md 4.5); P0 for effect enskog"),
+    "pressure_0": Variable("bare pressure P0/(nT)", "1", "1 + 4 phi chi (physics.md item 16, chi per switch)"),
+    "pressure_kernel": Variable("kernel pressure (P - P0)/(nT)", "1", "sum of the 1/(36 pi^2) and +-1/(12 pi^2) integrals (physics.md 4.5)"),
+    "omega_c": Variable("Enskog collision frequency", "sqrt(T/m)/sigma", "omega_c = 24 phi chi/sqrt(pi) (physics.md 2)"),
+    "phi_end": Variable("largest |Phi_q| at the last solved time", "1", "max_q |Phi_q(t_end)|; the stress integrals are complete when small"),
+    "converged": Variable("point converged", "1", f"solver converged or decayed and max|Phi(t_end)| < {DECAYED_BELOW} (or closed form)"),
+    "blocks": Variable("time-doubling blocks", "1", "number of completed blocks of the solve (0: closed form)"),
+    "iterations": Variable("fixed-point iterations", "1", "total implicit-step iterations of the solve (one kernel call each)"),
+    "max_iterations": Variable("largest iterations per time point", "1", "max over the time points of the solve"),
+    "wall_time": Variable("wall time", "s", "wall-clock seconds for this point"),
+}
+
+
+def _grid_points(phi, eps, pe):
+    return [(a, b, c, float(p), float(e), float(x)) for a, e in enumerate(eps) for b, p in enumerate(phi)
+            for c, x in enumerate(pe)]
+
+
+def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = False, scheduler: str = "synchronous",
+             num_workers: int | None = None, convention=None, **options) -> xr.Dataset:
+    """GITT rheology on an (eps, phi, pe) grid (registered as ``granflow.evaluate("gitt", ...)``).
+
+    Parameters
+    ----------
+    phi, d : 1-d arrays
+        Packing fractions and ``d = 1 - eps``.
+    pe : 1-d array
+        Peclet numbers (required).
+    effect : {"full", "kernel", "enskog"}
+    keep_correlators : bool
+        Also return ``phi_q(eps, phi, pe, t, q)`` (NaN after an early stop).
+    scheduler, num_workers
+        How the points are spread (:func:`granflow.parallel.map_points`).
+    convention
+        Ignored (gas-model normalisation), accepted for uniform calls.
+    **options
+        GITT switches (:class:`Switches` fields) and accuracy knobs (``grid`` and
+        :class:`~granflow.mct.timedoubling.SolverSettings` fields).
+    """
+    if pe is None:
+        raise ValueError("GITT needs a Peclet number: granflow.evaluate('gitt', phi, eps, pe, ...)")
+    switches, rest = Switches.from_options(options)
+    accuracy, rest = Accuracy.from_options(rest)
+    if rest:
+        raise TypeError(f"unknown GITT options: {sorted(rest)}")
+    phi = np.atleast_1d(np.asarray(phi, dtype=float))
+    eps = 1.0 - np.atleast_1d(np.asarray(d, dtype=float))
+    pe = np.atleast_1d(np.asarray(pe, dtype=float))
+    if np.any(pe <= 0):
+        raise ValueError("Pe must be positive")
+    items = _grid_points(phi, eps, pe)
+    results = map_points(lambda it: point(it[3], it[4], it[5], effect, switches, accuracy, keep_correlators),
+                         items, scheduler, num_workers, label=f"gitt {effect}")
+    shape = (eps.size, phi.size, pe.size)
+    dims = ("eps", "phi", "pe")
+    data = {}
+    for name, meta in _META.items():
+        arr = np.zeros(shape, dtype=bool if name == "converged" else float)
+        for it, res in zip(items, results):
+            arr[it[:3]] = res[name]
+        data[name] = (dims, arr, meta.attrs())
+    status = np.empty(shape, dtype=object)
+    for it, res in zip(items, results):
+        status[it[:3]] = res["status"]
+    data["status"] = (dims, status.astype(str), {"long_name": "solver status", "units": "1",
+                      "description": "closed_form (effect enskog), converged, decayed, max_iterations or non_finite"})
+    coords = {}
+    if keep_correlators and effect != "enskog":
+        longest = max((r["t"] for r in results), key=len)
+        q = results[0]["q"]
+        phi_q = np.full(shape + (longest.size, q.size), np.nan)
+        for it, res in zip(items, results):
+            n = res["t"].size
+            if not np.allclose(res["t"], longest[:n], rtol=1e-12, atol=0):
+                raise RuntimeError("time grids differ between points; they must share h0 and points_per_block")
+            phi_q[it[:3] + (slice(0, n),)] = res["phi_q"]
+        data["phi_q"] = (dims + ("t", "q"), phi_q, Variable(
+            "normalised density correlator Phi_q(t)", "1",
+            "sheared granular MCT correlator (eqMCT with the ISHSM kernel, physics.md 4.3); NaN after the solve stopped").attrs())
+        coords = {"t": ("t", longest, {"units": "sigma sqrt(m/T)", "long_name": "time"}),
+                  "q": ("q", q, {"units": "1/sigma", "long_name": "wavenumber"})}
+    n_bad = int(np.sum(~data["converged"][1]))
+    if n_bad:
+        log.warning("gitt: %d of %d points not converged (see the status variable)", n_bad, len(items))
+    ds = xr.Dataset(data, coords={"pe": ("pe", pe), **coords},
+                    attrs={"model": "gitt", "effect": effect, "source": "granflow.gitt (paper section III; physics.md 4.3-4.6)",
+                           **switches.as_attrs(), **accuracy.as_attrs()})
+    return ds

@@ -1,0 +1,74 @@
+"""The unresolved choices of GITT as named switches with defaults (physics.md §9 table).
+
+Each switch has the default of physics.md §9 and at least one alternative; both branches are run
+by the test suite.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+
+__all__ = ["Switches", "EFFECTS", "CHOICES"]
+
+#: stress contributions: both terms, the kernel term tau^K only, the Enskog term tau^E only (figMuSto).
+EFFECTS = ("full", "kernel", "enskog")
+
+#: allowed values of each switch, default first.
+CHOICES = {
+    "coefficients": ("fixed", "advected"),
+    "stress_correlator": ("advected", "unadvected"),
+    "c_advected": ("exact", "interpolated"),
+    "kappa": (1.0, 1.5),
+    "pressure_sign": (1, -1),
+    "chi": ("clisby_mccoy", "carnahan_starling"),
+}
+
+
+@dataclass(frozen=True)
+class Switches:
+    """GITT model choices (physics.md §9).
+
+    Attributes
+    ----------
+    coefficients : {"fixed", "advected"}
+        ``nu_q, Omega_q`` at the fixed q (mctspy ``gitt_model``, default) or at the advected
+        ``q(t) = q sqrt(1 + (gammadot t)^2/3)`` (the paper's eqMCT as printed; item 14).
+    stress_correlator : {"advected", "unadvected"}
+        ``Phi_{k(t)}`` (as printed in eqTauGITT, default) or ``Phi_k`` (mctspy's override) in the
+        stress and pressure integrals (§4.4).
+    c_advected : {"exact", "interpolated"}
+        ``c(k(t))`` of the sheared vertex from the analytic PY form at any k (default), or linear
+        interpolation on the grid with zero beyond ``q_max`` (mctspy) (§4.3).
+    kappa : {1.0, 1.5}
+        Power-balance factor in ``tau-bar Pe + P_D = kappa Gamma_d``: 1 as printed (eqPow2), 3/2 if T
+        is the standard granular temperature (items 9, 10; K9).
+    pressure_sign : {1, -1}
+        Sign of the second pressure integral (F_2, prefactor 1/(12 pi^2)) (§4.5).
+    chi : {"clisby_mccoy", "carnahan_starling"}
+        Contact value in ``P0^GITT = 1 + 4 phi chi`` and in ``omega_c = 24 phi chi/sqrt(pi)`` (item 16, §9.5).
+    """
+
+    coefficients: str = "fixed"
+    stress_correlator: str = "advected"
+    c_advected: str = "exact"
+    kappa: float = 1.0
+    pressure_sign: int = 1
+    chi: str = "clisby_mccoy"
+
+    def __post_init__(self):
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if value not in CHOICES[f.name]:
+                raise ValueError(f"GITT switch {f.name} must be one of {CHOICES[f.name]}, got {value!r}")
+
+    @classmethod
+    def from_options(cls, options: dict) -> tuple["Switches", dict]:
+        """Split ``options`` into (Switches, the remaining options)."""
+        names = {f.name for f in fields(cls)}
+        picked = {k: options[k] for k in options if k in names}
+        rest = {k: v for k, v in options.items() if k not in names}
+        return cls(**picked), rest
+
+    def as_attrs(self) -> dict:
+        """netCDF-friendly attributes ``switch_<name>``."""
+        return {f"switch_{k}": v for k, v in asdict(self).items()}

@@ -1,0 +1,101 @@
+"""GITT at fixed Pe: switches, effects, dilute scaling, stability."""
+
+import numpy as np
+import pytest
+
+import granflow
+from granflow.gitt.kernel import ShearedGranularKernel
+from granflow.gitt.rheology import point
+from granflow.gitt.switches import CHOICES, Switches
+from granflow.mct.kernels import GranularMCTKernel
+
+
+def test_sheared_kernel_reduces_to_quiescent_at_t0_and_zero_shear():
+    phi = np.random.default_rng(0).uniform(0, 1, 100)
+    quiet = GranularMCTKernel(0.5, 0.85)
+    sheared = ShearedGranularKernel(0.5, 0.85, gammadot=0.3)
+    np.testing.assert_allclose(sheared(phi, 0.0), quiet(phi, 0.0), rtol=1e-13)
+    np.testing.assert_allclose(ShearedGranularKernel(0.5, 0.85, 0.0)(phi, 5.0), quiet(phi), rtol=1e-13)
+    assert np.abs(sheared(phi, 50.0)).max() < 0.2 * np.abs(quiet(phi)).max()  # advection decorrelates
+
+
+def test_advected_c_interpolated_matches_exact_on_the_grid_and_vanishes_beyond():
+    k = ShearedGranularKernel(0.4, 0.9, gammadot=1.0, c_advected="interpolated")
+    exact = ShearedGranularKernel(0.4, 0.9, gammadot=1.0)
+    t = 0.5
+    w_i, w_e = k.outer_weight(t), exact.outer_weight(t)
+    inside = k.q * np.sqrt(1 + t**2 / 3) < k.q[-1]
+    assert np.abs(w_i[inside] - w_e[inside]).max() < 0.05 * np.abs(w_e).max()
+    assert np.all(w_i[~inside] == 0)
+
+
+def test_enskog_effect_runs_no_solver():
+    r = point(0.3, 0.85, 0.05, "enskog")
+    assert r["status"] == "closed_form" and r["blocks"] == 0
+    assert r["mu"] == pytest.approx(r["tau_enskog"] / r["pressure_0"])
+
+
+def test_effects_add_up():
+    full, kern = point(0.3, 0.85, 0.02, "full"), point(0.3, 0.85, 0.02, "kernel")
+    assert full["tau"] == pytest.approx(kern["tau"] + full["tau_enskog"], rel=1e-12)
+    assert full["pressure"] == pytest.approx(kern["pressure"], rel=1e-12)
+
+
+def test_kernel_stress_tends_to_zero_linearly_when_dilute_as_resolution_grows():
+    """tau^K -> 0 as phi -> 0 (paper 'GITT in the dilute limit'), linearly in the resolved limit.
+
+    Dilute correlators are underdamped (nu_q ~ omega_c ~ phi << Omega_q ~ q): Phi_q^2 decays at rate
+    ~ nu_q, the vertex is ~ phi^2 and n ~ phi, so tau^K/(nT) ~ Pe phi.  The time-doubling grid
+    coarsens as t grows and its backward stencils damp oscillations once h Omega_q > 1, which cuts
+    the slow envelope short: measured local exponents are 1.81 (64 points per block), 1.66 (256)
+    and 1.39 (1024), approaching 1 as the resolution grows.
+    """
+    from granflow.gitt.correlators import DEFAULT_SETTINGS
+    from granflow.gitt.rheology import Accuracy
+    from granflow.mct.timedoubling import SolverSettings
+
+    phi = np.array([0.04, 0.02, 0.01])
+    exponents = []
+    for n in (64, 256):
+        acc = Accuracy(solver=SolverSettings(**{**DEFAULT_SETTINGS, "points_per_block": n}))
+        tau = np.array([point(p, 0.99, 0.05, "kernel", accuracy=acc)["tau_kernel"] for p in phi])
+        exponents.append(np.log(tau[0] / tau[-1]) / np.log(4))
+        print(f"N={n}: tau^K at phi = {phi}: {tau}, exponent {exponents[-1]:.3f}")
+    assert 1.0 < exponents[1] < exponents[0] - 0.1 < 2.0
+
+
+def test_newtonian_at_small_pe():
+    # tau^K proportional to Pe when the strain over the decay time is small
+    a, b = point(0.2, 0.9, 1e-5, "kernel"), point(0.2, 0.9, 1e-4, "kernel")
+    assert b["tau_kernel"] / a["tau_kernel"] == pytest.approx(10, rel=1e-3)
+
+
+@pytest.mark.parametrize("name", list(CHOICES))
+def test_every_switch_branch_runs(name):
+    results = []
+    for value in CHOICES[name]:
+        r = point(0.45, 0.85, 0.01, "full", Switches(**{name: value}))
+        assert r["converged"] and np.isfinite(r["mu"]) and r["mu"] > 0
+        results.append(r)
+    print(name, [(v, round(r["mu"], 5)) for v, r in zip(CHOICES[name], results)])
+    if name != "kappa":  # kappa enters only the Bagnold point
+        assert results[0]["mu"] != results[1]["mu"]
+
+
+def test_invalid_switch_and_effect():
+    with pytest.raises(ValueError):
+        Switches(kappa=2.0)
+    with pytest.raises(ValueError):
+        point(0.3, 0.85, 0.01, "both")
+    with pytest.raises(TypeError):
+        granflow.evaluate("gitt", 0.3, 0.85, 0.01, tolerance=1)
+
+
+def test_evaluate_dataset_and_correlators():
+    ds = granflow.evaluate("gitt", [0.05, 0.3], 0.85, [1e-3, 1e-2], keep_correlators=True)
+    assert ds.mu.dims == ("phi", "pe") and ds.phi_q.dims == ("phi", "pe", "t", "q")
+    assert bool(ds.converged.all()) and set(np.unique(ds.status.values)) <= {"decayed", "converged"}
+    for name in ("mu", "tau", "pressure", "tau_kernel", "wall_time"):
+        assert ds[name].attrs["units"] and ds[name].attrs["description"]
+    assert ds.attrs["switch_kappa"] == 1.0 and ds.attrs["grid_M"] == 100
+    np.testing.assert_allclose(ds.phi_q.isel(t=0), 1.0)

@@ -1,0 +1,44 @@
+"""GITT stress ingredients: dilute limits of the statics, the q-integral, the Enskog closed form."""
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from granflow.mct import statics
+from granflow.gitt.stress import enskog_viscosity, tau_enskog, bare_pressure
+from granflow.contact import chi_cm, chi_cs
+
+
+def test_dilute_vertex_of_the_stress_integrand():
+    # n c(q) -> -24 phi (sin q - q cos q)/q^3, so S'S'/S^2 -> 576 phi^2 [3q cos q - 3 sin q + q^2 sin q]^2 / q^8
+    q = np.linspace(0.3, 30, 300)
+    for phi in [1e-4, 1e-5]:
+        ds = statics.structure_factor_derivative(q, phi)
+        s = statics.structure_factor(q, phi)
+        exact = 576 * phi**2 * (3 * q * np.cos(q) - 3 * np.sin(q) + q**2 * np.sin(q)) ** 2 / q**8
+        ratio = (ds * ds / s**2) / exact
+        mask = exact > 1e-3 * exact.max()
+        print(f"phi={phi}: max |ratio - 1| = {np.abs(ratio[mask] - 1).max():.2e}")
+        assert np.abs(ratio[mask] - 1).max() < 30 * phi
+
+
+def test_q_integral_of_the_dilute_limit_is_pi_over_10():
+    f = lambda q: (3 * q * np.cos(q) + (q * q - 3) * np.sin(q)) ** 2 / q**6
+    total = sum(quad(f, a, a + 10, limit=200)[0] for a in np.arange(0, 4000, 10))
+    tail = 0.5 / 4000  # the integrand averages 1/(2 q^2) at large q
+    print(f"int_0^4000 = {total:.6f}, plus tail {tail:.1e}; pi/10 = {np.pi / 10:.6f}")
+    assert total + tail == pytest.approx(np.pi / 10, rel=1e-5)
+
+
+def test_enskog_stress_is_sheared_enskog_first_order():
+    from granflow.kinetic import sheared_enskog as se
+
+    phi = np.linspace(1e-3, 0.6, 50)
+    np.testing.assert_allclose(enskog_viscosity(phi), se.coefficients(phi).tau1, rtol=1e-13)
+    np.testing.assert_allclose(tau_enskog(phi, 0.08), 0.1 * se.coefficients(phi).tau1, rtol=1e-13)
+
+
+def test_bare_pressure_chi_switch():
+    phi = np.array([0.2, 0.5])
+    np.testing.assert_allclose(bare_pressure(phi), 1 + 4 * phi * chi_cm(phi))
+    np.testing.assert_allclose(bare_pressure(phi, "carnahan_starling"), 1 + 4 * phi * chi_cs(phi))

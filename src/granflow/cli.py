@@ -4,6 +4,8 @@ Subcommands
 -----------
 eval MODEL --phi PHI (--eps EPS | --d D) [--convention C] [--variant V] [--json]
     One point of a model; ``--json`` prints its variables and coordinates as one JSON object.
+bagnold MODEL --phi PHI (--eps EPS | --d D) [--effect E] [--convention C] [--variant V] [--json]
+    The Bagnold point (Pe_max and the rheology there) of GITT or a gas model.
 glass-transition --eps EPS [--grid NAME] [--json]
     The MCT glass transition at restitution ``eps`` (``granflow.mct.glass.glass_transition``).
 figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
@@ -53,6 +55,22 @@ def _cmd_eval(args) -> int:
         for name, value in record.items():
             attrs = ds[name].attrs if name in ds.variables else {}
             print(f"{name:>12} = {value}  {attrs.get('long_name', '')}")
+    return 0
+
+
+def _cmd_bagnold(args) -> int:
+    from .bagnold import bagnold
+
+    options = {k: v for k, v in (("convention", args.convention), ("variant", args.variant)) if v is not None}
+    if args.model == "gitt":
+        options["effect"] = args.effect
+    ds = bagnold(args.model, args.phi, eps=args.eps, d=args.d, **options)
+    record = point_record(ds)
+    if args.json:
+        print(json.dumps(record, sort_keys=False))
+    else:
+        for name, value in record.items():
+            print(f"{name:>14} = {value}")
     return 0
 
 
@@ -138,6 +156,18 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--variant", help="model variant (default: the model's first)")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
     ev.set_defaults(func=_cmd_eval)
+
+    bg = sub.add_parser("bagnold", help="Bagnold point Pe_max of GITT or a gas model at one (phi, eps)")
+    bg.add_argument("model", help="gitt, dilute_elastic, sheared_enskog, maxwell, bgk")
+    bg.add_argument("--phi", type=float, required=True, help="packing fraction, 0 < phi < 1")
+    group = bg.add_mutually_exclusive_group(required=True)
+    group.add_argument("--eps", type=float, help="restitution coefficient, 0 <= eps < 1")
+    group.add_argument("--d", type=float, help="inelasticity d = 1 - eps")
+    bg.add_argument("--effect", choices=("full", "kernel", "enskog"), default="full", help="GITT stress terms (default full)")
+    bg.add_argument("--convention", choices=("paper", "consistent"), help="gas-model normalisation")
+    bg.add_argument("--variant", help="gas-model variant")
+    bg.add_argument("--json", action="store_true", help="print one JSON object")
+    bg.set_defaults(func=_cmd_bagnold)
 
     gt = sub.add_parser("glass-transition", help="MCT glass transition phi_c(eps)")
     gt.add_argument("--eps", type=float, required=True, help="restitution coefficient")

@@ -1,0 +1,133 @@
+"""``granflow.bagnold(model, phi, eps)``: the Bagnold state (no fluidisation power) of every model.
+
+* ``gitt``: Pe_max from the power balance solved self-consistently (:mod:`granflow.gitt.bagnold`),
+  one (phi, eps) point at a time, spread with dask (:func:`granflow.parallel.map_points`);
+* the gas models are evaluated in their own Bagnold state, in closed form, and their
+  ``Pe_max = gammadot/omega_c`` follows from their reduced shear rate:
+  sheared Enskog ``Pe(1) = (4/5) a*`` (with ``Pe(2) = Gamma_d/tau-bar`` also returned), IMM and BGK
+  ``Pe = (4/5) gammadot/nu_0`` (``nu_0 = (4/5) omega_c``), dilute elastic
+  ``Pe = sqrt(pi)/(24 phi chi sqrt(T-bar))`` from ``T-bar = T/(sigma gammadot)^2``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from .api import coordinate_attrs, evaluate
+from .contact import chi_cs
+from .inelasticity import resolve_d
+from .parallel import map_points
+from .variables import Variable
+
+__all__ = ["bagnold"]
+
+_META = {
+    "pe_max": Variable("Bagnold Peclet number Pe_max", "1", "gammadot/omega_c where the power balance holds with no fluidisation power (eqPow2)"),
+    "mu": Variable("effective friction at the Bagnold point", "1", "mu = tau/P at Pe_max"),
+    "tau": Variable("shear stress at the Bagnold point", "1", "tau-bar at Pe_max (units of the model's tau)"),
+    "pressure": Variable("pressure at the Bagnold point", "1", "P-bar at Pe_max (units of the model's pressure)"),
+    "n_solves": Variable("number of GITT solves", "1", "correlator solves used by the root finder (0: closed form)"),
+    "wall_time": Variable("wall time", "s", "wall-clock seconds for the point"),
+    "converged": Variable("Bagnold point found", "1", "root bracketed and converged with converged solves (or closed form)"),
+}
+_GITT_EXTRA = {
+    "tau_kernel": Variable("kernel shear stress tau^K/(nT) at Pe_max", "1", "eqTauGITT kernel term (physics.md 4.4)"),
+    "tau_enskog": Variable("Enskog shear stress tau^E/(nT) at Pe_max", "1", "(5/4) Pe eta*_E (physics.md item 15)"),
+    "pressure_0": Variable("bare pressure P0/(nT)", "1", "1 + 4 phi chi (physics.md item 16)"),
+    "blocks": Variable("time-doubling blocks of the last solve", "1", "at Pe_max"),
+}
+
+
+def _gas_bagnold(model, phi, d, options):
+    ds = evaluate(model, phi, d=d, **options)
+    if model == "sheared_enskog":
+        pe, extra = ds.pe_max_1, {"pe_max_2": ds.pe_max_2}
+    elif model in ("maxwell", "bgk"):
+        pe, extra = 0.8 * ds.shear_rate, {}
+    elif model == "dilute_elastic":
+        phi_da = ds.phi
+        pe, extra = np.sqrt(np.pi) / (24.0 * phi_da * chi_cs(phi_da) * np.sqrt(ds.temperature)), {}
+    else:
+        raise ValueError(f"no Bagnold state for model {model!r}")
+    out = xr.Dataset({"pe_max": pe, "mu": ds.mu, "tau": ds.tau, "pressure": ds.pressure, **extra})
+    out["n_solves"] = xr.zeros_like(ds.mu)
+    out["wall_time"] = xr.zeros_like(ds.mu)
+    out["converged"] = xr.ones_like(ds.mu, dtype=bool)
+    out["status"] = xr.full_like(ds.mu, "closed_form", dtype=object).astype(str)
+    for name, meta in _META.items():
+        out[name].attrs = {**out[name].attrs, **meta.attrs()}
+    out["pe_max"].attrs["description"] += {"sheared_enskog": "; Pe(1) = (4/5) a*", "maxwell": "; (4/5) gammadot/nu_0",
+                                           "bgk": "; (4/5) gammadot/nu_0",
+                                           "dilute_elastic": "; sqrt(pi)/(24 phi chi sqrt(T-bar))"}[model]
+    out["status"].attrs = {"long_name": "status", "units": "1", "description": "closed_form: the gas models' own Bagnold state"}
+    out.attrs = dict(ds.attrs)
+    return out
+
+
+def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", rtol: float = 1e-4,
+            scheduler: str = "synchronous", num_workers: int | None = None, **options) -> xr.Dataset:
+    """The Bagnold point of ``model`` on a (phi, eps) grid.
+
+    Parameters
+    ----------
+    model : str
+        ``gitt`` or a gas model.
+    phi, eps, d
+        As in :func:`granflow.evaluate` (arrays become dimensions).
+    effect : {"full", "kernel", "enskog"}
+        GITT stress terms (``enskog`` is closed form and runs no solver).
+    rtol : float
+        Relative tolerance on Pe_max (GITT).
+    scheduler, num_workers
+        How the GITT points are spread (:func:`granflow.parallel.map_points`).
+    **options
+        GITT switches and accuracy knobs, or the gas models' ``convention`` / ``variant``.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``pe_max``, ``mu``, ``tau``, ``pressure``, ``status``, ``converged``, ``n_solves``,
+        ``wall_time`` (GITT also ``tau_kernel``, ``tau_enskog``, ``pressure_0``, ``blocks``).
+    """
+    phi_in = np.asarray(phi, dtype=float)
+    d_in = resolve_d(eps, d)
+    if model != "gitt":
+        return _gas_bagnold(model, phi, d_in, options)
+    from .gitt.bagnold import bagnold_point
+    from .gitt.rheology import Accuracy
+    from .gitt.switches import Switches
+
+    switches, rest = Switches.from_options(options)
+    accuracy, rest = Accuracy.from_options(rest)
+    rest.pop("convention", None)
+    if rest:
+        raise TypeError(f"unknown GITT options: {sorted(rest)}")
+    phis, ds_ = np.atleast_1d(phi_in), np.atleast_1d(d_in)
+    items = [(a, b, float(p), float(1.0 - dd)) for a, dd in enumerate(ds_) for b, p in enumerate(phis)]
+    results = map_points(lambda it: bagnold_point(it[2], it[3], effect, switches, accuracy, rtol),
+                         items, scheduler, num_workers, label=f"bagnold gitt {effect}")
+    shape = (ds_.size, phis.size)
+    data = {}
+    for name, meta in {**_META, **_GITT_EXTRA}.items():
+        arr = np.zeros(shape, dtype=bool if name == "converged" else float)
+        for it, res in zip(items, results):
+            arr[it[:2]] = (res["bagnold_status"] in ("converged", "closed_form") and res["converged"]) \
+                if name == "converged" else res[name]
+        data[name] = (("eps", "phi"), arr, meta.attrs())
+    for name, key, desc in (("status", "bagnold_status", "converged, closed_form, not_bracketed, max_solves or solver_failed"),
+                            ("solver_status", "status", "status of the correlator solve at Pe_max")):
+        arr = np.empty(shape, dtype=object)
+        for it, res in zip(items, results):
+            arr[it[:2]] = res[key]
+        data[name] = (("eps", "phi"), arr.astype(str), {"long_name": name.replace("_", " "), "units": "1", "description": desc})
+    out = xr.Dataset(data, coords={"phi": ("phi", phis), "eps": ("eps", 1.0 - ds_), "d": ("eps", ds_)},
+                     attrs={"model": "gitt", "effect": effect, "pe_max_rtol": rtol, **switches.as_attrs(), **accuracy.as_attrs()})
+    for name, attrs in coordinate_attrs().items():
+        if name in out.coords:
+            out[name].attrs.update(attrs)
+    if phi_in.ndim == 0:
+        out = out.squeeze("phi")
+    if d_in.ndim == 0:
+        out = out.squeeze("eps")
+    return out

@@ -1,0 +1,66 @@
+"""The Bagnold point: power balance at the root, closed-form Enskog branch, budget, API for all models."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import granflow
+from granflow.gitt.bagnold import bagnold_point, pe_max_enskog
+from granflow.gitt.switches import Switches
+
+
+@pytest.mark.parametrize("effect", ["full", "kernel"])
+def test_root_satisfies_the_power_balance(effect):
+    r = bagnold_point(0.35, 0.85, effect, rtol=1e-6)
+    gamma_d = (1 - 0.85**2) / 3
+    print(effect, "Pe_max =", r["pe_max"], "solves:", r["n_solves"], "tau Pe / Gamma_d =", r["tau"] * r["pe_max"] / gamma_d)
+    assert r["bagnold_status"] == "converged" and r["n_solves"] <= 12
+    assert r["tau"] * r["pe_max"] == pytest.approx(gamma_d, rel=1e-5)
+
+
+def test_enskog_effect_is_closed_form_and_solves_nothing():
+    r = bagnold_point(0.2, 0.9, "enskog")
+    assert r["n_solves"] == 0 and r["bagnold_status"] == "closed_form"
+    gamma_d = (1 - 0.81) / 3
+    assert r["tau"] * r["pe_max"] == pytest.approx(gamma_d, rel=1e-12)
+    assert r["pe_max"] == pytest.approx(float(pe_max_enskog(0.2, 0.1)), rel=1e-12)
+
+
+def test_kappa_switch_scales_the_enskog_point_exactly():
+    a = bagnold_point(0.2, 0.9, "enskog", Switches(kappa=1.0))["pe_max"]
+    b = bagnold_point(0.2, 0.9, "enskog", Switches(kappa=1.5))["pe_max"]
+    assert b / a == pytest.approx(np.sqrt(1.5), rel=1e-12)
+
+
+def test_solve_budget_is_reported():
+    r = bagnold_point(0.3, 0.85, "full", max_solves=2)
+    assert r["bagnold_status"] == "max_solves" and np.isnan(r["pe_max"])
+
+
+def test_bagnold_api_gas_models_match_their_own_definitions():
+    see = granflow.bagnold("sheared_enskog", [0.1, 0.3], 0.85)
+    ev = granflow.evaluate("sheared_enskog", [0.1, 0.3], 0.85)
+    np.testing.assert_allclose(see.pe_max, 0.8 * ev.a_star)
+    imm = granflow.bagnold("maxwell", 0.3, 0.85)
+    bgk = granflow.bagnold("bgk", 0.3, 0.85)
+    assert float(imm.pe_max) == pytest.approx(float(bgk.pe_max), rel=1e-12)
+    lun = granflow.bagnold("dilute_elastic", 0.2, 0.85)
+    assert bool(lun.converged) and float(lun.pe_max) > 0
+
+
+def test_bagnold_api_gitt_dataset():
+    ds = granflow.bagnold("gitt", [0.1, 0.3], 0.85, effect="full")
+    assert ds.pe_max.dims == ("phi",) and bool(ds.converged.all())
+    for name in ("pe_max", "mu", "tau", "pressure", "n_solves", "wall_time"):
+        assert ds[name].attrs["units"] and ds[name].attrs["description"]
+
+
+def test_cli_bagnold_json():
+    out = subprocess.run([sys.executable, "-m", "granflow", "bagnold", "gitt", "--phi", "0.3", "--eps", "0.85",
+                          "--effect", "enskog", "--json"], capture_output=True, text=True, check=True)
+    record = json.loads(out.stdout)
+    assert record["status"] == "closed_form" and record["n_solves"] == 0
+    assert record["pe_max"] == pytest.approx(float(pe_max_enskog(0.3, 0.15)), rel=1e-12)

@@ -1,0 +1,90 @@
+"""The paper's GITT statements (physics.md R), each as a test that prints its measured number.
+
+Defaults of physics.md §9 throughout.  A statement that fails under the defaults is asserted as
+measured, with the investigation across the switches in its docstring (the issue asks for a report,
+not for tuning).
+"""
+
+from functools import lru_cache
+
+import numpy as np
+import pytest
+
+from granflow.gitt.bagnold import bagnold_point, pe_max_enskog
+from granflow.gitt.rheology import point
+
+
+@lru_cache(maxsize=None)
+def bag(phi, eps, effect="full"):
+    return bagnold_point(phi, eps, effect)
+
+
+@pytest.mark.parametrize("eps", [0.85, 0.99])
+def test_mu_maximum_near_0p40_is_not_reproduced(eps):
+    """Paper (figMu85, figMu99): mu_GITT has its maximum near phi = 0.40 and decreases above it.
+
+    FAILS under the defaults: the Bagnold mu keeps increasing through phi = 0.5 (measured at eps = 0.85:
+    0.399, 0.506, 0.942 at phi = 0.3, 0.4, 0.5; up to 2.44 at phi = 0.58).  The same holds under every
+    alternative switch (pressure_sign = -1: 0.392, 0.472, 0.592, 0.794 at 0.3/0.4/0.5/0.55;
+    stress_correlator = unadvected: 0.400, 0.511, 0.926, 1.53; c_advected = interpolated,
+    coefficients = advected, kappa = 1.5: within a few % of the defaults).  The kernel stress grows
+    faster with phi than the kernel pressure (tau^K/(P - P0) ~ 5.6 at phi = 0.55).
+    """
+    mu = [bag(p, eps)["mu"] for p in (0.3, 0.4, 0.5)]
+    print(f"eps={eps}: Bagnold mu at phi = 0.3, 0.4, 0.5: {np.round(mu, 4)}")
+    assert mu[0] < mu[1] < mu[2]
+
+
+@pytest.mark.parametrize("eps", [0.85, 0.99])
+def test_pe_max_decreases_with_phi(eps):
+    pe = [bag(p, eps)["pe_max"] for p in (0.3, 0.4, 0.5)]
+    print(f"eps={eps}: Pe_max at phi = 0.3, 0.4, 0.5: {pe}")
+    assert pe[0] > pe[1] > pe[2]
+
+
+def test_kernel_only_pe_max_grows_without_bound_as_phi_to_0():
+    phi = (0.1, 0.03, 0.01)
+    pe = [bag(p, 0.99, "kernel")["pe_max"] for p in phi]
+    slope = np.log(pe[2] / pe[0]) / np.log(phi[2] / phi[0])
+    print(f"kernel-only Pe_max at phi = {phi}: {pe}; d log Pe / d log phi = {slope:.3f}")
+    assert pe[0] < pe[1] < pe[2] and slope < -0.4
+
+
+def test_enskog_and_full_pe_max_meet_as_phi_to_0():
+    ratio = {p: bag(p, 0.99)["pe_max"] / float(pe_max_enskog(p, 0.01)) for p in (0.1, 0.03, 0.01)}
+    print("Pe_max(full)/Pe_max(enskog):", ratio)
+    assert ratio[0.1] < ratio[0.03] < ratio[0.01] and abs(ratio[0.01] - 1) < 0.01
+
+
+@pytest.mark.parametrize("phi", [0.01, 0.1, 0.3])
+def test_gas_correlator_decays_once_at_t_omega_c_of_order_1(phi):
+    """figPhi/figPhig: in the gas Phi decays in a single step at t omega_c ~ 1.
+
+    Measured: the envelope max_{t' >= t} |Phi_q(t')| at q ~ 7 crosses 1/e at t omega_c between 0.3 and 10;
+    at phi <= 0.2 Phi oscillates about 0 under that envelope (underdamped: nu_q < 2 Omega_q).
+    """
+    r = point(phi, 0.85, 1e-3, "full", keep_correlators=True)
+    i = int(np.argmin(np.abs(r["q"] - 7.0)))
+    phi_q, t = r["phi_q"][:, i], r["t"] * r["omega_c"]
+    envelope = np.maximum.accumulate(np.abs(phi_q)[::-1])[::-1]
+    t_e = t[np.argmax(envelope < np.exp(-1))]
+    print(f"phi={phi}: envelope of Phi_q(q=7) reaches 1/e at t omega_c = {t_e:.3f}")
+    assert 0.3 < t_e < 10
+
+
+@pytest.mark.parametrize("phi,eps,pe", [(0.01, 0.5, 1e-8), (0.01, 0.9999, 0.05), (0.6, 0.5, 1e-8),
+                                        (0.6, 0.9999, 1e-8), (0.6, 0.5, 0.02), (0.3, 0.7, 1e-8)])
+def test_no_nan_at_the_corners(phi, eps, pe):
+    r = point(phi, eps, pe, "full")
+    print(phi, eps, pe, r["status"], r["mu"], r["blocks"], r["max_iterations"])
+    assert np.isfinite(r["mu"]) and r["mu"] > 0
+    assert r["converged"] or r["status"] in ("max_iterations", "non_finite")
+
+
+@pytest.mark.parametrize("offset", [-1e-4, 1e-4])
+def test_near_the_glass_transition_at_tiny_pe_converges_or_is_flagged(offset):
+    phi_c = 0.524866  # phi_c(0.85) on the standard grid (tests/mct)
+    r = point(phi_c + offset, 0.85, 1e-7, "full")
+    print(f"phi_c{offset:+g}: {r['status']}, blocks {r['blocks']}, max iterations/point {r['max_iterations']}, mu {r['mu']:.4g}")
+    assert np.isfinite(r["mu"]) and r["max_iterations"] < 10_000
+    assert r["converged"] or r["status"] != "converged"

@@ -1,0 +1,44 @@
+"""Benchmark: one GITT Bagnold point at default accuracy (issue 4 target: <= 5 s and <= 12 solves).
+
+Prints, per (phi, eps, effect), the median wall time over repeats, the number of correlator solves,
+and the ratio to a baseline measured in the same run: one sheared solve at (phi, eps, Pe_max).
+Run: ``python benchmarks/gitt_bagnold.py [--repeats 3]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+from granflow.gitt.bagnold import bagnold_point
+from granflow.gitt.rheology import point
+
+POINTS = [(0.05, 0.99), (0.3, 0.85), (0.45, 0.85), (0.55, 0.85)]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    point(0.3, 0.85, 0.05)  # warm-up (numba cache, imports)
+    print(f"{'phi':>5} {'eps':>5} {'effect':>7} {'Pe_max':>10} {'solves':>6} {'bagnold s':>10} {'solve s':>8} {'ratio':>6}")
+    for phi, eps in POINTS:
+        for effect in ("full", "kernel"):
+            walls, result = [], None
+            for _ in range(args.repeats):
+                start = time.perf_counter()
+                result = bagnold_point(phi, eps, effect)
+                walls.append(time.perf_counter() - start)
+            base = []
+            for _ in range(args.repeats):
+                start = time.perf_counter()
+                point(phi, eps, result["pe_max"], effect)
+                base.append(time.perf_counter() - start)
+            wall, one = statistics.median(walls), statistics.median(base)
+            print(f"{phi:5.2f} {eps:5.2f} {effect:>7} {result['pe_max']:10.4g} {result['n_solves']:6d} "
+                  f"{wall:10.2f} {one:8.3f} {wall / one:6.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -208,3 +208,27 @@ def test_fit_dataset_carries_values_errors_and_attrs():
     assert ds.attrs["law"] == "eqMuI" and ds.attrs["dof"] == 17
     for var in ds.data_vars.values():
         assert {"units", "long_name", "description"} <= set(var.attrs)
+
+
+def test_toy_model_dataset_and_mu_of_i_fit_on_it():
+    phi = np.array([0.3, 0.45])
+    pe = np.logspace(-4, -2, 4)
+    ds = ts.toy_model_dataset(phi, pe, 0.85, np.array([1e-3, 1e-4]), 0.3, grid="coarse")
+    assert ds["mu"].dims == ("phi", "pe")
+    single = ts.toy_model(0.45, 0.85, float(pe[2]), 1e-4, 0.3, grid="coarse")
+    assert float(ds["mu"].sel(phi=0.45).isel(pe=2)) == pytest.approx(single["mu"], rel=1e-12)
+    for var in ds.data_vars.values():
+        assert {"units", "long_name", "description"} <= set(var.attrs)
+    # the mu(I) fit on synthetic rheology output built from known parameters
+    pe_grid = np.logspace(-4, -1, 12)
+    pbar = 5.0 + 100 * pe_grid
+    phi_b = 0.5
+    i = ts.inertial_number(pe_grid, phi_b, pbar)
+    import xarray as xr
+    data = xr.Dataset({"mu": ("pe", ts.mu_of_i(i, 0.35, 0.6, 0.05)), "pressure": ("pe", pbar)},
+                      coords={"pe": pe_grid, "phi": phi_b})
+    fit = ts.fit_mu_of_i_dataset(data)
+    np.testing.assert_allclose([float(fit[k]) for k in ("mu1", "mu2", "i0")], [0.35, 0.6, 0.05], rtol=1e-7)
+    np.testing.assert_allclose(fit["inertial"], np.sort(i))
+    part = ts.fit_mu_of_i_dataset(data, where=data.pe > 2e-4)
+    assert part.sizes["sample"] == int(np.sum(pe_grid > 2e-4))

@@ -71,7 +71,8 @@ from .fitting import FitResult, log_spacing_weights, weighted_fit
 __all__ = [
     "toy_correlator", "advection_factor", "strain_quadrature", "wavenumber_integrals", "toy_integrals",
     "toy_model", "enskog_viscosity", "bare_pressure", "collision_frequency", "inertial_number",
-    "mu_pade", "mu_of_i", "fit_mu_pade", "fit_mu_of_i", "fit_dataset",
+    "mu_pade", "mu_of_i", "fit_mu_pade", "fit_mu_of_i", "fit_dataset", "toy_model_dataset",
+    "fit_mu_of_i_dataset",
 ]
 
 #: the strain weight W is cut where it has fallen below exp(-WEIGHT_CUT).
@@ -414,3 +415,98 @@ def fit_dataset(result: FitResult, *, law: str = "") -> xr.Dataset:
     ds.attrs.update({"law": law, "chi2": result.chi2, "dof": result.dof, "rms": result.rms,
                      "success": int(result.success)})
     return ds
+
+
+_TOY_VARIABLES = {
+    "tau_kernel": ("kernel stress tau-bar^K", "eq. (T2), reduced by nT"),
+    "tau_enskog": ("Enskog stress tau-bar^E", "(5/4) Pe eta*_E(phi), reduced by nT"),
+    "tau": ("shear stress tau-bar", "tau-bar^K + tau-bar^E"),
+    "p0": ("bare pressure P0", "1 + 4 phi chi, reduced by nT"),
+    "pressure_kernel_1": ("kernel pressure 1", "eq. (T3), reduced by nT"),
+    "pressure_kernel_2": ("kernel pressure 2", "eq. (T4) with the sign switch, reduced by nT"),
+    "pressure": ("pressure P-bar", "P0 + kernel pressures, reduced by nT"),
+    "mu": ("effective friction", "mu = tau/P"),
+    "wi": ("Weissenberg number", "Wi = Pe/Gamma_bar"),
+    "inertial": ("inertial number", "I = Pe 24 sqrt(phi) chi/(sqrt(pi) sqrt(P-bar))"),
+}
+
+
+def toy_model_dataset(phi, pe, eps, gamma, gamma_c, **options) -> xr.Dataset:
+    """The toy model (:func:`toy_model`) on a ``(phi, pe)`` grid as an xarray Dataset.
+
+    Parameters
+    ----------
+    phi, pe : array_like, 1-D
+        Packing fractions and Peclet numbers.
+    eps : float
+        Restitution coefficient.
+    gamma : float or array_like over phi
+        Relaxation rate ``Gamma/omega_c`` (per phi if an array).
+    gamma_c : float or array_like over phi
+        Strain scale (per phi if an array).
+    **options
+        Passed to :func:`toy_model` (``grid``, ``pressure_sign``, ``enskog``, ``closure``, quadrature).
+
+    Returns
+    -------
+    xarray.Dataset
+        Variables of :func:`toy_model` with dims ``(phi, pe)``, each with units/long_name/description.
+    """
+    phi = np.atleast_1d(np.asarray(phi, dtype=float))
+    pe = np.atleast_1d(np.asarray(pe, dtype=float))
+    gamma = np.broadcast_to(np.asarray(gamma, dtype=float), phi.shape)
+    gamma_c = np.broadcast_to(np.asarray(gamma_c, dtype=float), phi.shape)
+    values = {k: np.empty((phi.size, pe.size)) for k in _TOY_VARIABLES}
+    truncated = False
+    for i, ph in enumerate(phi):
+        for j, p in enumerate(pe):
+            out = toy_model(float(ph), eps, float(p), float(gamma[i]), float(gamma_c[i]), **options)
+            truncated |= out["truncated"]
+            for k in values:
+                values[k][i, j] = out[k]
+    ds = xr.Dataset(coords={"phi": phi, "pe": pe})
+    ds["phi"].attrs.update(units="1", long_name="packing fraction")
+    ds["pe"].attrs.update(units="1", long_name="Peclet number", description="gammadot/omega_c")
+    for k, (long_name, desc) in _TOY_VARIABLES.items():
+        ds[k] = (("phi", "pe"), values[k], {"units": "1", "long_name": long_name, "description": desc})
+    ds["gamma"] = (("phi",), np.array(gamma), {"units": "1", "long_name": "Gamma/omega_c",
+                                                "description": "structural relaxation rate of (T1)"})
+    ds["gamma_c"] = (("phi",), np.array(gamma_c), {"units": "1", "long_name": "gamma_c",
+                                                    "description": "strain scale of (T1)"})
+    ds.attrs.update(eps=float(eps), truncated=int(truncated),
+                    description="time-scale toy model of the GITT stress and pressure (Coquand20g)")
+    return ds
+
+
+def fit_mu_of_i_dataset(ds: xr.Dataset, *, mu="mu", pe="pe", pressure="pressure", phi="phi",
+                        where=None, sigma=None, closure="clisby_mccoy") -> xr.Dataset:
+    """Fit the mu(I) law (eqMuI) to rheology output, with I computed from Pe and P-bar (physics.md §2).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        ``mu``, ``pe``, ``pressure`` (reduced) and ``phi`` broadcastable to a common shape, e.g. one
+        Bagnold point per phi (dims ``(phi,)``) or a ``(phi, pe)`` grid.
+    where : xarray.DataArray of bool, optional
+        Selection of the samples to fit (e.g. the liquid branch ``ds.phi >= 0.45``).
+    sigma : float, optional
+        Relative standard error of mu (absolute errors if given).
+
+    Returns
+    -------
+    xarray.Dataset
+        :func:`fit_dataset` of the fit plus the samples used: ``inertial`` and ``mu_sample`` along a
+        ``sample`` dimension.
+    """
+    mu_da, pe_da, p_da, phi_da = xr.broadcast(ds[mu], ds[pe], ds[pressure], ds[phi])
+    keep = np.ones(mu_da.shape, dtype=bool) if where is None else np.asarray(xr.broadcast(where, mu_da)[0].values, bool)
+    inertial = inertial_number(pe_da.values, phi_da.values, p_da.values, closure=closure)
+    i_s, mu_s = inertial[keep].ravel(), np.asarray(mu_da.values)[keep].ravel()
+    order = np.argsort(i_s)
+    res = fit_mu_of_i(i_s[order], mu_s[order], sigma=sigma)
+    out = fit_dataset(res, law="eqMuI: mu = mu1 + (mu2 - mu1)/(1 + I0/I)")
+    out["inertial"] = (("sample",), i_s[order], {"units": "1", "long_name": "inertial number",
+                                                 "description": "I = Pe 24 sqrt(phi) chi/(sqrt(pi) sqrt(P-bar))"})
+    out["mu_sample"] = (("sample",), mu_s[order], {"units": "1", "long_name": "effective friction",
+                                                   "description": "fitted mu samples"})
+    return out

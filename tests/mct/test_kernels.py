@@ -61,3 +61,44 @@ def test_jacobian_matches_finite_difference():
     for k in (0, 7, 19):
         e = np.zeros(20); e[k] = h
         np.testing.assert_allclose(jac[:, k], (kern(f + e) - kern(f - e)) / (2 * h), rtol=1e-8, atol=1e-10)
+
+
+class _TimeWeighted(GranularMCTKernel):
+    """A GITT-like subclass: the outer weight changes with t (c at stretched wavenumbers)."""
+
+    def outer_weight(self, t):
+        from granflow.mct import statics
+        return statics.direct_correlation(self.q * np.sqrt(1.0 + t * t / 3.0), self.phi)
+
+
+def _weighted_naive(kern, w, f):
+    """``m_i = pre_i sum_D dq^2 k p S_k S_p [a w_k + b w_p][a c_k + b c_p] f_k f_p`` directly (O(M^3))."""
+    q, s, c, dq = kern.q, kern.s, kern.c, kern.grid.dq
+    i, j, l = np.meshgrid(*(np.arange(q.size),) * 3, indexing="ij")
+    inside = (l >= np.abs(i - j)) & (l <= i + j)
+    a, b = q[i] ** 2 + q[j] ** 2 - q[l] ** 2, q[i] ** 2 - q[j] ** 2 + q[l] ** 2
+    terms = dq ** 2 * q[j] * q[l] * s[j] * s[l] * (a * w[j] + b * w[l]) * (a * c[j] + b * c[l]) * inside
+    return kern.prefactor * np.einsum("ijl,j,l->i", terms, f, f)
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+def test_outer_weight_enters_both_paths_and_at_time(compiled):
+    kern = _TimeWeighted(0.52, 0.9, Grid(30, 1.3))
+    kern.use_numba = compiled and kern.use_numba
+    f = np.random.default_rng(3).uniform(0, 1, 30)
+    for t in (0.0, 0.7, 3.0):
+        expect = _weighted_naive(kern, kern.outer_weight(t), f)
+        np.testing.assert_allclose(kern(f, t), expect, rtol=1e-11, atol=1e-13 * np.abs(expect).max())
+        frozen = kern.at_time(t)
+        np.testing.assert_array_equal(frozen(f), kern(f, t))
+        np.testing.assert_array_equal(frozen(0.5 * f), kern(0.5 * f, t))
+
+
+def test_at_time_respects_an_overridden_call():
+    class Doubled(GranularMCTKernel):
+        def __call__(self, phi, t=0.0):
+            return 2.0 * super().__call__(phi, t)
+
+    kern = Doubled(0.5, 1.0, Grid(12, 2.0))
+    f = np.linspace(1.0, 0.1, 12)
+    np.testing.assert_array_equal(kern.at_time(0.3)(f), kern(f, 0.3))

@@ -27,6 +27,8 @@ Cichocki, Goetze 1984).  The sheared (GITT) kernel of the next issue replaces ``
 
 from __future__ import annotations
 
+from typing import Callable
+
 import numpy as np
 
 from . import statics
@@ -70,33 +72,61 @@ class _TriangleIndex:
         return np.cumsum(gain - loss, axis=1)
 
 
-def _weighted_triangle_kernel(y, powers, left, right):
-    """``out_i = sum_n powers[n, i] sum_{(j,l) in D(i)} y[n, j, l] left_j right_l`` in O(M^2) (loop form).
+def _granular_kernel(weight, phi, ks, c, q2, scale):
+    """``m_i = sum_n scale[n, i] sum_{(j,l) in D(i)} Y^(n)_jl w_j Phi_j Phi_l`` in O(M^2) from vectors only (loop form).
 
-    Bengtzelius recursion: ``T(0) = trace``, then ``T(i) = T(i-1) + sum_{|j-l| = i} - sum_{j+l = i-1}``,
-    each (anti-)diagonal reduced in a register.
+    ``Y^(n)`` of the module docstring are rank-structured: with ``L_j = w_j Phi_j k_j S_j dq`` and
+    ``R_l = Phi_l p_l S_l dq``, ``Y1 = (c_j + c_l)``, ``Y2 = u c_j``, ``Y3 = u^2 (c_j - c_l)`` times
+    ``L_j R_l`` with ``u = k_j^2 - p_l^2``; a pair (j, l), (l, j) on the diagonal ``|j - l| = i`` shares
+    ``u`` up to sign.  Bengtzelius recursion: ``T(0) = trace``,
+    ``T(i) = T(i-1) + sum_{|j-l| = i} - sum_{j+l = i-1}``, the three sums carried together.
+    No matrix is read, so one call streams only O(M) data.
     """
-    n_terms, m = y.shape[0], y.shape[1]
-    out = np.zeros(m)
-    for n in range(n_terms):
-        yn = y[n]
-        total = 0.0
-        for j in range(m):
-            total += yn[j, j] * left[j] * right[j]
-        out[0] += powers[n, 0] * total
-        for i in range(1, m):
-            acc = 0.0
-            for j in range(m - i):
-                acc += yn[j, j + i] * left[j] * right[j + i] + yn[j + i, j] * left[j + i] * right[j]
-            for j in range(i):
-                acc -= yn[j, i - 1 - j] * left[j] * right[i - 1 - j]
-            total += acc
-            out[i] += powers[n, i] * total
+    m = phi.shape[0]
+    left = np.empty(m)
+    right = np.empty(m)
+    for j in range(m):
+        right[j] = phi[j] * ks[j]
+        left[j] = weight[j] * right[j]
+    out = np.empty(m)
+    t1 = 0.0
+    for j in range(m):
+        t1 += 2.0 * c[j] * left[j] * right[j]
+    t2 = 0.0
+    t3 = 0.0
+    out[0] = scale[0, 0] * t1
+    for i in range(1, m):
+        a1 = 0.0
+        a2 = 0.0
+        a3 = 0.0
+        for j in range(m - i):
+            l = j + i
+            p = left[j] * right[l]
+            r = left[l] * right[j]
+            cj = c[j]
+            cl = c[l]
+            u = q2[j] - q2[l]
+            a1 += (cj + cl) * (p + r)
+            a2 += u * (cj * p - cl * r)
+            a3 += u * u * ((cj - cl) * (p - r))
+        for j in range(i):
+            l = i - 1 - j
+            p = left[j] * right[l]
+            cj = c[j]
+            cl = c[l]
+            u = q2[j] - q2[l]
+            a1 -= (cj + cl) * p
+            a2 -= u * cj * p
+            a3 -= u * u * (cj - cl) * p
+        t1 += a1
+        t2 += a2
+        t3 += a3
+        out[i] = scale[0, i] * t1 + scale[1, i] * t2 + scale[2, i] * t3
     return out
 
 
 if njit is not None:
-    _weighted_triangle_kernel = njit(cache=True, fastmath={"reassoc", "contract"}, nogil=True)(_weighted_triangle_kernel)
+    _granular_kernel = njit(cache=True, fastmath={"reassoc", "contract"}, nogil=True)(_granular_kernel)
 
 
 def triangle_sums(z: np.ndarray) -> np.ndarray:
@@ -146,6 +176,10 @@ class GranularMCTKernel:
         self._y = np.stack([base * (cj + cl), base * u * cj, base * u ** 2 * (cj - cl)])
         self._powers = np.stack([q ** 4, 2 * q ** 2, np.ones(m)])
         self._index = _TriangleIndex(m, 3)
+        # the numba path needs only vectors: dq k S, the static c, q^2 and the powers with the prefactor
+        self._ks = np.ascontiguousarray(ks)
+        self._q2 = np.ascontiguousarray(q ** 2)
+        self._scale = np.ascontiguousarray(2.0 * self.prefactor * self._powers)
         self.use_numba = njit is not None
 
     def outer_weight(self, t: float) -> np.ndarray:
@@ -154,11 +188,26 @@ class GranularMCTKernel:
 
     def __call__(self, phi: np.ndarray, t: float = 0.0) -> np.ndarray:
         """``m_q[Phi]`` at time t (O(M^2))."""
+        return self._evaluate(phi, self.outer_weight(t))
+
+    def at_time(self, t: float) -> Callable[[np.ndarray], np.ndarray]:
+        """``phi -> self(phi, t)`` with the outer weight evaluated once (for many calls at one t).
+
+        The time-doubling solver calls the kernel 1-3 times per time point at the same t; for the
+        sheared kernel ``outer_weight(t)`` costs more than the O(M^2) sum.  A subclass that overrides
+        ``__call__`` itself gets the plain ``self(phi, t)``.
+        """
+        if type(self).__call__ is not GranularMCTKernel.__call__:
+            return lambda phi: self(phi, t)
+        weight = np.ascontiguousarray(self.outer_weight(t), dtype=float)
+        return lambda phi: self._evaluate(phi, weight)
+
+    def _evaluate(self, phi: np.ndarray, weight: np.ndarray) -> np.ndarray:
         phi = np.ascontiguousarray(phi, dtype=float)
-        left = self.outer_weight(t) * phi
         if self.use_numba:
-            return 2.0 * self.prefactor * _weighted_triangle_kernel(self._y, self._powers, left, phi)
-        z = self._y * (left[:, None] * phi[None, :])[None]
+            return _granular_kernel(np.ascontiguousarray(weight, dtype=float), phi, self._ks, self.c,
+                                    self._q2, self._scale)
+        z = self._y * ((weight * phi)[:, None] * phi[None, :])[None]
         return 2.0 * self.prefactor * np.einsum("ni,ni->i", self._powers, self._index.sums(z))
 
     def vertex(self) -> np.ndarray:

@@ -16,7 +16,8 @@ Algorithm (Fuchs, Goetze, Hofacker, Latz, J. Phys.: Condens. Matter 3, 5047 (199
   ``dPhi_k = (1/h) int_{t_(k-1)}^{t_k} Phi``, ``dM_k`` likewise (physics.md §6 step 2);
 * second-order backward stencils for ``Phi'`` and ``Phi''`` (step 3);
 * the implicit equation for ``Phi_i`` (step 4) solved by fixed-point iteration with Anderson
-  acceleration, starting from a quadratic extrapolation;
+  acceleration (Newton after :data:`NEWTON_AFTER` iterations), starting from one fixed-point step on
+  the quadratic extrapolation of the memory kernel;
 * decimation moves the moments exactly: ``dPhi_j <- (dPhi_(2j-1) + dPhi_(2j)) / 2`` (step 6);
 * the first points come from the short-time Taylor expansion (step 5).
 
@@ -31,6 +32,11 @@ from dataclasses import asdict, dataclass, field
 from typing import Callable, Protocol
 
 import numpy as np
+
+try:  # numba is optional: the numpy functions below compute the same per-point sums (both are tested)
+    from numba import njit
+except ImportError:  # pragma: no cover - exercised only without numba
+    njit = None
 
 __all__ = ["Kernel", "MemoryEquation", "SolverSettings", "SolveReport", "Solution", "solve", "STATUSES"]
 
@@ -228,18 +234,6 @@ class _Block:
         self.dphi[i] = 0.5 * (self.phi[i - 1] + self.phi[i])
         self.dm[i] = 0.5 * (self.m[i - 1] + self.m[i])
 
-    def history(self, i: int) -> np.ndarray:
-        """R_i: the memory integral at t_i without the terms in Phi_i and m_i (physics.md §6 step 4)."""
-        phi, m, dphi, dm = self.phi, self.m, self.dphi, self.dm
-        ib = i // 2
-        r = m[i - ib] * phi[ib] - dphi[1] * m[i - 1] - dm[1] * phi[i - 1]
-        if ib >= 2:   # k = 2..ib: (m_(i-k+1) - m_(i-k)) dPhi_k
-            r += np.einsum("kq,kq->q", m[i - ib + 1:i][::-1] - m[i - ib:i - 1][::-1], dphi[2:ib + 1])
-        j = i - ib
-        if j >= 2:    # k = 2..i-ib: (Phi_(i-k+1) - Phi_(i-k)) dM_k
-            r += np.einsum("kq,kq->q", phi[i - j + 1:i][::-1] - phi[i - j:i - 1][::-1], dm[2:j + 1])
-        return r
-
     def decimate(self) -> None:
         """Halve the grid (h -> 2h): points 2j -> j, moments averaged exactly (physics.md §6 step 6)."""
         half = self.phi.shape[0] // 2
@@ -247,6 +241,116 @@ class _Block:
         self.m[:half] = self.m[0:2 * half:2]
         self.dphi[1:half] = 0.5 * (self.dphi[1:2 * half - 1:2] + self.dphi[2:2 * half:2])
         self.dm[1:half] = 0.5 * (self.dm[1:2 * half - 1:2] + self.dm[2:2 * half:2])
+
+
+def _history_numpy(phi, m, dphi, dm, i):
+    """R_i: the memory integral at t_i without the terms in Phi_i and m_i (physics.md §6 step 4), two einsums of O(i M)."""
+    ib = i // 2
+    r = m[i - ib] * phi[ib] - dphi[1] * m[i - 1] - dm[1] * phi[i - 1]
+    if ib >= 2:   # k = 2..ib: (m_(i-k+1) - m_(i-k)) dPhi_k
+        r += np.einsum("kq,kq->q", m[i - ib + 1:i][::-1] - m[i - ib:i - 1][::-1], dphi[2:ib + 1])
+    j = i - ib
+    if j >= 2:    # k = 2..i-ib: (Phi_(i-k+1) - Phi_(i-k)) dM_k
+        r += np.einsum("kq,kq->q", phi[i - j + 1:i][::-1] - phi[i - j:i - 1][::-1], dm[2:j + 1])
+    return r
+
+
+def _prepare_numpy(phi, m, dphi, dm, i, h, a, b, w):
+    """Everything of the implicit step for Phi_i that does not depend on Phi_i (physics.md §6 steps 3-4).
+
+    The equation reads ``Phi_i = (cm m[Phi_i] + rhs) / den``.  Returns ``(rhs, den, cm, x)`` with the first
+    iterate ``x = (cm m_pred + rhs) / den`` from the quadratic extrapolation ``m_pred`` of m (no kernel call:
+    it is as close as one fixed-point step from the extrapolated Phi, and saves that kernel call).
+    """
+    den = 2 * a / h ** 2 + 1.5 * b / h + w + dm[1]
+    cm = phi[0] - dphi[1]
+    rhs = (a * (5 * phi[i - 1] - 4 * phi[i - 2] + phi[i - 3]) / h ** 2
+           + b * (4 * phi[i - 1] - phi[i - 2]) / (2 * h) - _history_numpy(phi, m, dphi, dm, i))
+    x = (cm * (3 * m[i - 1] - 3 * m[i - 2] + m[i - 3]) + rhs) / den
+    return rhs, den, cm, x
+
+
+def _update_numpy(cm, mx, rhs, den, x, atol, rtol):
+    """One fixed-point step ``g = (cm m[x] + rhs) / den``: returns ``(g, max |g - x|, converged)``."""
+    gx = (cm * mx + rhs) / den
+    diff = np.abs(gx - x)
+    return gx, float(diff.max()), bool(np.all(diff <= atol + rtol * np.abs(gx)))
+
+
+def _prepare_loop(phi, m, dphi, dm, i, h, a, b, w):
+    """:func:`_prepare_numpy` as loops (compiled by numba): history sums and stencils in one pass over q."""
+    size = phi.shape[1]
+    ib = i // 2
+    j = i - ib
+    rhs = np.empty(size)
+    den = np.empty(size)
+    cm = np.empty(size)
+    x = np.empty(size)
+    for q in range(size):
+        r = m[i - ib, q] * phi[ib, q] - dphi[1, q] * m[i - 1, q] - dm[1, q] * phi[i - 1, q]
+        for k in range(2, ib + 1):
+            r += (m[i - k + 1, q] - m[i - k, q]) * dphi[k, q]
+        for k in range(2, j + 1):
+            r += (phi[i - k + 1, q] - phi[i - k, q]) * dm[k, q]
+        den[q] = 2 * a[q] / h ** 2 + 1.5 * b[q] / h + w[q] + dm[1, q]
+        cm[q] = phi[0, q] - dphi[1, q]
+        rhs[q] = (a[q] * (5 * phi[i - 1, q] - 4 * phi[i - 2, q] + phi[i - 3, q]) / h ** 2
+                  + b[q] * (4 * phi[i - 1, q] - phi[i - 2, q]) / (2 * h) - r)
+        x[q] = (cm[q] * (3 * m[i - 1, q] - 3 * m[i - 2, q] + m[i - 3, q]) + rhs[q]) / den[q]
+    return rhs, den, cm, x
+
+
+def _update_loop(cm, mx, rhs, den, x, atol, rtol):
+    """:func:`_update_numpy` as a loop (compiled by numba)."""
+    gx = np.empty(x.shape[0])
+    change = 0.0
+    ok = True
+    for q in range(x.shape[0]):
+        g = (cm[q] * mx[q] + rhs[q]) / den[q]
+        gx[q] = g
+        d = abs(g - x[q])
+        if d > change or d != d:   # a NaN sticks
+            change = d
+        if not d <= atol + rtol * abs(g):
+            ok = False
+    return gx, change, ok
+
+
+if njit is not None:
+    _prepare_loop = njit(cache=True, nogil=True)(_prepare_loop)
+    _update_loop = njit(cache=True, nogil=True)(_update_loop)
+
+#: use the numba per-point functions (False: the numpy ones; both give the same solution to rounding).
+USE_NUMBA = njit is not None
+
+#: plain + Anderson iterations at one point before the Newton fallback takes over (``max_iterations`` still bounds all).
+NEWTON_AFTER = 50
+
+
+def _frozen_kernel(kernel, t):
+    """``x -> kernel(x, t)`` at fixed t: the kernel's own ``at_time(t)`` when it has one (outer weight once per t)."""
+    at_time = getattr(kernel, "at_time", None)
+    return at_time(t) if callable(at_time) else (lambda x: kernel(x, t))
+
+
+def _kernel_jacobian(kern, x, step=1e-3):
+    """``dm_q/dx_k`` of the frozen kernel by central differences: 2M kernel calls, exact for quadratic kernels."""
+    cols = np.empty((x.size, x.size))
+    for k in range(x.size):
+        e = np.zeros(x.size)
+        e[k] = step * max(1.0, abs(x[k]))
+        cols[:, k] = (kern(x + e) - kern(x - e)) / (2 * e[k])
+    return cols
+
+
+def _newton_step(kern, x, gx, cm, den):
+    """Newton step for ``F(x) = x - (cm m[x] + rhs)/den = 0``: ``x - (I - diag(cm/den) dm/dx)^-1 (x - g(x))``."""
+    jac = np.eye(x.size) - (cm / den)[:, None] * _kernel_jacobian(kern, x)
+    try:
+        new = x - np.linalg.solve(jac, x - gx)
+    except np.linalg.LinAlgError:
+        return gx
+    return new if np.all(np.isfinite(new)) else gx
 
 
 class _Anderson:
@@ -283,31 +387,35 @@ class _Anderson:
 
 
 def _solve_point(eq, block, i, t, h, settings):
-    """Solve the implicit equation for Phi_i (physics.md §6 step 4). Returns (iterations, change, ok)."""
-    a, b, w = eq.at(t)
-    phi = block.phi
-    den = 2 * a / h ** 2 + 1.5 * b / h + w + block.dm[1]
-    cm = phi[0] - block.dphi[1]
-    rhs = (a * (5 * phi[i - 1] - 4 * phi[i - 2] + phi[i - 3]) / h ** 2
-           + b * (4 * phi[i - 1] - phi[i - 2]) / (2 * h) - block.history(i))
-    x = 3 * phi[i - 1] - 3 * phi[i - 2] + phi[i - 3]
+    """Solve the implicit equation for Phi_i (physics.md §6 step 4). Returns (iterations, change, ok).
+
+    Plain fixed-point iteration for ``plain_iterations`` steps, then Anderson acceleration; a point still
+    not converged after :data:`NEWTON_AFTER` iterations continues with Newton steps (Jacobian of the
+    kernel by central differences, O(M) kernel calls and an O(M^3) solve per step, so only as a fallback).
+    """
+    a, b, w = (np.ascontiguousarray(v, dtype=float) for v in eq.at(t))
+    prepare, update = (_prepare_loop, _update_loop) if USE_NUMBA else (_prepare_numpy, _update_numpy)
+    rhs, den, cm, x = prepare(block.phi, block.m, block.dphi, block.dm, i, float(h), a, b, w)
+    kern = _frozen_kernel(eq.kernel, t)
     acc = _Anderson(settings.anderson_depth)
+    atol, rtol = float(settings.atol), float(settings.rtol)
     change = np.inf
     for it in range(1, settings.max_iterations + 1):
-        mx = eq.kernel(x, t)
-        gx = (cm * mx + rhs) / den
-        diff = np.abs(gx - x)
-        change = float(diff.max())
+        mx = kern(x)
+        gx, change, converged = update(cm, mx, rhs, den, x, atol, rtol)
         if not np.isfinite(change):
             return it, change, "non_finite"
-        if np.all(diff <= settings.atol + settings.rtol * np.abs(gx)):
+        if converged:
             # m is kept from the last iterate x (within tolerance of gx): saves a kernel call per point
-            phi[i] = gx
+            block.phi[i] = gx
             block.m[i] = mx
             return it, change, "ok"
-        x = acc.step(x, gx) if it > settings.plain_iterations else gx
-    phi[i] = x
-    block.m[i] = eq.kernel(x, t)
+        if it >= NEWTON_AFTER:
+            x = _newton_step(kern, x, gx, cm, den)
+        else:
+            x = acc.step(x, gx) if it > settings.plain_iterations else gx
+    block.phi[i] = x
+    block.m[i] = kern(x)
     return settings.max_iterations, change, "max_iterations"
 
 

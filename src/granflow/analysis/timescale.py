@@ -64,13 +64,13 @@ import numpy as np
 import xarray as xr
 
 from ..contact import chi as contact_value
-from ..contact import chi_cs
+from ..gitt.stress import bare_pressure, enskog_viscosity
 from ..mct import statics
 from .fitting import FitResult, log_spacing_weights, weighted_fit
 
 __all__ = [
     "toy_correlator", "advection_factor", "strain_quadrature", "wavenumber_integrals", "toy_integrals",
-    "toy_model", "enskog_viscosity", "bare_pressure", "collision_frequency", "inertial_number",
+    "toy_model", "inertial_number",
     "mu_pade", "mu_of_i", "fit_mu_pade", "fit_mu_of_i", "fit_dataset", "toy_model_dataset",
     "fit_mu_of_i_dataset",
 ]
@@ -209,22 +209,6 @@ def toy_integrals(phi, eps, wi, gamma_c, *, grid="standard", pressure_sign=1.0, 
         "pressure_kernel_2": pressure_sign * pre / 24.0 * float((w * gam) @ j2),
         "truncated": truncated,
     }
-
-
-def enskog_viscosity(phi):
-    """``eta*_E = 1 + (16/5) phi chi + (64/25)(1 + 12/pi)(phi chi)^2`` (physics.md §4.4; chi CS). Dimensionless."""
-    u = np.asarray(phi, dtype=float) * chi_cs(phi)
-    return 1.0 + 3.2 * u + 2.56 * (1.0 + 12.0 / np.pi) * u * u
-
-
-def bare_pressure(phi, closure="clisby_mccoy"):
-    """``P0/(nT) = 1 + 4 phi chi`` (physics.md item 16). Dimensionless."""
-    return 1.0 + 4.0 * np.asarray(phi, dtype=float) * contact_value(phi, closure)
-
-
-def collision_frequency(phi, closure="clisby_mccoy"):
-    """Enskog collision frequency ``omega_c = 24 phi chi / sqrt(pi)`` (physics.md §2), units ``sqrt(T/m)/sigma``."""
-    return 24.0 * np.asarray(phi, dtype=float) * contact_value(phi, closure) / np.sqrt(np.pi)
 
 
 def toy_model(phi, eps, pe, gamma, gamma_c, *, grid="standard", pressure_sign=1.0, enskog=True,

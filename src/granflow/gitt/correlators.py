@@ -16,23 +16,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..contact import chi as contact_value
 from ..mct import statics
-from ..mct.dynamics import enskog_damping, sound_frequency_squared
+from ..mct.dynamics import collision_frequency, enskog_damping, sound_frequency_squared
 from ..mct.timedoubling import MemoryEquation, Solution, SolverSettings, solve
 from .kernel import ShearedGranularKernel, advection_factor
 from .switches import Switches
 
-__all__ = ["DEFAULT_SETTINGS", "collision_frequency", "ShearedSolve", "solve_sheared"]
+__all__ = ["DEFAULT_SETTINGS", "ShearedSolve", "solve_sheared"]
 
 #: solver defaults for GITT: h0 well below 1/max(nu_q, Omega_q) ~ 1/60, stop once every |Phi_q| < 1e-6
 #: (the stress integrands are quadratic in Phi: the neglected tail is below 1e-12 of the integrand scale).
 DEFAULT_SETTINGS = {"points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "decay_threshold": 1e-6}
-
-
-def collision_frequency(phi: float, chi: str = "clisby_mccoy") -> float:
-    """``omega_c = 24 phi chi / sqrt(pi)`` (Enskog collision frequency, physics.md §2 and item 18), units sqrt(T/m)/sigma."""
-    return 24.0 * phi * float(contact_value(phi, chi)) / np.sqrt(np.pi)
 
 
 @dataclass

@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import xarray as xr
 
+from ..mct.dynamics import collision_frequency
 from ..mct.timedoubling import SolverSettings
 from ..parallel import map_points
 from ..variables import Variable
@@ -93,8 +94,6 @@ def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Swi
             log.warning("gitt phi=%g eps=%g Pe=%g: %s, max|Phi(t_end)| = %.2g (%s)", phi, eps, pe, rep.status,
                         phi_end, rep.message)
     else:
-        from .correlators import collision_frequency
-
         out["omega_c"] = collision_frequency(phi, switches.chi)
     tau = out["tau_enskog"] * (effect != "kernel") + out["tau_kernel"]
     pressure = p0 + out["pressure_kernel"]

@@ -18,9 +18,13 @@ from ..contact import chi as contact_value
 __all__ = ["collision_frequency", "enskog_damping", "sound_frequency_squared", "solver_coefficients"]
 
 
-def collision_frequency(phi: float, closure: str = "carnahan_starling") -> float:
-    """Enskog collision frequency ``omega_c = 24 phi chi / sqrt(pi)`` (physics.md §2, T = m = sigma = 1)."""
-    return 24.0 * phi * float(contact_value(phi, closure)) / np.sqrt(np.pi)
+def collision_frequency(phi, closure: str = "carnahan_starling"):
+    """Enskog collision frequency ``omega_c = 24 phi chi / sqrt(pi)`` (physics.md §2 and item 18, T = m = sigma = 1).
+
+    Units ``sqrt(T/m)/sigma``; a float for scalar ``phi``, an array otherwise.
+    """
+    value = 24.0 * np.asarray(phi, dtype=float) * contact_value(phi, closure) / np.sqrt(np.pi)
+    return float(value) if value.ndim == 0 else value
 
 
 def enskog_damping(q: np.ndarray, phi: float, eps: float, closure: str = "carnahan_starling") -> np.ndarray:

@@ -1,0 +1,303 @@
+"""The claims table: every statement of the paper that a number can check, measured, PASS or FAIL.
+
+Each :class:`Claim` names its source in the paper, the statement, the result files it reads and a
+check ``check(data, convention) -> (value, passed, detail)`` computed from those files only.  Gas
+claims are checked in both conventions (physics.md A); GITT claims once per GITT dataset (its
+switch settings are in the dataset attributes and copied to the table).  :func:`claims_table`
+refuses to run when any input is missing: a partial table is never written.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Mapping
+
+import numpy as np
+import xarray as xr
+
+__all__ = ["Claim", "GAS_CLAIMS", "GITT_CLAIMS", "claims_table", "write_claims_csv", "MissingInput"]
+
+
+class MissingInput(FileNotFoundError):
+    """An input of the claims table is missing."""
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One checkable statement of the paper."""
+
+    key: str
+    source: str
+    statement: str
+    inputs: tuple[str, ...]
+    check: Callable[[Mapping[str, xr.Dataset], str], tuple[float, bool, str]]
+    per_convention: bool = True
+
+
+def _mu(data, model, convention, eps, variant=None):
+    ds = data[model].sel(convention=convention)
+    if variant is not None:
+        ds = ds.sel(variant=variant)
+    elif "variant" in ds.mu.dims:
+        ds = ds.isel(variant=0)
+    return ds.mu.sel(eps=eps, method="nearest")
+
+
+def _minima(data, model, variant, convention, eps):
+    tr = data["transitions"].sel(convention=convention, case=f"{model}/{variant}").sel(eps=eps, method="nearest")
+    n = int(tr.n_minima)
+    return tr.phi_min.values[:n], tr.relative_depth.values[:n]
+
+
+def _lun_minimum(data, c):
+    phis, _ = _minima(data, "dilute_elastic", "full", c, 0.85)
+    value = float(phis[0]) if len(phis) else np.nan
+    return value, bool(0.15 < value < 0.25), "phi of the minimum of mu_de at eps = 0.85 (paper: around 0.2)"
+
+
+def _lun_increasing(data, c):
+    mu = _mu(data, "dilute_elastic", c, 0.85, "full")
+    phis, _ = _minima(data, "dilute_elastic", "full", c, 0.85)
+    upper = mu.where(mu.phi > phis[0] + 0.01, drop=True)
+    frac = float((upper.diff("phi") > 0).mean())
+    return frac, frac == 1.0, "fraction of the phi grid above the minimum where mu_de increases (up to 0.6)"
+
+
+def _boltzmann(data, c):
+    full, boltz = _mu(data, "dilute_elastic", c, 0.85, "full"), _mu(data, "dilute_elastic", c, 0.85, "boltzmann")
+    rel = np.abs(boltz / full - 1)
+    lo, hi = float(rel.isel(phi=0)), float(rel.sel(phi=0.1, method="nearest"))
+    return hi, bool(lo < 0.01 < hi), f"|mu_B/mu - 1|: {lo:.2e} at phi = {float(full.phi[0]):.3g}, {hi:.3f} at 0.1"
+
+
+def _virial2(data, c):
+    full, v2 = _mu(data, "dilute_elastic", c, 0.85, "full"), _mu(data, "dilute_elastic", c, 0.85, "virial2")
+    rel = np.abs(v2 / full - 1)
+    a, b = float(rel.sel(phi=0.1, method="nearest")), float(rel.sel(phi=0.3, method="nearest"))
+    return a, bool(a < 0.01 and b > 0.05), f"|mu_v2/mu - 1| = {a:.2e} at phi = 0.1, {b:.3f} at 0.3"
+
+
+def _see(data, c, eps=0.85):
+    return data["sheared_enskog"].sel(convention=c).sel(eps=eps, method="nearest")
+
+
+def _kinetic_pressure(data, c):
+    s = _see(data, c)
+    dev = float(np.abs(s.pressure.sel(variant="kinetic") - s.pressure_0).max())
+    return dev, dev < 1e-12, "max |P^k - P0| on the phi grid"
+
+
+def _collisional_lowers(data, c):
+    s = _see(data, c)
+    below = (s.pressure.sel(variant="collisional") < s.pressure_0)
+    frac = float(below.mean())
+    return frac, frac == 1.0, "fraction of the phi grid where P^c < P0 (fails above phi ~ 0.46, where the collisional trace turns positive)"
+
+
+def _stress_crossover(data, c):
+    s = _see(data, c)
+    tk, tc = s.tau.sel(variant="kinetic"), s.tau.sel(variant="collisional")
+    phi_x = float(s.phi[int(np.argmax((tc > tk).values))])
+    return phi_x, bool(phi_x <= 0.20), "phi where tau^c overtakes tau^k (paper: crossover phi <~ 0.20)"
+
+
+def _mu_splits(data, c):
+    s = _see(data, c)
+    mk, mc = s.mu.sel(variant="kinetic"), s.mu.sel(variant="collisional")
+    ok = bool((mk.diff("phi") < 0).all() and (mc.diff("phi") > 0).all())
+    return float(ok), ok, "mu^k decreasing and mu^c increasing on the whole phi grid"
+
+
+def _see_minima_close(data, c):
+    a = _minima(data, "sheared_enskog", "total", c, 0.85)[0]
+    b = _minima(data, "sheared_enskog", "total", c, 0.90)[0]
+    diff = abs(float(a[-1]) - float(b[-1]))
+    return diff, diff < 0.02, f"|phi_min(0.85) - phi_min(0.90)| (minima at {float(a[-1]):.3f}, {float(b[-1]):.3f})"
+
+
+def _see_rises(data, c):
+    mu = _mu(data, "sheared_enskog", c, 0.85, "total")
+    r = float(mu.sel(phi=0.6, method="nearest") / mu.sel(phi=0.4, method="nearest"))
+    return r, r > 1, "mu_sEe(0.6)/mu_sEe(0.4) at eps = 0.85 (> 1 contradicts the mu(I) law)"
+
+
+def _imm_elastic(data, c):
+    rel = float(np.abs(_mu(data, "maxwell", c, 0.9999, "bare") / _mu(data, "sheared_enskog", c, 0.9999, "total") - 1).max())
+    return rel, rel < 0.01, "max |mu_IMM/mu_sEe - 1| at eps = 0.9999"
+
+
+def _imm_lost(data, c):
+    tr = data["transitions"].sel(convention=c, case="maxwell/bare")
+    eps_star = float(tr.eps_threshold[0])
+    return 1 - eps_star, bool(0.003 < 1 - eps_star < 0.05), "1 - eps* where the IMM (P0) minimum of mu vanishes (paper: eps - 1 = O(1e-2))"
+
+
+def _imm_eps_expanded(data, c):
+    worst = 0.0
+    for eps in (0.9999, 0.99, 0.85):
+        worst = max(worst, float(np.abs(_mu(data, "maxwell", c, eps, "eps_expanded") / _mu(data, "maxwell", c, eps, "bare") - 1).max()))
+    same = all(len(_minima(data, "maxwell", "eps_expanded", c, e)[0]) == len(_minima(data, "maxwell", "bare", c, e)[0])
+               for e in (0.9999, 0.99, 0.85))
+    return worst, bool(worst < 0.05 and same), "max |mu^eps_IMM/mu_IMM - 1| over eps = 0.9999, 0.99, 0.85 (and same number of minima)"
+
+
+def _imm_virial(data, c):
+    n99, n85 = len(_minima(data, "maxwell", "virial", c, 0.99)[0]), len(_minima(data, "maxwell", "virial", c, 0.85)[0])
+    high = float(np.abs(_mu(data, "maxwell", c, 0.9999, "virial") / _mu(data, "sheared_enskog", c, 0.9999, "total") - 1).isel(phi=-1))
+    return high, bool(n99 == 1 and n85 == 0 and high > 0.1), f"minima at 0.99: {n99}, at 0.85: {n85}; |mu^v/mu_sEe - 1| at phi = 0.6, eps = 0.9999"
+
+
+def _bgk(data, c):
+    rel = float(np.abs(data["bgk"].sel(convention=c).mu / data["maxwell"].sel(convention=c).mu - 1).max())
+    return rel, rel < 1e-10, "max |mu_BGK/mu_IMM - 1| over every eps, phi and closure"
+
+
+def _mumu(data, c):
+    gap = {e: float(np.abs(_mu(data, "sheared_enskog", c, e, "total") / _mu(data, "dilute_elastic", c, e, "full") - 1).max())
+           for e in (0.9999, 0.85)}
+    a = _minima(data, "dilute_elastic", "full", c, 0.85)[0][0]
+    b = _minima(data, "sheared_enskog", "total", c, 0.85)[0][-1]
+    ok = gap[0.9999] < 1e-3 and gap[0.85] > 0.02 and abs(a - b) > 0.005
+    return gap[0.85], bool(ok), f"max rel gap de/sEe: {gap[0.9999]:.1e} at 0.9999, {gap[0.85]:.3f} at 0.85; transitions {a:.3f} vs {b:.3f}"
+
+
+def _pe12(data, c):
+    s = data["sheared_enskog"].sel(convention=c)
+    eps = float(s.eps.max())
+    r = float((s.pe_max_1 / s.pe_max_2).sel(eps=eps).isel(phi=0))
+    return r, bool(abs(r - 1) > 0.1), f"Pe(1)/Pe(2) at eps = {eps}, phi = {float(s.phi[0]):.3g} (3 in the paper convention, 3/2 consistent: a convention artefact)"
+
+
+def _dilute_limit(data, c):
+    s = data["sheared_enskog"].sel(convention=c)
+    eps = float(s.eps.max())
+    d = 1 - eps
+    v = float(s.mu.sel(variant="total", eps=eps).isel(phi=0) / np.sqrt(d * (2 - d)))
+    target = np.sqrt(5 / 4) if c == "paper" else np.sqrt(5 / 8)
+    return v, bool(abs(v / target - 1) < 0.02), f"mu_sEe/sqrt(1-eps^2) at the smallest phi and eps = {eps} (kinetic theory: sqrt(5/8); paper normalisation sqrt(5/4))"
+
+
+_K = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk", "transitions")
+
+GAS_CLAIMS = (
+    Claim("lun_minimum", "figLun1/2", "mu_de has a dilute-gas minimum around phi ~ 0.2", _K, _lun_minimum),
+    Claim("lun_increasing", "figLun2", "mu_de increases with phi up to 0.6", _K, _lun_increasing),
+    Claim("boltzmann", "figLun1", "the Boltzmann limit (chi = 1) meets mu only when very dilute", _K, _boltzmann),
+    Claim("virial2", "figLun1/2", "the O(phi^2) expansion follows mu in the dilute regime only", _K, _virial2),
+    Claim("kinetic_pressure", "figPS1", "P^k - P0 = 0 on [0, 0.6]", _K, _kinetic_pressure),
+    Claim("collisional_pressure", "figPS1", "the collisional contribution slightly lowers the pressure", _K, _collisional_lowers),
+    Claim("stress_crossover", "figPS2", "tau crosses over from kinetic to collisional dominance", _K, _stress_crossover),
+    Claim("mu_splits", "figMuS2", "mu^k and mu^c have opposite monotonicities", _K, _mu_splits),
+    Claim("see_minima", "figMuS1", "the crossover phi is very close for eps = 0.85 and 0.90", _K, _see_minima_close),
+    Claim("see_rises", "figMuS1", "mu_sEe increases at high phi (breaks down around 0.40)", _K, _see_rises),
+    Claim("imm_elastic", "figIMMMu1", "IMM and sEe agree at eps = 0.9999", _K, _imm_elastic),
+    Claim("imm_monotonicity", "figIMMMu2", "at eps - 1 = O(1e-2) the IMM change of monotonicity is lost", _K, _imm_lost),
+    Claim("imm_eps_expanded", "figIMMMue1-3", "the O((eps-1)^2) pressure changes little compared to P0", _K, _imm_eps_expanded),
+    Claim("imm_virial", "figIMMMuv1-3", "the O(phi^4) pressure restores the inversion at 0.99, fails at 0.85 and at high phi", _K, _imm_virial),
+    Claim("bgk_equals_imm", "BGK paragraph", "the BGK-type model reproduces the IMM", _K, _bgk),
+    Claim("de_vs_see", "figMuMu1-3", "de and sEe converge near elastic only, with different transitions at 0.85", _K, _mumu),
+    Claim("pe1_neq_pe2", "figPeMath text", "Pe(1) = (4/5) a* differs from Pe(2) = Gamma_d/tau", _K, _pe12),
+    Claim("dilute_limit", "physics.md R", "dilute near-elastic mu/sqrt(1-eps^2) = sqrt(5/8) (sqrt(5/4) as printed)", _K, _dilute_limit),
+)
+
+
+# ----------------------------------------------------------------------------------- GITT claims
+def _bag(data, key):
+    return data[key]
+
+
+def _mu_max_04(key):
+    def check(data, c):
+        ds = _bag(data, key)
+        mu = ds.mu.squeeze(drop=True)
+        i = int(np.argmax(mu.values))
+        phi_max = float(mu.phi[i])
+        interior = 0 < i < mu.size - 1
+        return phi_max, bool(interior and abs(phi_max - 0.40) <= 0.05), \
+            f"phi of the largest Bagnold mu on {float(mu.phi.min()):.2f}..{float(mu.phi.max()):.2f} (interior: {interior})"
+    return check
+
+
+def _pe_decreasing(key):
+    def check(data, c):
+        pe = _bag(data, key).pe_max.squeeze(drop=True)
+        frac = float((pe.diff("phi") < 0).mean())
+        return frac, frac == 1.0, "fraction of phi steps where Pe_max decreases"
+    return check
+
+
+def _kernel_diverges(data, c):
+    pe = _bag(data, "bagnold_kernel_gas").pe_max.squeeze(drop=True)
+    slope = float(np.log(pe[1] / pe[0]) / np.log(pe.phi[1] / pe.phi[0]))
+    return slope, slope < -0.4, "d log Pe_max^K / d log phi at the two smallest phi (divergence as phi -> 0)"
+
+
+def _enskog_meets_full(data, c):
+    from .gitt.bagnold import pe_max_enskog
+
+    full = _bag(data, "bagnold_full_gas")
+    pe = full.pe_max.squeeze(drop=True)
+    kappa = float(full.attrs.get("switch_kappa", 1.0))
+    ratio = pe / pe_max_enskog(pe.phi, float(1 - full.eps), kappa)
+    r0 = float(ratio.isel(phi=0))
+    return r0, bool(abs(r0 - 1) < 0.02), f"Pe_max(full)/Pe_max(enskog) at phi = {float(pe.phi[0]):.3g}"
+
+
+def _full_like_kernel(data, c):
+    full = _bag(data, "bagnold_full_gas").pe_max.squeeze(drop=True)
+    kern = _bag(data, "bagnold_kernel_gas").pe_max.squeeze(drop=True)
+    rel = float(np.abs(full / kern - 1).where(full.phi >= 0.1).max())
+    return rel, rel < 0.1, "max |Pe_max(full)/Pe_max(kernel) - 1| for phi >= 0.1 (paper: almost indistinguishable)"
+
+
+GITT_CLAIMS = (
+    Claim("gitt_mu_max_085", "figMu85", "mu_GITT has its maximum near phi = 0.40 at eps = 0.85 and decreases above", ("bagnold_full_085",), _mu_max_04("bagnold_full_085"), False),
+    Claim("gitt_mu_max_099", "figMu99", "mu_GITT has its maximum near phi = 0.40 at eps = 0.99 and decreases above", ("bagnold_full_099",), _mu_max_04("bagnold_full_099"), False),
+    Claim("gitt_pe_decreasing", "figPeSto", "Pe_max decreases with phi", ("bagnold_full_gas",), _pe_decreasing("bagnold_full_gas"), False),
+    Claim("gitt_kernel_diverges", "figPeSto", "kernel-only Pe_max diverges as phi -> 0", ("bagnold_kernel_gas",), _kernel_diverges, False),
+    Claim("gitt_enskog_meets_full", "figPeSto", "Enskog-only and full Pe_max meet as phi -> 0", ("bagnold_full_gas",), _enskog_meets_full, False),
+    Claim("gitt_full_like_kernel", "figPeSto", "down to phi ~ 0.1 the full Pe_max is almost the kernel one", ("bagnold_full_gas", "bagnold_kernel_gas"), _full_like_kernel, False),
+)
+
+
+def claims_table(paths: Mapping[str, str | Path], claims=GAS_CLAIMS + GITT_CLAIMS, conventions=("paper", "consistent")) -> xr.Dataset:
+    """Evaluate ``claims`` on the result files ``paths`` (key -> netCDF path).
+
+    Raises
+    ------
+    MissingInput
+        If any input a claim needs is not in ``paths`` or does not exist.
+    """
+    needed = sorted({k for claim in claims for k in claim.inputs})
+    missing = [k for k in needed if k not in paths or not Path(paths[k]).exists()]
+    if missing:
+        raise MissingInput(f"claims table inputs missing: {', '.join(f'{k} ({paths.get(k)})' for k in missing)}")
+    data = {k: xr.load_dataset(paths[k]) for k in needed}
+    rows = []
+    for claim in claims:
+        for convention in (conventions if claim.per_convention else ("-",)):
+            value, passed, detail = claim.check(data, convention)
+            setting = "-" if claim.per_convention else ", ".join(
+                f"{k[7:]}={v}" for k, v in data[claim.inputs[0]].attrs.items() if k.startswith("switch_"))
+            rows.append((claim.key, claim.source, claim.statement, convention, setting, float(value),
+                         "PASS" if passed else "FAIL", detail))
+    cols = list(zip(*rows))
+    names = ("key", "source", "statement", "convention", "setting", "value", "result", "detail")
+    return xr.Dataset({n: ("claim", np.array(col, dtype=float if n == "value" else str)) for n, col in zip(names, cols)},
+                      attrs={"title": "granflow claims table: the paper's checkable statements, measured"})
+
+
+def write_claims_csv(table: xr.Dataset, path) -> Path:
+    """Write the table as CSV (atomically: temporary file, then rename)."""
+    path = Path(path)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    names = list(table.data_vars)
+    with tmp.open("w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(names)
+        for i in range(table.sizes["claim"]):
+            writer.writerow([table[n].values[i] for n in names])
+    tmp.replace(path)
+    return path

@@ -13,8 +13,9 @@ decay_threshold = 1e-6, and a kernel whose outer weight ``c(k_j(t))`` is a new v
 * Per case: median seconds per solve (baseline, current, ratio), stored points, kernel calls per
   solved point (counted on the current solver), and the largest difference of the two correlators.
 * The numpy fallback (no numba) of the current solver and kernel, as a ratio to the current numba solve.
-* ``--glass``: ``glass_transition(eps=1, lo=0.50, hi=0.53, xtol=1e-6)`` (the test-suite call), baseline
-  against current, one run each (the baseline takes ~15 s).
+* ``--glass``: ``glass_transition(eps=1)`` with its defaults and with the test-suite bracket
+  (lo=0.50, hi=0.53, xtol=1e-6), baseline (its glass.py and kernel) against current, one run each
+  (the baseline takes ~15 s).
 """
 
 from __future__ import annotations
@@ -163,13 +164,14 @@ def main():
         from granflow.mct import glass
         old_glass = load_revision(args.baseline, "glass")
         old_glass.GranularMCTKernel = old_kernels.GranularMCTKernel   # baseline kernel too
-        call = dict(eps=1.0, grid="standard", lo=0.50, hi=0.53, xtol=1e-6)
-        for label, module in (("baseline", old_glass), ("new", glass)):
-            t0 = time.perf_counter()
-            res = module.glass_transition(**call)
-            print(f"glass_transition {label}: {time.perf_counter() - t0:.2f} s, phi_c = {res['phi_c']:.7f}, "
-                  f"lambda = {res['lambda']:.4f}, E = {res['eigenvalue']:.5f}")
-
+        calls = {"defaults (lo=0.40, hi=0.70, xtol=1e-8)": {},
+                 "test-suite call (lo=0.50, hi=0.53, xtol=1e-6)": dict(lo=0.50, hi=0.53, xtol=1e-6)}
+        for name, call in calls.items():
+            for label, module in (("baseline", old_glass), ("new", glass)):
+                t0 = time.perf_counter()
+                res = module.glass_transition(eps=1.0, grid="standard", **call)
+                print(f"glass_transition {name} {label:>8}: {time.perf_counter() - t0:6.2f} s, phi_c = {res['phi_c']:.9f}, "
+                      f"lambda = {res['lambda']:.5f}, E = {res['eigenvalue']:.6f}")
 
 if __name__ == "__main__":
     main()

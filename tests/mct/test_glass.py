@@ -72,3 +72,47 @@ def test_correlator_near_phi_c_is_finite_and_iterations_bounded(offset):
         assert f[peak] > 0.8
     else:            # liquid: decays (through a long plateau)
         assert abs(sol.phi[-1, peak]) < 1e-3 and sol.phi[sol.t > 1, peak].max() > 0.8
+
+
+def test_accelerated_nep_matches_monotone_iteration_near_phi_c():
+    kern = GranularMCTKernel(PHI_C_STANDARD + 1e-5, 1.0)
+    plain = glass.nonergodicity_parameter(kern)
+    fast = glass.nonergodicity_parameter(kern, accelerate=True)
+    assert plain.converged and fast.converged and fast.iterations < plain.iterations / 10
+    np.testing.assert_allclose(fast.f, plain.f, rtol=0, atol=1e-8)
+
+
+def test_accelerated_nep_leaves_the_liquid_to_the_monotone_iteration():
+    kern = GranularMCTKernel(PHI_C_STANDARD - 1e-5, 1.0)
+    plain = glass.nonergodicity_parameter(kern, liquid_below=glass.GLASS_THRESHOLD)
+    fast = glass.nonergodicity_parameter(kern, liquid_below=glass.GLASS_THRESHOLD, accelerate=True)
+    assert fast.converged and fast.f.max() < glass.GLASS_THRESHOLD
+    np.testing.assert_array_equal(fast.f, plain.f)   # the accepted answer is the monotone iterate itself
+
+
+def test_unstable_solution_is_rejected():
+    v = 5.0
+    root = np.sqrt(1 - 4 / v)
+    f_star, f_unstable = np.array([(1 + root) / 2]), np.array([(1 - root) / 2])
+    assert glass._stable(F2Kernel(v), f_star)[0] and not glass._stable(F2Kernel(v), f_unstable)[0]
+    for start in (1.001, 1.01, 1.1):   # Anderson from just above the unstable root: never accept it
+        found, _ = glass._accelerated_glass(F2Kernel(v), start * f_unstable, 1e-12, glass.GLASS_THRESHOLD)
+        assert found is None or found[0][0] == pytest.approx(f_star[0], abs=1e-9)
+
+
+def test_compiled_and_python_nep_steps_agree():
+    kern = GranularMCTKernel(0.56, 0.8)   # a glass: f stays O(1) over the 200 steps (tol = 0 runs them all)
+    fast = glass._plain_steps(kern, np.ones(100), 200, 0.0, -np.inf)
+    kern.use_numba = False
+    slow = glass._plain_steps(kern, np.ones(100), 200, 0.0, -np.inf)
+    assert fast[1] == slow[1] == 200
+    np.testing.assert_allclose(fast[0], slow[0], rtol=1e-12)
+    assert fast[2] == pytest.approx(slow[2], rel=1e-6)
+
+
+def test_critical_point_same_bracket_with_and_without_acceleration():
+    make = lambda phi: GranularMCTKernel(phi, 0.7, (50, 0.8))
+    fast = glass.critical_point(make, 0.5, 0.6, xtol=1e-4)
+    plain = glass.critical_point(make, 0.5, 0.6, xtol=1e-4, accelerate=False)
+    assert (fast["lo"], fast["hi"], fast["bisections"]) == (plain["lo"], plain["hi"], plain["bisections"])
+    np.testing.assert_allclose(fast["f_c"], plain["f_c"], rtol=0, atol=1e-8)

@@ -25,6 +25,7 @@ import numpy as np
 
 from . import statics
 from .kernels import GranularMCTKernel
+from .timedoubling import _Anderson
 
 __all__ = ["NEPResult", "nonergodicity_parameter", "is_glass", "critical_point", "exponent_parameter",
            "glass_transition", "GLASS_THRESHOLD"]
@@ -46,7 +47,8 @@ class NEPResult:
 
 
 def nonergodicity_parameter(kernel, size: int | None = None, tol: float = 1e-12,
-                            max_iterations: int = 200_000, liquid_below: float | None = None) -> NEPResult:
+                            max_iterations: int = 200_000, liquid_below: float | None = None,
+                            accelerate: bool = False) -> NEPResult:
     """Largest solution of ``f/(1-f) = m[f]`` by monotone iteration from f = 1 (physics.md §4.1).
 
     Parameters
@@ -61,6 +63,13 @@ def nonergodicity_parameter(kernel, size: int | None = None, tol: float = 1e-12,
     liquid_below : float, optional
         Stop early once ``max f < liquid_below`` (the iterates only decrease, so the limit is then
         below it too; used to classify the liquid quickly).
+    accelerate : bool
+        Try Anderson acceleration from the monotone iterate after 64, 128, 256, ... steps
+        (:func:`_accelerated_glass`); a result is accepted only if it is a fixed point (change <= tol)
+        below the current iterate (an upper bound of the largest solution), with ``max f`` above
+        ``liquid_below`` (or :data:`GLASS_THRESHOLD`) and stability eigenvalue below 1.  Otherwise the
+        monotone iteration goes on, so the liquid is still decided by it.  ``iterations`` then counts
+        all kernel calls.
 
     Returns
     -------
@@ -69,30 +78,124 @@ def nonergodicity_parameter(kernel, size: int | None = None, tol: float = 1e-12,
     size = kernel.q.size if size is None else size
     f = np.ones(size)
     change = np.inf
-    for it in range(1, max_iterations + 1):
+    done, extra, next_try = 0, 0, 64
+    floor = GLASS_THRESHOLD if liquid_below is None else liquid_below
+    below = -np.inf if liquid_below is None else liquid_below
+    while done < max_iterations:
+        chunk = min(next_try if accelerate else max_iterations, max_iterations) - done
+        f, steps, change = _plain_steps(kernel, f, chunk, tol, below)
+        done += steps
+        if not np.isfinite(change):
+            return NEPResult(f, done + extra, change, False)
+        if change <= tol or (liquid_below is not None and f.max() < liquid_below):
+            return NEPResult(f, done + extra, change, True)
+        if accelerate and done == next_try:
+            next_try *= 2
+            found, calls = _accelerated_glass(kernel, f, tol, floor)
+            extra += calls
+            if found is not None:
+                return NEPResult(found[0], done + extra, found[1], True)
+    log.warning("non-ergodicity parameter not converged after %d iterations (change %.3g)", max_iterations, change)
+    return NEPResult(f, max_iterations + extra, change, False)
+
+
+def _plain_steps(kernel, f: np.ndarray, n: int, tol: float, below: float) -> tuple[np.ndarray, int, float]:
+    """Up to n steps ``f <- m/(1+m)``, stopping after a step with change NaN or <= tol, or ``max f < below``.
+
+    Compiled for the granular kernel (``kernel._nep_iterations``), else a Python loop; returns (f, steps, change).
+    """
+    fast = getattr(kernel, "_nep_iterations", None)
+    out = fast(f, n, tol, below) if callable(fast) else None
+    if out is not None:
+        return out
+    change = np.inf
+    for it in range(1, n + 1):
         m = kernel(f, 0.0)
         new = m / (1.0 + m)
         change = float(np.max(np.abs(new - f)))
         f = new
+        if not np.isfinite(change) or change <= tol or new.max() < below:
+            return f, it, change
+    return f, n, change
+
+
+def _accelerated_glass(kernel, upper: np.ndarray, tol: float, floor: float, budget: int = 40, depth: int = 5,
+                       patience: int = 10):
+    """Anderson-accelerated ``f <- m/(1+m)`` from the monotone iterate ``upper`` (>= the largest solution f*).
+
+    Returns ``((f, change), kernel calls)``, with ``None`` instead of ``(f, change)`` unless the
+    accelerated iterate is a fixed point (change <= tol), lies below ``upper`` (every fixed point is
+    <= f* <= upper, so a non-zero one also proves the glass), has ``max f > floor``, and its stability
+    matrix ``(1 - f)^2 dm/df`` has Perron eigenvalue below 1 (the unstable solution below f* has one
+    above 1; :func:`_stable`).  Gives up after ``budget`` steps, or ``patience`` steps without a new smallest
+    change (in the liquid the change stalls near the ghost of the glass solution).
+    """
+    acc = _Anderson(depth)
+    x = upper
+    best, since = np.inf, 0
+    for it in range(1, budget + 1):
+        m = kernel(x, 0.0)
+        g = m / (1.0 + m)
+        change = float(np.max(np.abs(g - x)))
         if not np.isfinite(change):
-            return NEPResult(f, it, change, False)
-        if change <= tol or (liquid_below is not None and f.max() < liquid_below):
-            return NEPResult(f, it, change, True)
-    log.warning("non-ergodicity parameter not converged after %d iterations (change %.3g)", max_iterations, change)
-    return NEPResult(f, max_iterations, change, False)
+            return None, it
+        best, since = (change, 0) if change < best else (best, since + 1)
+        if since >= patience:
+            return None, it
+        if change <= tol:
+            if np.all(g <= upper + tol) and np.all(g >= -tol) and g.max() > floor:
+                stable, calls = _stable(kernel, g)
+                return ((g, change) if stable else None), it + calls
+            return None, it
+        x = np.clip(acc.step(x, g), 0.0, 1.0)
+    return None, budget
 
 
-def is_glass(kernel, size: int | None = None, tol: float = 1e-12, max_iterations: int = 200_000) -> tuple[bool, NEPResult]:
-    """Whether the iteration from f = 1 ends in a non-zero solution (``max f > GLASS_THRESHOLD``)."""
-    res = nonergodicity_parameter(kernel, size, tol, max_iterations, liquid_below=GLASS_THRESHOLD)
+def _stable(kernel, f: np.ndarray, iterations: int = 200, h: float = 1e-3) -> tuple[bool, int]:
+    """Whether the stability matrix ``C = (1 - f)^2 dm/df`` has Perron eigenvalue E < 1 (Collatz-Wielandt bounds).
+
+    Power iteration on ``C v`` from central differences of the kernel (exact for quadratic kernels); for
+    ``v > 0``, ``min_q (Cv)_q / v_q <= E <= max_q (Cv)_q / v_q``, so the answer is certain once a bound
+    passes 1.  Returns (stable, kernel calls); undecided after ``iterations`` counts as stable if the
+    power estimate is below 1.
+    """
+    w = (1.0 - f) ** 2
+    v = np.maximum(f, 1e-300)
+    estimate = 0.0
+    for it in range(1, iterations + 1):
+        cv = w * (kernel(f + h * v, 0.0) - kernel(f - h * v, 0.0)) / (2 * h)
+        positive = v > 1e-14 * v.max()
+        ratio = cv[positive] / v[positive]
+        if ratio.max() < 1.0:
+            return True, 2 * it
+        if ratio.min() > 1.0:
+            return False, 2 * it
+        estimate = float(np.dot(v, cv) / np.dot(v, v))
+        v = np.maximum(cv / np.abs(cv).max(), 0.0)
+    return estimate < 1.0, 2 * iterations
+
+
+def is_glass(kernel, size: int | None = None, tol: float = 1e-12, max_iterations: int = 200_000,
+             accelerate: bool = False) -> tuple[bool, NEPResult]:
+    """Whether the iteration from f = 1 ends in a non-zero solution (``max f > GLASS_THRESHOLD``).
+
+    ``accelerate``: see :func:`nonergodicity_parameter` (a glass is then proven by any accepted non-zero
+    fixed point; the liquid still by the monotone iteration falling below the threshold).
+    """
+    res = nonergodicity_parameter(kernel, size, tol, max_iterations, liquid_below=GLASS_THRESHOLD,
+                                  accelerate=accelerate)
     if not res.converged:
         raise RuntimeError(f"NEP iteration did not converge ({res.iterations} iterations, change {res.change:.3g})")
     return bool(res.f.max() > GLASS_THRESHOLD), res
 
 
 def critical_point(make_kernel: Callable[[float], object], lo: float, hi: float, size: int | None = None,
-                   xtol: float = 1e-8, tol: float = 1e-12, max_iterations: int = 200_000) -> dict:
+                   xtol: float = 1e-8, tol: float = 1e-12, max_iterations: int = 200_000,
+                   accelerate: bool = True) -> dict:
     """Bisect the control parameter x (phi, or a schematic coupling) between liquid ``lo`` and glass ``hi``.
+
+    ``accelerate``: Anderson-accelerated NEP on the glass side (see :func:`nonergodicity_parameter`);
+    False gives the plain monotone iteration everywhere.
 
     Returns
     -------
@@ -101,15 +204,15 @@ def critical_point(make_kernel: Callable[[float], object], lo: float, hi: float,
         O(sqrt(hi - x_c)) of the critical one), ``iterations`` (NEP iterations at ``hi``), ``bisections``,
         ``resolved`` (False if the NEP iteration ran out of iterations before the bracket reached xtol).
     """
-    glass_lo, _ = is_glass(make_kernel(lo), size, tol, max_iterations)
-    glass_hi, res_hi = is_glass(make_kernel(hi), size, tol, max_iterations)
+    glass_lo, _ = is_glass(make_kernel(lo), size, tol, max_iterations, accelerate)
+    glass_hi, res_hi = is_glass(make_kernel(hi), size, tol, max_iterations, accelerate)
     if glass_lo or not glass_hi:
         raise ValueError(f"[{lo}, {hi}] does not bracket the transition (glass at lo: {glass_lo}, at hi: {glass_hi})")
     steps, resolved = 0, True
     while hi - lo > xtol:
         mid = 0.5 * (lo + hi)
         try:
-            glass, res = is_glass(make_kernel(mid), size, tol, max_iterations)
+            glass, res = is_glass(make_kernel(mid), size, tol, max_iterations, accelerate)
         except RuntimeError as err:   # too close to x_c for the iteration budget: keep the bracket
             log.warning("bisection stopped at bracket [%.10g, %.10g]: %s", lo, hi, err)
             resolved = False

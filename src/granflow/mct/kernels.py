@@ -125,8 +125,33 @@ def _granular_kernel(weight, phi, ks, c, q2, scale):
     return out
 
 
+def _granular_nep(f, weight, ks, c, q2, scale, n, tol, below):
+    """Up to n steps ``f <- m[f] / (1 + m[f])`` (glass.nonergodicity_parameter's plain iteration, compiled).
+
+    Stops after the step whose change ``max |f_new - f|`` is NaN or ``<= tol``, or whose ``max f_new < below``.
+    Returns ``(f, steps, change)``.
+    """
+    change = np.inf
+    for it in range(1, n + 1):
+        m = _granular_kernel(weight, f, ks, c, q2, scale)
+        new = np.empty_like(f)
+        change = 0.0
+        top = -np.inf
+        for q in range(f.shape[0]):
+            new[q] = m[q] / (1.0 + m[q])
+            d = abs(new[q] - f[q])
+            if d > change or d != d:
+                change = d
+            top = max(top, new[q])
+        f = new
+        if change != change or change <= tol or top < below:
+            return f, it, change
+    return f, n, change
+
+
 if njit is not None:
     _granular_kernel = njit(cache=True, fastmath={"reassoc", "contract"}, nogil=True)(_granular_kernel)
+    _granular_nep = njit(cache=True, nogil=True)(_granular_nep)
 
 
 def triangle_sums(z: np.ndarray) -> np.ndarray:
@@ -201,6 +226,15 @@ class GranularMCTKernel:
             return lambda phi: self(phi, t)
         weight = np.ascontiguousarray(self.outer_weight(t), dtype=float)
         return lambda phi: self._evaluate(phi, weight)
+
+    def _nep_iterations(self, f: np.ndarray, n: int, tol: float, below: float):
+        """Compiled plain NEP steps at t = 0 (see :func:`_granular_nep`); None without numba or with an overridden ``__call__``."""
+        if not self.use_numba or type(self).__call__ is not GranularMCTKernel.__call__:
+            return None
+        weight = np.ascontiguousarray(self.outer_weight(0.0), dtype=float)
+        f, steps, change = _granular_nep(np.ascontiguousarray(f, dtype=float), weight, self._ks, self.c, self._q2,
+                                         self._scale, int(n), float(tol), float(below))
+        return f, int(steps), float(change)
 
     def _evaluate(self, phi: np.ndarray, weight: np.ndarray) -> np.ndarray:
         phi = np.ascontiguousarray(phi, dtype=float)

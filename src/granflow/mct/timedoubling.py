@@ -49,7 +49,9 @@ STATUSES = ("converged", "decayed", "max_iterations", "non_finite")
 class Kernel(Protocol):
     """A memory kernel ``m = kernel(phi, t)``: a 1-d array of length M for the correlator ``phi`` at time ``t``.
 
-    Time enters explicitly, so a sheared (advected) kernel plugs into the same solver.
+    Time enters explicitly, so a sheared (advected) kernel plugs into the same solver.  A kernel may also
+    offer ``at_time(t)``, returning ``phi -> kernel(phi, t)`` with its time-dependent parts evaluated once;
+    the solver then uses it for the 1-3 iterations at each t (:meth:`GranularMCTKernel.at_time`).
     """
 
     def __call__(self, phi: np.ndarray, t: float) -> np.ndarray: ...

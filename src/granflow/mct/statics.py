@@ -20,6 +20,7 @@ is used instead (term-by-term transform of the polynomial c(r)).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from math import factorial
 
 import numpy as np
@@ -52,16 +53,20 @@ def py_coefficients(phi: float) -> tuple[float, float, float]:
     return a, b, d
 
 
+_SERIES_N = np.arange(_N_SERIES)
+_SERIES_FACTORIALS = np.array([float(factorial(2 * k + 1)) for k in _SERIES_N])
+
+
+@lru_cache(maxsize=256)
 def _series_coefficients(phi: float) -> np.ndarray:
     """Taylor coefficients of ``c(q)`` in powers of ``q^2`` (exact transform of the polynomial c(r))."""
     a, b, d = py_coefficients(phi)
-    n = np.arange(_N_SERIES)
-    fact = np.array([float(factorial(2 * k + 1)) for k in n])
-    return 4.0 * np.pi * (-1.0) ** n / fact * (a / (2 * n + 3) + b / (2 * n + 4) + d / (2 * n + 6))
+    n = _SERIES_N
+    return 4.0 * np.pi * (-1.0) ** n / _SERIES_FACTORIALS * (a / (2 * n + 3) + b / (2 * n + 4) + d / (2 * n + 6))
 
 
-def _closed_form(q: np.ndarray, phi: float) -> tuple[np.ndarray, np.ndarray]:
-    """Closed forms of c(q) and dc/dq (physics.md §3), valid away from q = 0."""
+def _closed_form(q: np.ndarray, phi: float, derivative: bool = True):
+    """Closed forms of c(q) and (if ``derivative``) dc/dq (physics.md §3), valid away from q = 0."""
     a, b, d = py_coefficients(phi)
     cos, sin = np.cos(q), np.sin(q)
     q2 = q * q
@@ -69,6 +74,8 @@ def _closed_form(q: np.ndarray, phi: float) -> tuple[np.ndarray, np.ndarray]:
     g = (24 * d - 2 * b * q2
          - (24 * d - 2 * (b + 6 * d) * q2 + (a + b + d) * q2 * q2) * cos
          + q * (-24 * d + (a + 2 * b + 4 * d) * q2) * sin)
+    if not derivative:
+        return 4 * np.pi * g / q2 ** 3, None
     # dg/dq, differentiated term by term
     poly_cos = 24 * d - 2 * (b + 6 * d) * q2 + (a + b + d) * q2 * q2
     dpoly_cos = -4 * (b + 6 * d) * q + 4 * (a + b + d) * q2 * q
@@ -80,29 +87,38 @@ def _closed_form(q: np.ndarray, phi: float) -> tuple[np.ndarray, np.ndarray]:
     return c, dc
 
 
-def _series(q: np.ndarray, phi: float) -> tuple[np.ndarray, np.ndarray]:
-    """Power series of c(q) and dc/dq in q^2 (accurate for small q)."""
-    coef = _series_coefficients(phi)
+def _series(q: np.ndarray, phi: float, derivative: bool = True):
+    """Power series of c(q) and (if ``derivative``) dc/dq in q^2 (accurate for small q)."""
+    coef = _series_coefficients(float(phi))
     q2 = q * q
     c = np.polynomial.polynomial.polyval(q2, coef)
+    if not derivative:
+        return c, None
     # d/dq sum c_n q^(2n) = sum 2 n c_n q^(2n-1) = q * sum 2 (n+1) c_(n+1) q^(2n)
     dcoef = 2.0 * np.arange(1, _N_SERIES) * coef[1:]
     dc = q * np.polynomial.polynomial.polyval(q2, dcoef)
     return c, dc
 
 
-def _c_and_dc(q, phi: float) -> tuple[np.ndarray, np.ndarray]:
+def _c_and_dc(q, phi: float, derivative: bool = True):
+    """c(q) and dc/dq: closed form, replaced by the series where |q| < SERIES_BELOW (evaluated there only)."""
     q = np.asarray(q, dtype=float)
     small = np.abs(q) < SERIES_BELOW
-    q_safe = np.where(small, 1.0, q)
-    c, dc = _closed_form(q_safe, phi)
-    cs, dcs = _series(q, phi)
-    return np.where(small, cs, c), np.where(small, dcs, dc)
+    if not small.any():
+        return _closed_form(q, phi, derivative)
+    c, dc = _closed_form(np.where(small, 1.0, q), phi, derivative)
+    cs, dcs = _series(q[small], phi, derivative)
+    c = np.array(c, copy=True)
+    c[small] = cs
+    if derivative:
+        dc = np.array(dc, copy=True)
+        dc[small] = dcs
+    return c, dc
 
 
 def direct_correlation(q, phi: float) -> np.ndarray:
     """PY direct correlation function ``c(q)`` (physics.md §3), units ``sigma^3``."""
-    return _c_and_dc(q, phi)[0]
+    return _c_and_dc(q, phi, derivative=False)[0]
 
 
 def direct_correlation_derivative(q, phi: float) -> np.ndarray:

@@ -21,6 +21,8 @@ report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/kinetic.smk"
+include: "workflow/rules/gitt.smk"
+include: "workflow/rules/mct.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -27,6 +27,37 @@ transitions:
   n_scan: 1200
   conventions: [paper, consistent]
 
+# GITT (paper section III): datasets results/gitt/<run>/<effect>_eps<eps>[...].nc derived from the
+# GITT scenes below, computed in phi slabs of `slab_size` values (one Snakemake job each, dask over the
+# points inside a job) and assembled by phi. `accuracy` and `switches` are the defaults of every GITT
+# scene (a scene may override them under its own `gitt:`; its datasets are then named apart) and are
+# recorded in the dataset attributes. Keyword names are those of granflow.evaluate("gitt", ...).
+gitt:
+  slab_size: 5
+  # dask scheduler inside a job: synchronous (snakemake -j2 already fills both cores), threads,
+  # processes, or distributed (joins DASK_SCHEDULER_ADDRESS). Changing it reruns nothing.
+  scheduler: synchronous
+  accuracy:
+    grid: standard           # M = 100, dq = 0.4
+    points_per_block: 64
+    h0: 1.0e-6
+    t_max: 1.0e+10
+    decay_threshold: 1.0e-6
+    pe_max_rtol: 1.0e-4      # relative tolerance on the Bagnold Pe_max
+  switches:                  # the reproduction defaults (granflow.gitt.switches.CHOICES, default first)
+    coefficients: fixed
+    stress_correlator: advected
+    c_advected: exact
+    kappa: 1.0
+    pressure_sign: 1
+    chi: clisby_mccoy
+
+# Quiescent MCT correlators results/mct/quiescent_correlators.nc (one job): the union of the MCT
+# scenes' (eps, phi); eps = 1 is computed at d = 1 - eps = elastic_d.
+mct:
+  elastic_d: 1.0e-9
+  accuracy: {grid: standard, points_per_block: 64, h0: 1.0e-9, t_max: 1.0e+10}
+
 # One figure per scene: results/figures/<scene>.png and .pdf, drawn by
 # workflow/scripts/fig_<scene>.py from the netCDF results only.
 scenes:
@@ -170,3 +201,71 @@ scenes:
     outputs: [phi_min]
     transitions: true
     model_datasets: false
+
+  # --- GITT (paper section III) and quiescent MCT -----------------------------------------------
+  figPhi:
+    figure: figPhi
+    title: "GITT: density correlator at low Pe across the liquid-gas transition"
+    models: [gitt]
+    gitt: {run: fixed_pe, pe: [2.0e-7], effects: [full], correlators: true}
+    eps: [0.85]
+    phi: [0.1, 0.3, 0.4, 0.45, 0.5, 0.52, 0.55]
+    q: 7.0
+    outputs: [phi_q]
+  figPhig:
+    figure: figPhig
+    title: "GITT: density correlator in the gas"
+    models: [gitt]
+    gitt: {run: fixed_pe, pe: [2.0e-7], effects: [full], correlators: true}
+    eps: [0.85]
+    phi: [0.01, 0.03, 0.1, 0.2, 0.3]
+    q: 7.0
+    outputs: [phi_q]
+  figMu85: &gitt_mu
+    figure: figMu85
+    title: "GITT: effective friction at the Bagnold point"
+    models: [gitt]
+    gitt: {run: bagnold, effects: [full]}
+    eps: [0.85]
+    phi: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.34, 0.38, 0.42, 0.46, 0.5, 0.54, 0.58]
+    outputs: [mu]
+  figMu99:
+    <<: *gitt_mu
+    figure: figMu99
+    eps: [0.99]
+  figMuSto: &gitt_gas
+    figure: figMuSto
+    title: "GITT in the gas: full, kernel-only and Enskog-only friction at the Bagnold point"
+    models: [gitt, sheared_enskog]
+    gitt: {run: bagnold, effects: [full, kernel, enskog]}
+    eps: [0.99]
+    phi: [0.01, 0.02, 0.04, 0.06, 0.08, 0.1, 0.15, 0.2, 0.3, 0.4]
+    outputs: [mu]
+  figPeSto:
+    <<: *gitt_gas
+    figure: figPeSto
+    title: "GITT in the gas: Bagnold Pe_max of the full, kernel-only and Enskog-only equations"
+    outputs: [pe_max]
+  figPeMath:
+    <<: *gitt_gas
+    figure: figPeMath
+    title: "GITT vs sheared Enskog expansion: Bagnold Pe_max in the gas"
+    gitt: {run: bagnold, effects: [full, enskog]}
+    outputs: [pe_max]
+    gas_outputs: [pe_max_1, pe_max_2]
+  regime_map_liquid_gas:
+    figure: regime_map_liquid_gas
+    title: "Liquid-gas transition: maximum of the GITT Bagnold mu(phi)"
+    models: [gitt]
+    gitt: {run: bagnold, effects: [full]}
+    eps: [0.7, 0.85, 0.95, 0.99]
+    phi: {start: 0.30, stop: 0.58, num: 15}
+    outputs: [mu]
+  quiescent_correlators:
+    figure: quiescent_correlators
+    title: "Quiescent granular MCT: correlator near the S(q) peak around the glass transition"
+    models: [mct]
+    eps: [1.0, 0.85]
+    phi: [0.50, 0.51, 0.515, 0.52, 0.53]
+    q: 7.0
+    outputs: [phi_q]

@@ -3,8 +3,13 @@
 The figure scripts in ``workflow/scripts/fig_<scene>.py`` are one call to
 :func:`run_scene` with one of the drawing functions below
 (:func:`draw_curves`, :func:`draw_regimes`, :func:`draw_convention_audit`,
-:func:`draw_regime_map`).  Drawing functions read only the datasets handed to
-them (opened from ``results/``), never the models.
+:func:`draw_regime_map`; for GITT and MCT :func:`draw_correlators`,
+:func:`draw_bagnold`, :func:`draw_regime_map_liquid_gas`,
+:func:`draw_quiescent_correlators`).  Drawing functions read only the datasets
+handed to them (opened from ``results/``), never the models; the one closed
+form they evaluate is the Enskog-only GITT Bagnold point
+(:func:`enskog_bagnold`), from the sheared Enskog viscosity of
+``results/kinetic/sheared_enskog.nc``.
 """
 
 from __future__ import annotations
@@ -23,7 +28,8 @@ import xarray as xr  # noqa: E402
 
 from .io import read_dataset  # noqa: E402
 from .progress import configure_logging  # noqa: E402
-from .scenes import Curve, Scene, load_scenes, model_path, transitions_path  # noqa: E402
+from .scenes import (Curve, Scene, load_scenes, mct_path, model_path, scene_gitt_datasets,  # noqa: E402
+                     transitions_path)
 
 __all__ = [
     "MODEL_LABELS",
@@ -40,6 +46,13 @@ __all__ = [
     "draw_regime_map",
     "save_figure",
     "run_scene",
+    "EFFECT_LABELS",
+    "enskog_bagnold",
+    "locate_maximum",
+    "draw_correlators",
+    "draw_bagnold",
+    "draw_regime_map_liquid_gas",
+    "draw_quiescent_correlators",
 ]
 
 #: Legend names of the models (the paper's wording).
@@ -57,11 +70,13 @@ _LINESTYLES = ("-", ":", "--", "-.")
 
 @dataclass
 class SceneData:
-    """A scene with the results it reads: ``datasets[model]`` and ``transitions`` (or None)."""
+    """A scene with the results it reads: ``datasets[model]`` (gas models), ``transitions`` (or None)
+    and ``results[path]`` (GITT and MCT datasets)."""
 
     scene: Scene
     datasets: Mapping[str, xr.Dataset] = field(default_factory=dict)
     transitions: xr.Dataset | None = None
+    results: Mapping[str, xr.Dataset] = field(default_factory=dict)
 
     @classmethod
     def load(cls, scene: Scene, inputs) -> "SceneData":
@@ -69,7 +84,12 @@ class SceneData:
         paths = {str(Path(p)) for p in inputs}
         datasets = {m: read_dataset(model_path(m)) for m in scene.models if model_path(m) in paths}
         transitions = read_dataset(transitions_path()) if transitions_path() in paths else None
-        return cls(scene, datasets, transitions)
+        results = {p: read_dataset(p) for p in sorted(paths) if p.startswith("results/gitt/") or p == mct_path()}
+        return cls(scene, datasets, transitions, results)
+
+    def gitt(self, effect: str, eps: float) -> xr.Dataset:
+        """The GITT dataset of one (effect, eps) of the scene."""
+        return self.results[scene_gitt_datasets(self.scene)[(effect, eps)]]
 
 
 def axis_label(attrs: Mapping, fallback: str = "") -> str:
@@ -325,8 +345,252 @@ def run_scene(smk, draw: Callable[[SceneData], "matplotlib.figure.Figure"]) -> N
     start = time.perf_counter()
     scene = load_scenes(smk.config)[smk.params.scene]
     data = SceneData.load(scene, smk.input)
-    log.info("loaded %d dataset(s) in %.2f s", len(data.datasets) + (data.transitions is not None),
+    log.info("loaded %d dataset(s) in %.2f s", len(data.datasets) + (data.transitions is not None) + len(data.results),
              time.perf_counter() - start)
     fig = draw(data)
     save_figure(fig, [smk.output.png, smk.output.pdf])
     log.info("wrote %s and %s", smk.output.png, smk.output.pdf)
+
+
+# --- GITT and quiescent MCT --------------------------------------------------------------------
+
+#: Legend names of the GITT stress contributions (figMuSto, figPeSto).
+EFFECT_LABELS = {"full": "GITT (kernel + Enskog)", "kernel": "kernel term only", "enskog": "Enskog term only"}
+_EFFECT_STYLES = {"full": ("o", "-"), "kernel": ("s", "--"), "enskog": (None, ":")}
+_VARIABLE_LABELS = {"mu": "effective friction coefficient μ = τ/P at Pe_max", "pe_max": "Bagnold Peclet number Pe_max = γ̇/ω_c"}
+
+
+def _wrap(text: str, width: int = 70) -> str:
+    import textwrap
+
+    return "\n".join(textwrap.wrap(text, width))
+
+
+def _near(da: xr.DataArray, dim: str, value: float, tol: float = 1e-6) -> xr.DataArray:
+    out = da.sel({dim: value}, method="nearest")
+    if abs(float(out[dim]) - value) > tol:
+        raise KeyError(f"{dim} = {value} not in the dataset (nearest {float(out[dim])})")
+    return out
+
+
+def enskog_bagnold(see: xr.Dataset, eps: float, *, convention: str = "paper", kappa: float = 1.0,
+                   chi: str = "clisby_mccoy") -> xr.Dataset:
+    """The Enskog-only GITT Bagnold point in closed form, on the phi grid of the sheared Enskog dataset.
+
+    ``Pe_E = sqrt(4 kappa Gamma_d / (5 eta_E))``, ``tau^E = (5/4) Pe_E eta_E``, ``P0 = 1 + 4 phi chi``,
+    ``mu^E = tau^E / P0`` with ``eta_E`` the ``viscosity`` of ``results/kinetic/sheared_enskog.nc`` and
+    ``Gamma_d = (1 - eps^2)/3`` (as :func:`granflow.gitt.bagnold.pe_max_enskog`; no solver involved).
+    """
+    from .gitt.stress import bare_pressure
+    from .inelasticity import one_minus_eps2
+
+    visc = _near(see["viscosity"].sel(convention=convention), "eps", eps)
+    d = float(visc["d"]) if "d" in visc.coords else 1.0 - eps
+    gamma_d = float(one_minus_eps2(d)) / 3.0
+    pe = np.sqrt(4.0 * kappa * gamma_d / (5.0 * visc))
+    tau = 1.25 * pe * visc
+    p0 = xr.DataArray(bare_pressure(visc["phi"].values, chi), coords={"phi": visc["phi"]}, dims="phi")
+    return xr.Dataset({"pe_max": pe, "tau": tau, "pressure": p0, "mu": tau / p0}).drop_vars(
+        [c for c in ("eps", "d", "convention") if c in visc.coords], errors="ignore")
+
+
+def locate_maximum(phi, values, valid=None) -> tuple[float, float, bool]:
+    """The maximum of ``values(phi)``: ``(phi_max, value_max, interior)``.
+
+    The discrete maximum over the ``valid`` points is refined by the parabola through it and its two
+    neighbours when it is interior; at an end of the grid it is returned as is with ``interior=False``
+    (no maximum inside the range: the curve still rises, or falls, at the edge). NaN if no valid point.
+    """
+    phi, values = np.asarray(phi, dtype=float), np.asarray(values, dtype=float)
+    ok = np.isfinite(values) & (np.ones_like(values, bool) if valid is None else np.asarray(valid, bool))
+    phi, values = phi[ok], values[ok]
+    if phi.size == 0:
+        return float("nan"), float("nan"), False
+    i = int(np.argmax(values))
+    if i == 0 or i == phi.size - 1:
+        return float(phi[i]), float(values[i]), False
+    a, b, c = np.polyfit(phi[i - 1:i + 2], values[i - 1:i + 2], 2)
+    if a >= 0:
+        return float(phi[i]), float(values[i]), True
+    x = float(np.clip(-b / (2 * a), phi[i - 1], phi[i + 1]))
+    return x, float(np.polyval([a, b, c], x)), True
+
+
+def _gitt_switch(ds: xr.Dataset, name: str, default):
+    value = ds.attrs.get(f"switch_{name}", default)
+    return type(default)(value)
+
+
+def _bagnold_points(data: SceneData, effect: str, eps: float, variable: str):
+    """(phi, values, converged) of a solved effect at the scene's phi."""
+    ds = data.gitt(effect, eps).sel(phi=data.scene.phi, method="nearest", tolerance=_PHI_TOL)
+    da = ds[variable].sel(eps=eps, method="nearest")
+    conv = ds["converged"].sel(eps=eps, method="nearest")
+    return ds["phi"].values, da.values, conv.values.astype(bool)
+
+
+def draw_bagnold(data: SceneData):
+    """Bagnold-point variables (``outputs``: mu or pe_max) against phi for every effect and eps.
+
+    Solved effects are markers joined by lines (points that did not converge: red crosses, left out of
+    the lines); the Enskog-only effect is the closed form of :func:`enskog_bagnold`; ``gas_outputs``
+    add sheared Enskog variables (e.g. Pe(1), Pe(2)) on the scene's phi range.
+    """
+    scene = data.scene
+    fig, ax = plt.subplots(figsize=(6.4, 4.6), layout="constrained")
+    variable = scene.outputs[0]
+    lo, hi = float(scene.phi.min()), float(scene.phi.max())
+    failed_label = "not converged"
+    for k, eps in enumerate(scene.eps):
+        color = f"C{k}"
+        eps_label = f", ε = {eps:g}" if len(scene.eps) > 1 else ""
+        for effect in scene.gitt.effects:
+            marker, ls = _EFFECT_STYLES[effect]
+            label = EFFECT_LABELS[effect] + eps_label
+            if effect == "enskog" and scene.gitt.run == "bagnold":
+                ds0 = data.gitt(scene.gitt.solved_effects[0], eps) if scene.gitt.solved_effects else None
+                kappa = _gitt_switch(ds0, "kappa", 1.0) if ds0 is not None else float(scene.gitt.switches.get("kappa", 1.0))
+                chi = _gitt_switch(ds0, "chi", "clisby_mccoy") if ds0 is not None else scene.gitt.switches.get("chi", "clisby_mccoy")
+                en = enskog_bagnold(data.datasets["sheared_enskog"], eps, convention=scene.conventions[0],
+                                    kappa=kappa, chi=chi)
+                en = en.sel(phi=slice(lo - 1e-9, hi + 1e-9))
+                ax.plot(en["phi"], en[variable], ls=ls, color=color if len(scene.eps) > 1 else "C2", lw=1.8,
+                        label=label + " (closed form)")
+                continue
+            phi, values, conv = _bagnold_points(data, effect, eps, variable)
+            c = color if len(scene.eps) > 1 else {"full": "C0", "kernel": "C1"}[effect]
+            ax.plot(phi[conv], values[conv], ls=ls, marker=marker, ms=4, color=c, lw=1.6, label=label)
+            if (~conv).any():
+                ax.plot(phi[~conv], values[~conv], "x", color="red", ms=8, mew=2, label=failed_label)
+                failed_label = None
+        for j, name in enumerate(scene.gas_outputs):
+            see = data.datasets["sheared_enskog"]
+            da = _near(see[name].sel(convention=scene.conventions[0]), "eps", eps).sel(phi=slice(lo - 1e-9, hi + 1e-9))
+            ax.plot(da["phi"], da, color="k", ls=("--", "-.", ":")[j % 3], lw=1.4,
+                    label=f"sheared Enskog {da.attrs.get('long_name', name).replace('Bagnold Peclet number ', '')}")
+    if variable == "pe_max":
+        ax.set_yscale("log")
+    ax.set_xlabel("packing fraction φ")
+    ax.set_ylabel(scene.ylabel or _VARIABLE_LABELS.get(variable, variable))
+    ax.set_xlim(0.0, max(0.6, hi) if lo < 0.1 and hi > 0.45 else hi * 1.05)
+    eps_title = f"\nε = {scene.eps[0]:g}" if len(scene.eps) == 1 else ""
+    ax.set_title(_wrap(f"{scene.figure}: {scene.title}") + eps_title, fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def draw_correlators(data: SceneData):
+    """GITT Phi_q(t) at the scene's q (nearest grid value) against omega_c t, one line per phi.
+
+    Dashed lines: points that did not converge (see the dataset's ``status``).
+    """
+    scene = data.scene
+    fig, ax = plt.subplots(figsize=(6.4, 4.6), layout="constrained")
+    cmap = plt.get_cmap("viridis")
+    q_used = None
+    for eps in scene.eps:
+        ds = data.gitt(scene.gitt.effects[0], eps)
+        for j, pe in enumerate(scene.gitt.pe):
+            sub = _near(_near(ds, "eps", eps), "pe", pe, tol=1e-12 + 1e-9 * pe)
+            for i, phi in enumerate(scene.phi):
+                pt = _near(sub, "phi", float(phi), tol=_PHI_TOL)
+                corr = pt["phi_q"].sel(q=scene.q or 7.0, method="nearest")
+                q_used = float(corr["q"])
+                ok = np.isfinite(corr.values) & (corr["t"].values > 0)
+                x = corr["t"].values[ok] * float(pt["omega_c"])
+                conv = bool(pt["converged"])
+                label = f"φ = {phi:g}" + ("" if conv else f" ({str(pt['status'].values)})")
+                label += f", Pe = {pe:g}" if len(scene.gitt.pe) > 1 else ""
+                ax.plot(x, corr.values[ok], color=cmap(i / max(1, len(scene.phi) - 1)),
+                        ls=("-" if conv else "--") if len(scene.gitt.pe) == 1 else _LINESTYLES[j % 4], lw=1.6, label=label)
+    ax.set_xscale("log")
+    ax.set_xlabel("ω_c t")
+    ax.set_ylabel(f"Φ_q(t), q σ = {q_used:.2f}" if q_used is not None else "Φ_q(t)")
+    ax.set_ylim(-0.02, 1.02)
+    pe_text = ", ".join(f"{p:g}" for p in scene.gitt.pe)
+    ax.set_title(_wrap(f"{scene.figure}: {scene.title}") + f"\nε = {', '.join(f'{e:g}' for e in scene.eps)}, "
+                 f"Pe = {pe_text}", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def draw_regime_map_liquid_gas(data: SceneData):
+    """Left: Bagnold mu(phi) per eps with its maximum; right: phi of the maximum against eps.
+
+    The maximum is the discrete one refined by a parabola through its neighbours
+    (:func:`locate_maximum`); when it sits at an end of the phi grid there is no interior maximum,
+    drawn as an open triangle at that end and said in the legend.
+    """
+    scene = data.scene
+    logger = __import__("logging").getLogger(f"figure.{scene.name}")
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10.5, 4.4), layout="constrained")
+    found = []
+    for k, eps in enumerate(scene.eps):
+        phi, mu, conv = _bagnold_points(data, "full", eps, "mu")
+        color = f"C{k}"
+        left.plot(phi[conv], mu[conv], "o-", ms=3, color=color, lw=1.4, label=f"ε = {eps:g}")
+        if (~conv).any():
+            left.plot(phi[~conv], mu[~conv], "x", color="red", ms=8, mew=2)
+        p_max, m_max, interior = locate_maximum(phi, mu, conv)
+        found.append((eps, p_max, m_max, interior))
+        logger.info("eps=%g: max of mu at phi=%.4f (mu=%.4f), %s", eps, p_max, m_max,
+                    "interior" if interior else "at the grid edge: no interior maximum")
+        left.plot([p_max], [m_max], "*" if interior else "^", ms=11, color=color, mfc=color if interior else "none")
+    left.set_xlabel("packing fraction φ")
+    left.set_ylabel(_VARIABLE_LABELS["mu"])
+    left.set_title("μ(φ) at Pe_max (GITT full); ★ interior maximum, △ maximum at the grid edge", fontsize=9)
+    left.grid(alpha=0.3)
+    left.legend(fontsize=8)
+    eps_arr = np.array([f[0] for f in found])
+    pm = np.array([f[1] for f in found])
+    inner = np.array([f[3] for f in found], bool)
+    right.plot(eps_arr[inner], pm[inner], "o-", color="k", label="interior maximum (parabolic refinement)")
+    right.plot(eps_arr[~inner], pm[~inner], "^", ms=10, color="tab:red", mfc="none", mew=1.8,
+               label="no interior maximum: μ largest at the grid edge")
+    for e, p, _, interior in found:
+        right.annotate(f"{p:.3f}" if interior else f"edge {p:.2f}", (e, p), textcoords="offset points",
+                       xytext=(5, 6), fontsize=8)
+    right.axhspan(float(scene.phi.min()), float(scene.phi.max()), color="0.9", zorder=0, label="φ range computed")
+    right.set_ylim(float(scene.phi.min()) - 0.03, float(scene.phi.max()) + 0.03)
+    right.margins(x=0.12)
+    right.set_xlabel("restitution coefficient ε")
+    right.set_ylabel("φ of the maximum of μ(φ)")
+    right.set_title("liquid-gas transition: φ at the maximum of μ", fontsize=9)
+    right.grid(alpha=0.3)
+    right.legend(fontsize=8, loc="lower left")
+    fig.suptitle(f"{scene.figure}: {scene.title}", fontsize=11)
+    return fig
+
+
+def draw_quiescent_correlators(data: SceneData):
+    """Quiescent MCT Phi_q(t) at the scene's q against t, a panel per eps, a line per phi.
+
+    A line is labelled glass when the non-ergodicity parameter f_q at that q is non-zero.
+    """
+    scene = data.scene
+    ds = data.results[mct_path()]
+    fig, axes = plt.subplots(1, len(scene.eps), figsize=(5.2 * len(scene.eps), 4.4), layout="constrained",
+                             squeeze=False, sharey=True)
+    cmap = plt.get_cmap("plasma")
+    for ax, eps in zip(axes[0], sorted(scene.eps, reverse=True)):  # elastic first
+        sub = _near(ds, "eps", eps)
+        for i, phi in enumerate(scene.phi):
+            pt = _near(sub, "phi", float(phi), tol=_PHI_TOL)
+            corr = pt["phi_q"].sel(q=scene.q or 7.0, method="nearest")
+            ok = np.isfinite(corr.values) & (corr["t"].values > 0)
+            f_q = float(pt["f_q"].sel(q=float(corr["q"]))) if "f_q" in pt else float("nan")
+            state = "glass" if f_q > 1e-3 else "liquid"
+            ax.plot(corr["t"].values[ok], corr.values[ok], color=cmap(0.85 * i / max(1, len(scene.phi) - 1)),
+                    ls="--" if state == "glass" else "-", lw=1.6, label=f"φ = {phi:g} ({state}, f_q = {f_q:.2f})")
+        d = float(sub["d"]) if "d" in sub.coords else 1.0 - eps
+        ax.set_title(f"ε = {eps:g}" + (f" (d = {d:.0e})" if eps >= 1.0 else ""), fontsize=10)
+        ax.set_xscale("log")
+        ax.set_xlabel("t  [σ (m/T)^½]")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8, loc="lower left")
+        q_used = float(corr["q"])
+    axes[0, 0].set_ylabel(f"Φ_q(t), q σ = {q_used:.2f}")
+    fig.suptitle(f"{scene.figure}: {scene.title}", fontsize=11)
+    return fig

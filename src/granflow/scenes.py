@@ -6,11 +6,25 @@ fraction grid ``phi`` and the variables (``outputs``) it draws.  This module is
 pure Python + numpy (cheap to import when Snakemake parses the workflow) and is
 shared by the rules (which datasets a scene needs, which ``eps`` and ``phi`` a
 model dataset must hold) and the figure scripts (which curves to draw).
+
+GITT scenes (``models`` holding ``gitt``) add a ``gitt:`` request: a Bagnold grid
+(``run: bagnold``, one point per (phi, eps, effect)) or a fixed-Pe grid
+(``run: fixed_pe`` with ``pe`` values, optionally keeping the correlators).  The
+GITT datasets ``results/gitt/<run>/<effect>_eps<eps>[...].nc`` are derived from
+the scenes: one per (run, effect, eps, Pe values, correlators, accuracy and
+switches), holding the union of the phi of every scene asking for it, computed
+in phi slabs (``gitt.slab_size`` values per job, :func:`gitt_datasets`).  The
+``enskog`` effect of a Bagnold scene is closed form and is not a GITT dataset:
+it is drawn from the sheared Enskog viscosity (the scene must list
+``sheared_enskog``).  Quiescent MCT scenes (``models: [mct]``) read
+``results/mct/quiescent_correlators.nc`` (:func:`mct_grid`).
 """
 
 from __future__ import annotations
 
+import hashlib
 import itertools
+import json
 from dataclasses import dataclass, field
 from typing import Iterator, Mapping
 
@@ -29,10 +43,26 @@ __all__ = [
     "model_phi",
     "transition_eps",
     "scene_inputs",
+    "GITT_EFFECTS",
+    "SOLVED_EFFECTS",
+    "GittRequest",
+    "GittDataset",
+    "gitt_settings",
+    "gitt_datasets",
+    "scene_gitt_datasets",
+    "mct_path",
+    "mct_grid",
 ]
 
 #: The closed-form gas models of the paper's section II, in plotting order.
 GAS_MODELS = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")
+
+#: GITT stress contributions (figMuSto); Bagnold ``enskog`` is closed form, the others need solves.
+GITT_EFFECTS = ("full", "kernel", "enskog")
+SOLVED_EFFECTS = ("full", "kernel")
+
+#: The non-gas models a scene may list.
+SOLVER_MODELS = ("gitt", "mct")
 
 _DIGITS = 12
 
@@ -50,6 +80,11 @@ def transitions_path() -> str:
 def figure_path(scene: str, ext: str = "png") -> str:
     """Path of a scene's figure (``png`` or ``pdf``)."""
     return f"results/figures/{scene}.{ext}"
+
+
+def mct_path() -> str:
+    """Path of the quiescent MCT correlators (one job, every MCT scene's (eps, phi))."""
+    return "results/mct/quiescent_correlators.nc"
 
 
 def grid_values(spec) -> np.ndarray:
@@ -123,6 +158,20 @@ class Scene:
     linestyles: tuple[str, ...] | None = None
     script: str | None = None
     model_datasets: bool = True
+    gitt: "GittRequest | None" = None
+    q: float | None = None
+    gas_phi: np.ndarray | None = field(default=None, repr=False, compare=False)
+    gas_outputs: tuple[str, ...] = ()
+
+    @property
+    def gas_models(self) -> tuple[str, ...]:
+        """The closed-form gas models among ``models``."""
+        return tuple(m for m in self.models if m in GAS_MODELS)
+
+    @property
+    def category(self) -> str:
+        """Report category: ``GITT``, ``MCT`` or ``Gas models``."""
+        return "GITT" if "gitt" in self.models else "MCT" if "mct" in self.models else "Gas models"
 
     def model_variants(self, model: str) -> tuple[str | None, ...]:
         """Variants of ``model`` shown in this scene (``(None,)``: the default variant)."""
@@ -130,7 +179,7 @@ class Scene:
 
     def curves(self) -> Iterator[Curve]:
         """Every (model, variant, convention, eps, variable) combination, in plotting order."""
-        for model in self.models:
+        for model in self.gas_models:
             for variable, variant, convention, eps in itertools.product(
                 self.outputs, self.model_variants(model), self.conventions, self.eps
             ):
@@ -151,6 +200,128 @@ def _phi_spec(config: Mapping, spec):
     return spec
 
 
+@dataclass(frozen=True)
+class GittRequest:
+    """What a GITT scene computes: a Bagnold or fixed-Pe grid, its effects and settings.
+
+    ``accuracy`` and ``switches`` are the config defaults (``gitt.accuracy``,
+    ``gitt.switches``) with the scene's overrides applied; ``tag`` is empty when
+    they equal the defaults, else a short hash naming the datasets apart.
+    """
+
+    run: str
+    effects: tuple[str, ...]
+    pe: tuple[float, ...] = ()
+    correlators: bool = False
+    accuracy: Mapping = field(default_factory=dict, compare=False)
+    switches: Mapping = field(default_factory=dict, compare=False)
+    tag: str = ""
+
+    @property
+    def solved_effects(self) -> tuple[str, ...]:
+        """Effects that need GITT datasets (a Bagnold ``enskog`` is closed form)."""
+        if self.run == "bagnold":
+            return tuple(e for e in self.effects if e in SOLVED_EFFECTS)
+        return self.effects
+
+    def dataset_stem(self, effect: str, eps: float) -> str:
+        """``<run>/<effect>_eps<eps>[_pe<pe>][_corr][_<tag>]``: the dataset of one (effect, eps)."""
+        stem = f"{self.run}/{effect}_eps{eps:g}"
+        if self.run == "fixed_pe":
+            stem += "_pe" + "-".join(f"{p:g}" for p in self.pe)
+        if self.correlators:
+            stem += "_corr"
+        return stem + (f"_{self.tag}" if self.tag else "")
+
+
+@dataclass(frozen=True)
+class GittDataset:
+    """One GITT dataset ``results/gitt/<stem>.nc`` and its phi slabs (one Snakemake job each)."""
+
+    stem: str
+    run: str
+    effect: str
+    eps: float
+    pe: tuple[float, ...]
+    correlators: bool
+    accuracy: Mapping = field(compare=False)
+    switches: Mapping = field(compare=False)
+    phi: tuple[float, ...] = ()
+    slab_size: int = 5
+
+    @property
+    def path(self) -> str:
+        return f"results/gitt/{self.stem}.nc"
+
+    def slab_phi(self) -> list[list[float]]:
+        """The phi values of each slab, in order."""
+        n = max(1, int(self.slab_size))
+        return [list(self.phi[i:i + n]) for i in range(0, len(self.phi), n)]
+
+    def slab_path(self, index: int) -> str:
+        return f"results/gitt/slabs/{self.stem}/slab{index:02d}.nc"
+
+    def slab_paths(self) -> list[str]:
+        return [self.slab_path(i) for i in range(len(self.slab_phi()))]
+
+    def settings(self, slab: int | None = None) -> dict:
+        """Everything that determines the dataset (or one slab): rule params and provenance."""
+        out = {"stem": self.stem, "run": self.run, "effect": self.effect, "eps": self.eps,
+               "pe": list(self.pe), "correlators": self.correlators,
+               "accuracy": dict(self.accuracy), "switches": dict(self.switches)}
+        if slab is None:
+            out.update(phi=list(self.phi), slabs=self.slab_paths())
+        else:
+            out.update(phi=self.slab_phi()[slab], slab=slab)
+        return out
+
+
+def gitt_settings(config: Mapping, overrides: Mapping | None = None) -> tuple[dict, dict]:
+    """(accuracy, switches): ``gitt.accuracy`` / ``gitt.switches`` with ``overrides`` applied.
+
+    Keyword names are those of :func:`granflow.evaluate` for ``gitt`` (``grid`` and the
+    SolverSettings fields; the Switches fields); ``bagnold_rtol`` sits in accuracy.
+    """
+    base = config.get("gitt") or {}
+    overrides = overrides or {}
+    accuracy = {**(base.get("accuracy") or {}), **(overrides.get("accuracy") or {})}
+    switches = {**(base.get("switches") or {}), **(overrides.get("switches") or {})}
+    if isinstance(accuracy.get("grid"), (list, tuple)):
+        accuracy["grid"] = [int(accuracy["grid"][0]), float(accuracy["grid"][1])]
+    return accuracy, switches
+
+
+def _settings_tag(config: Mapping, raw: Mapping) -> str:
+    accuracy, switches = gitt_settings(config, raw)
+    if (accuracy, switches) == gitt_settings(config):
+        return ""
+    digest = hashlib.sha256(json.dumps([accuracy, switches], sort_keys=True).encode()).hexdigest()
+    return "s" + digest[:8]
+
+
+def _gitt_request(config: Mapping, name: str, raw: Mapping | None, models) -> GittRequest | None:
+    if "gitt" not in models:
+        if raw:
+            raise ValueError(f"scene {name}: a gitt: request needs 'gitt' in models")
+        return None
+    if not raw:
+        raise ValueError(f"scene {name}: lists model gitt but has no gitt: request (run, effects)")
+    run = raw.get("run", "bagnold")
+    effects = tuple(raw.get("effects", ("full",)))
+    bad = set(effects) - set(GITT_EFFECTS)
+    if bad:
+        raise ValueError(f"scene {name}: unknown GITT effects {sorted(bad)} (choose from {GITT_EFFECTS})")
+    pe = tuple(float(p) for p in grid_values(raw["pe"])) if run == "fixed_pe" else ()
+    if run == "fixed_pe" and not pe:
+        raise ValueError(f"scene {name}: run fixed_pe needs pe values")
+    if run == "bagnold" and "enskog" in effects and "sheared_enskog" not in models:
+        raise ValueError(f"scene {name}: the closed-form Bagnold enskog curve is drawn from the sheared Enskog "
+                         "viscosity; add sheared_enskog to models")
+    accuracy, switches = gitt_settings(config, raw)
+    return GittRequest(run=run, effects=effects, pe=pe, correlators=bool(raw.get("correlators", False)),
+                       accuracy=accuracy, switches=switches, tag=_settings_tag(config, raw))
+
+
 def load_scenes(config: Mapping) -> dict[str, Scene]:
     """All scenes of a (validated) workflow config, by name."""
     scenes = {}
@@ -159,6 +330,12 @@ def load_scenes(config: Mapping) -> dict[str, Scene]:
         unknown = set(raw.get("variants", {})) - set(models)
         if unknown:
             raise ValueError(f"scene {name}: variants given for models it does not use: {sorted(unknown)}")
+        eps = tuple(float(e) for e in grid_values(raw["eps"]))
+        if "mct" not in models and max(eps) >= 1.0:
+            raise ValueError(f"scene {name}: eps = 1 is allowed for quiescent MCT scenes only")
+        phi = grid_values(_phi_spec(config, raw.get("phi", "paper")))
+        solver_scene = any(m in SOLVER_MODELS for m in models)
+        gas_phi = grid_values(_phi_spec(config, raw.get("gas_phi", "paper"))) if solver_scene else phi
         scenes[name] = Scene(
             name=name,
             figure=raw.get("figure", name),
@@ -166,14 +343,18 @@ def load_scenes(config: Mapping) -> dict[str, Scene]:
             models=models,
             variants={m: tuple(v) for m, v in raw.get("variants", {}).items()},
             conventions=tuple(raw.get("conventions", ("paper",))),
-            eps=tuple(float(e) for e in grid_values(raw["eps"])),
-            phi=grid_values(_phi_spec(config, raw.get("phi", "paper"))),
+            eps=eps,
+            phi=phi,
             outputs=tuple(raw.get("outputs", ("mu",))),
             transitions=bool(raw.get("transitions", False)),
             ylabel=raw.get("ylabel"),
             linestyles=tuple(raw["linestyles"]) if raw.get("linestyles") else None,
             script=raw.get("script"),
             model_datasets=bool(raw.get("model_datasets", True)),
+            gitt=_gitt_request(config, name, raw.get("gitt"), models),
+            q=float(raw["q"]) if raw.get("q") is not None else None,
+            gas_phi=gas_phi,
+            gas_outputs=tuple(raw.get("gas_outputs", ())),
         )
     return scenes
 
@@ -200,7 +381,7 @@ def model_phi(config: Mapping, model: str) -> np.ndarray:
 
     Without scenes the ``phi_grids.paper`` grid is used.
     """
-    grids = [s.phi for s in _scenes_using(config, model)]
+    grids = [s.gas_phi for s in _scenes_using(config, model)]
     if not grids:
         grids = [grid_values(config["phi_grids"]["paper"])]
     return np.unique(np.concatenate(grids))
@@ -213,11 +394,60 @@ def transition_eps(config: Mapping) -> np.ndarray:
     return np.unique(np.concatenate(values))
 
 
+def gitt_datasets(config: Mapping) -> dict[str, GittDataset]:
+    """Every GITT dataset the scenes need, by stem: one per (run, effect, eps, Pe, correlators,
+    settings), holding the union of the phi values of the scenes asking for it."""
+    phis: dict[str, set] = {}
+    first: dict[str, tuple] = {}
+    for scene in load_scenes(config).values():
+        req = scene.gitt
+        if req is None:
+            continue
+        for effect in req.solved_effects:
+            for eps in scene.eps:
+                stem = req.dataset_stem(effect, eps)
+                phis.setdefault(stem, set()).update(float(p) for p in scene.phi)
+                first.setdefault(stem, (req, effect, eps))
+    slab_size = int((config.get("gitt") or {}).get("slab_size", 5))
+    out = {}
+    for stem in sorted(phis):
+        req, effect, eps = first[stem]
+        out[stem] = GittDataset(stem=stem, run=req.run, effect=effect, eps=eps, pe=req.pe,
+                                correlators=req.correlators, accuracy=dict(req.accuracy),
+                                switches=dict(req.switches), phi=tuple(sorted(phis[stem])), slab_size=slab_size)
+    return out
+
+
+def scene_gitt_datasets(scene: Scene) -> dict[tuple[str, float], str]:
+    """``{(effect, eps): dataset path}`` of a GITT scene (solved effects only)."""
+    if scene.gitt is None:
+        return {}
+    return {(e, eps): f"results/gitt/{scene.gitt.dataset_stem(e, eps)}.nc"
+            for e in scene.gitt.solved_effects for eps in scene.eps}
+
+
+def mct_grid(config: Mapping) -> dict:
+    """What ``results/mct/quiescent_correlators.nc`` holds: the union of the MCT scenes' phi and eps
+    (eps = 1 stored as ``d = mct.elastic_d``) and the solver settings (``mct.accuracy``)."""
+    mct = config.get("mct") or {}
+    elastic_d = float(mct.get("elastic_d", 1e-9))
+    scenes = [s for s in load_scenes(config).values() if "mct" in s.models]
+    if not scenes:
+        return {}
+    phi = np.unique(np.concatenate([s.phi for s in scenes]))
+    d = np.unique([max(1.0 - e, elastic_d) for s in scenes for e in s.eps])
+    return {"phi": phi.tolist(), "d": [float(f"{x:.{_DIGITS}g}") for x in d],
+            "elastic_d": elastic_d, "accuracy": dict(mct.get("accuracy") or {})}
+
+
 def scene_inputs(config: Mapping, name: str) -> list[str]:
-    """The result files a scene reads: its models' datasets (unless ``model_datasets: false``)
-    and the transitions if it marks them."""
+    """The result files a scene reads: its gas models' datasets (unless ``model_datasets: false``),
+    the transitions if it marks them, its GITT datasets and the MCT correlators."""
     scene = load_scenes(config)[name]
-    paths = [model_path(m) for m in scene.models] if scene.model_datasets else []
+    paths = [model_path(m) for m in scene.gas_models] if scene.model_datasets else []
     if scene.transitions:
         paths.append(transitions_path())
+    paths += list(dict.fromkeys(scene_gitt_datasets(scene).values()))
+    if "mct" in scene.models:
+        paths.append(mct_path())
     return paths

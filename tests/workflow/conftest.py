@@ -42,3 +42,19 @@ def job_counts(stdout: str) -> dict[str, int]:
 @pytest.fixture
 def test_config() -> Path:
     return Path(__file__).with_name("config.test.yaml")
+
+
+#: Global attributes every result file carries (granflow.io.provenance_attrs).
+PROVENANCE = ("Conventions", "title", "source", "history", "references", "config_sha256", "config_yaml",
+              "git_commit", "software_versions", "creation_time")
+
+
+def gas_targets(config: dict) -> list[str]:
+    """The gas-model datasets, the transitions and the figures of the gas-model scenes."""
+    from granflow import scenes
+
+    targets = [scenes.model_path(m) for m in scenes.GAS_MODELS] + [scenes.transitions_path()]
+    for name, scene in scenes.load_scenes(config).items():
+        if scene.category == "Gas models":
+            targets += [scenes.figure_path(name, "png"), scenes.figure_path(name, "pdf")]
+    return targets

@@ -2,7 +2,7 @@
 
 import pytest
 
-from granflow.scenes import GAS_MODELS, load_scenes
+from granflow.scenes import GAS_MODELS, gitt_datasets, load_scenes
 
 from .conftest import REPO, job_counts, run_snakemake
 
@@ -23,10 +23,21 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     assert counts.pop("kinetic_model") == len(GAS_MODELS)
     assert counts.pop("transitions") == 1
     assert counts.pop("all") == 1
+    assert counts.pop("mct_quiescent") == 1
+    datasets = gitt_datasets(_config())
+    assert counts.pop("gitt_assemble") == len(datasets)
+    for rule in [r for r in counts if r.startswith("gitt_")]:
+        run_effect = rule.removeprefix("gitt_")
+        expected = sum(len(d.slab_paths()) for d in datasets.values() if f"{d.run}_{d.effect}" == run_effect)
+        assert counts.pop(rule) == expected, rule
     assert counts == {f"figure_{name}": 1 for name in scenes}
     for figure in ("figLun1", "figLun2", "figPS1", "figPS2", "figMuS1", "figMuS2", "figMuMu3",
-                   *(f"figIMMMu{k}{i}" for k in ("", "e", "v") for i in (1, 2, 3))):
+                   *(f"figIMMMu{k}{i}" for k in ("", "e", "v") for i in (1, 2, 3)),
+                   "figPhi", "figPhig", "figMu85", "figMu99", "figMuSto", "figPeSto", "figPeMath",
+                   "regime_map_liquid_gas", "quiescent_correlators"):
         assert f"figure_{figure}" in counts, figure
+    # phi slabs: several phi per job, never one job per point
+    assert all(len(d.phi) / len(d.slab_paths()) >= 3 for d in datasets.values())
 
 
 def test_one_scene_runs_only_its_declared_jobs(tmp_path):
@@ -34,6 +45,7 @@ def test_one_scene_runs_only_its_declared_jobs(tmp_path):
     assert result.returncode == 0, result.stderr + result.stdout
     assert job_counts(result.stdout) == {"kinetic_model": 1, "figure_figMuS1": 1}
     assert "results/kinetic/sheared_enskog.nc" in result.stdout
+    assert "gitt" not in result.stdout and "mct" not in result.stdout
     for other in ("dilute_elastic", "maxwell", "bgk", "transitions"):
         assert f"results/kinetic/{other}.nc" not in result.stdout
 
@@ -42,6 +54,26 @@ def test_scene_with_markers_also_needs_the_transitions(tmp_path):
     result = run_snakemake(tmp_path, "-n", "results/figures/figMuMu3.png")
     assert result.returncode == 0, result.stderr + result.stdout
     assert job_counts(result.stdout) == {"kinetic_model": 2, "transitions": 1, "figure_figMuMu3": 1}
+
+
+def test_figPeSto_runs_gitt_bagnold_full_and_kernel_only(tmp_path):
+    result = run_snakemake(tmp_path, "-n", "results/figures/figPeSto.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    counts = job_counts(result.stdout)
+    datasets = gitt_datasets(_config())
+    slabs = {e: len(datasets[f"bagnold/{e}_eps0.99"].slab_paths()) for e in ("full", "kernel")}
+    # the sheared Enskog dataset (viscosity, for the closed-form Enskog curve) is no GITT job
+    assert counts == {"gitt_bagnold_full": slabs["full"], "gitt_bagnold_kernel": slabs["kernel"],
+                      "gitt_assemble": 2, "kinetic_model": 1, "figure_figPeSto": 1}
+    assert "enskog_eps" not in result.stdout and "fixed_pe" not in result.stdout
+    for effect in ("full", "kernel"):
+        assert f"results/gitt/bagnold/{effect}_eps0.99.nc" in result.stdout
+
+
+def test_bagnold_datasets_are_shared_between_scenes(tmp_path):
+    result = run_snakemake(tmp_path, "-n", *(f"results/figures/{s}.png" for s in ("figMuSto", "figPeSto", "figPeMath")))
+    assert result.returncode == 0, result.stderr + result.stdout
+    assert job_counts(result.stdout)["gitt_assemble"] == 2
 
 
 def test_schema_rejects_a_bad_config(tmp_path):

@@ -1,4 +1,4 @@
-"""A real run of every gas-model scene with small grids in a temporary directory."""
+"""A real run of every gas-model scene with small grids in a temporary directory (GITT: test_run_gitt.py)."""
 
 import json
 
@@ -8,19 +8,22 @@ import xarray as xr
 
 from granflow.scenes import GAS_MODELS, load_scenes
 
-from .conftest import REPO, run_snakemake
+from .conftest import PROVENANCE, REPO, gas_targets, run_snakemake
 
 pytestmark = pytest.mark.workflow
 
-PROVENANCE = ("Conventions", "title", "source", "history", "references", "config_sha256", "config_yaml",
-              "git_commit", "software_versions", "creation_time")
+
+def _gas_targets():
+    import yaml
+
+    return gas_targets(yaml.safe_load((REPO / "config.yaml").read_text()))
 
 
 @pytest.fixture(scope="module")
 def workflow_run(tmp_path_factory):
     workdir = tmp_path_factory.mktemp("gas_run")
-    result = run_snakemake(workdir, "--cores", "2", configfiles=[REPO / "tests/workflow/config.test.yaml"],
-                           timeout=900)
+    result = run_snakemake(workdir, "--cores", "2", *_gas_targets(),
+                           configfiles=[REPO / "tests/workflow/config.test.yaml"], timeout=900)
     assert result.returncode == 0, result.stderr[-6000:]
     return workdir
 
@@ -46,7 +49,7 @@ def test_eps_grid_holds_every_scene_eps(workflow_run):
     for scene in scenes.values():
         if not scene.model_datasets:
             continue
-        for model in scene.models:
+        for model in scene.gas_models:
             with xr.open_dataset(workflow_run / f"results/kinetic/{model}.nc") as ds:
                 assert all(np.isclose(ds.eps.values, e, rtol=0, atol=1e-12).any() for e in scene.eps), (scene.name, model)
 
@@ -61,7 +64,9 @@ def test_transitions_dataset(workflow_run):
 def test_every_scene_figure_exists(workflow_run):
     import yaml
 
-    for name in load_scenes(yaml.safe_load((REPO / "config.yaml").read_text())):
+    for name, scene in load_scenes(yaml.safe_load((REPO / "config.yaml").read_text())).items():
+        if scene.category != "Gas models":
+            continue
         for ext in ("png", "pdf"):
             path = workflow_run / f"results/figures/{name}.{ext}"
             assert path.exists() and path.stat().st_size > 5000, path
@@ -69,7 +74,7 @@ def test_every_scene_figure_exists(workflow_run):
 
 
 def test_rerun_is_a_no_op(workflow_run):
-    result = run_snakemake(workflow_run, "-n", configfiles=[REPO / "tests/workflow/config.test.yaml"])
+    result = run_snakemake(workflow_run, "-n", *_gas_targets(), configfiles=[REPO / "tests/workflow/config.test.yaml"])
     assert result.returncode == 0
     assert "Nothing to be done" in result.stdout + result.stderr
 

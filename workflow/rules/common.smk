@@ -46,9 +46,12 @@ def transitions_settings():
 
 
 def all_targets():
-    """Every model dataset, the transitions and both formats of every scene figure."""
+    """Every model dataset, the transitions, the GITT and MCT datasets and both formats of every scene figure."""
     targets = [gf_scenes.model_path(m) for m in GAS_MODELS]
     targets.append(gf_scenes.transitions_path())
+    targets += [d.path for d in gf_scenes.gitt_datasets(config).values()]
+    if gf_scenes.mct_grid(config):
+        targets.append(gf_scenes.mct_path())
     for name in SCENES:
         targets += [gf_scenes.figure_path(name, "png"), gf_scenes.figure_path(name, "pdf")]
     return targets

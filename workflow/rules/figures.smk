@@ -11,7 +11,7 @@ for _scene in SCENES.values():
             png=report(
                 gf_scenes.figure_path(_scene.name, "png"),
                 caption=f"../report/{_scene.figure}.rst",
-                category="Gas models",
+                category=_scene.category,
                 labels={"scene": _scene.name, "figure": _scene.figure},
             ),
             pdf=gf_scenes.figure_path(_scene.name, "pdf"),

@@ -28,16 +28,54 @@ $defs:
           num: {type: integer, minimum: 1}
           spacing: {type: string, enum: [linear, log, log_d], description: "default linear"}
   eps_values:
-    description: restitution coefficients, 0 <= eps < 1
+    description: restitution coefficients, 0 <= eps < 1 (eps = 1 only in quiescent MCT scenes)
     type: array
     minItems: 1
-    items: {type: number, minimum: 0, exclusiveMaximum: 1}
+    items: {type: number, minimum: 0, maximum: 1}
   convention:
     type: string
     enum: [paper, consistent]
   gas_model:
     type: string
     enum: [dilute_elastic, sheared_enskog, maxwell, bgk]
+  scene_model:
+    description: a gas model, gitt (sheared granular MCT, paper section III) or mct (quiescent MCT)
+    type: string
+    enum: [dilute_elastic, sheared_enskog, maxwell, bgk, gitt, mct]
+  gitt_accuracy:
+    description: >
+      GITT numerical knobs, passed to granflow.evaluate / granflow.bagnold: grid (standard = M100 dq0.4,
+      coarse = M50 dq0.8, fine, or [M, dq]) and SolverSettings fields; pe_max_rtol is the relative
+      tolerance on the Bagnold Pe_max (the solver's own rtol cannot be set for Bagnold runs).
+    type: object
+    additionalProperties: false
+    properties:
+      grid:
+        oneOf:
+          - {type: string, enum: [standard, coarse, fine]}
+          - {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+      points_per_block: {type: integer, minimum: 4}
+      h0: {type: number, exclusiveMinimum: 0}
+      t_max: {type: number, exclusiveMinimum: 0}
+      decay_threshold: {type: [number, "null"]}
+      rtol: {type: number, exclusiveMinimum: 0}
+      atol: {type: number, minimum: 0}
+      max_iterations: {type: integer, minimum: 1}
+      start_points: {type: integer, minimum: 1}
+      anderson_depth: {type: integer, minimum: 0}
+      plain_iterations: {type: integer, minimum: 0}
+      pe_max_rtol: {type: number, exclusiveMinimum: 0}
+  gitt_switches:
+    description: GITT model choices (granflow.gitt.switches.CHOICES, physics.md section 9)
+    type: object
+    additionalProperties: false
+    properties:
+      coefficients: {type: string, enum: [fixed, advected]}
+      stress_correlator: {type: string, enum: [advected, unadvected]}
+      c_advected: {type: string, enum: [exact, interpolated]}
+      kappa: {type: number, enum: [1.0, 1.5]}
+      pressure_sign: {type: integer, enum: [1, -1]}
+      chi: {type: string, enum: [clisby_mccoy, carnahan_starling]}
 
 properties:
   models:
@@ -92,6 +130,51 @@ properties:
         items: {$ref: "#/$defs/convention"}
         default: [paper, consistent]
     default: {}
+  gitt:
+    description: >
+      GITT grids (results/gitt/): one Snakemake job per phi slab, dask over the points inside it.
+    type: object
+    additionalProperties: false
+    properties:
+      slab_size: {type: integer, minimum: 1, default: 5, description: phi values per job}
+      scheduler:
+        type: string
+        enum: [synchronous, threads, processes, distributed]
+        default: synchronous
+        description: >
+          dask scheduler inside a slab job (synchronous locally: snakemake -j already fills the cores;
+          distributed joins DASK_SCHEDULER_ADDRESS). Not a rule parameter: changing it reruns nothing.
+      accuracy: {$ref: "#/$defs/gitt_accuracy", default: {}}
+      switches: {$ref: "#/$defs/gitt_switches", default: {}}
+    default: {}
+  mct:
+    description: quiescent MCT correlators results/mct/quiescent_correlators.nc
+    type: object
+    additionalProperties: false
+    properties:
+      elastic_d:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0e-9
+        description: d = 1 - eps used for eps = 1 (the MCT model needs d > 0)
+      accuracy:
+        description: granflow.evaluate("mct") settings (grid, SolverSettings fields)
+        type: object
+        additionalProperties: false
+        properties:
+          grid:
+            oneOf:
+              - {type: string, enum: [standard, coarse, fine]}
+              - {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          points_per_block: {type: integer, minimum: 4}
+          h0: {type: number, exclusiveMinimum: 0}
+          t_max: {type: number, exclusiveMinimum: 0}
+          decay_threshold: {type: [number, "null"]}
+          rtol: {type: number, exclusiveMinimum: 0}
+          atol: {type: number, minimum: 0}
+          max_iterations: {type: integer, minimum: 1}
+        default: {}
+    default: {}
   scenes:
     description: one figure each, results/figures/<scene>.png and .pdf
     type: object
@@ -107,7 +190,7 @@ properties:
         models:
           type: array
           minItems: 1
-          items: {$ref: "#/$defs/gas_model"}
+          items: {$ref: "#/$defs/scene_model"}
         variants:
           description: model -> variants drawn (default the model's default variant)
           type: object
@@ -137,4 +220,36 @@ properties:
         ylabel: {type: string}
         linestyles: {type: array, items: {type: string}, minItems: 1}
         script: {type: string, description: "figure script under workflow/scripts/ (default fig_<scene>.py)"}
+        gitt:
+          description: what a GITT scene computes (models must hold gitt)
+          type: object
+          additionalProperties: false
+          required: [run]
+          properties:
+            run:
+              type: string
+              enum: [bagnold, fixed_pe]
+              description: "bagnold: Pe_max per (phi, eps, effect); fixed_pe: a (phi, eps, pe) grid"
+            effects:
+              type: array
+              minItems: 1
+              items: {type: string, enum: [full, kernel, enskog]}
+              default: [full]
+              description: >
+                stress terms; a Bagnold enskog curve is closed form, drawn from the sheared Enskog
+                viscosity (list sheared_enskog in models), and runs no GITT job
+            pe: {$ref: "#/$defs/grid", description: "Peclet numbers (fixed_pe)"}
+            correlators: {type: boolean, default: false, description: "store phi_q(t, q) (fixed_pe)"}
+            accuracy: {$ref: "#/$defs/gitt_accuracy", description: "overrides of gitt.accuracy"}
+            switches: {$ref: "#/$defs/gitt_switches", description: "overrides of gitt.switches"}
+        q: {type: number, exclusiveMinimum: 0, description: "wavenumber of the correlators drawn (nearest grid q)"}
+        gas_phi:
+          description: phi grid of the gas-model curves of a GITT/MCT scene (name or grid; default paper)
+          oneOf:
+            - type: string
+            - {$ref: "#/$defs/grid"}
+        gas_outputs:
+          description: sheared Enskog variables drawn for comparison in a GITT scene
+          type: array
+          items: {type: string}
 required: [scenes]

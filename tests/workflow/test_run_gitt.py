@@ -1,0 +1,93 @@
+"""A real run of GITT and MCT scenes with the tiny settings of config.test.yaml in a temporary directory.
+
+figPhi (fixed-Pe slabs with correlators, assembled by phi), figPeSto (Bagnold full and kernel slabs and
+the closed-form Enskog curve from the sheared Enskog dataset) and quiescent_correlators (MCT): coarse
+grid, 32 points per block, 2-4 phi per dataset, 2 phi per job. (The regime map's maximum finder is
+tested in test_gitt_scenes.py.)
+"""
+
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from .conftest import PROVENANCE, REPO, run_snakemake
+
+pytestmark = pytest.mark.workflow
+
+SCENES = ("figPhi", "figPeSto", "quiescent_correlators")
+TEST_CONFIG = REPO / "tests/workflow/config.test.yaml"
+
+
+@pytest.fixture(scope="module")
+def gitt_run(tmp_path_factory):
+    workdir = tmp_path_factory.mktemp("gitt_run")
+    targets = [f"results/figures/{s}.png" for s in SCENES]
+    result = run_snakemake(workdir, "--cores", "2", *targets, configfiles=[TEST_CONFIG], timeout=600)
+    assert result.returncode == 0, result.stderr[-6000:]
+    return workdir
+
+
+def test_bagnold_datasets_carry_status_and_provenance(gitt_run):
+    for effect, phis in (("full", [0.05, 0.2, 0.4, 0.55]), ("kernel", [0.05, 0.2])):
+        with xr.open_dataset(gitt_run / f"results/gitt/bagnold/{effect}_eps0.99.nc") as ds:
+            assert ds.phi.values.tolist() == phis  # union of the scenes' phi, assembled from 2-phi slabs
+            for name in ("pe_max", "mu", "status", "converged", "n_solves", "blocks", "wall_time"):
+                assert name in ds and ds[name].dims == ("eps", "phi"), name
+            assert ds.converged.values.all() and set(ds.status.values.ravel()) == {"converged"}
+            assert (ds.wall_time > 0).all() and (ds.n_solves >= 2).all()
+            assert ds.attrs["effect"] == effect and ds.attrs["grid_M"] == 50  # coarse, from the config
+            assert json.loads(ds.attrs["gitt_accuracy"])["points_per_block"] == 32
+            assert json.loads(ds.attrs["gitt_switches"])["kappa"] == 1.0
+            for key in PROVENANCE:
+                assert ds.attrs.get(key), key
+            assert len(ds.attrs["slabs"].split(", ")) == len(phis) // 2  # 2 phi per job
+    # the enskog effect is closed form: no dataset, no job
+    assert not list((gitt_run / "results/gitt").rglob("enskog*"))
+
+
+def test_fixed_pe_correlators_assembled_across_slabs(gitt_run):
+    with xr.open_dataset(gitt_run / "results/gitt/fixed_pe/full_eps0.85_pe2e-07_corr.nc") as ds:
+        assert ds.phi.values.tolist() == [0.1, 0.3, 0.5]
+        assert ds.phi_q.dims == ("eps", "phi", "pe", "t", "q")
+        for name in ("status", "converged", "iterations", "max_iterations", "blocks", "wall_time"):
+            assert name in ds, name
+        assert ds.converged.values.all() and (ds.iterations > 0).all()
+        # each point decays to ~0 before its own end of time (NaN after it)
+        for phi in ds.phi.values:
+            corr = ds.phi_q.sel(phi=phi).squeeze().sel(q=7.0, method="nearest").values
+            last = corr[np.isfinite(corr)][-1]
+            assert abs(last) < 1e-3 and corr[0] == pytest.approx(1.0, abs=1e-3)
+        assert ds.attrs["config_sha256"] and ds.attrs["git_commit"]
+
+
+def test_mct_dataset(gitt_run):
+    with xr.open_dataset(gitt_run / "results/mct/quiescent_correlators.nc") as ds:
+        assert ds.phi.values.tolist() == [0.5, 0.53]
+        assert np.allclose(sorted(1 - ds.eps.values), [1e-9, 0.15])
+        assert "phi_q" in ds and "status" in ds and ds.attrs["config_sha256"]
+
+
+def test_gitt_figures_exist_and_logs(gitt_run):
+    for scene in SCENES:
+        for ext in ("png", "pdf"):
+            path = gitt_run / f"results/figures/{scene}.{ext}"
+            assert path.exists() and path.stat().st_size > 5000, path
+    slab_logs = list((gitt_run / "results/logs").rglob("slab*.log"))
+    assert slab_logs and all("wrote results/gitt/slabs" in p.read_text() for p in slab_logs)
+    assert list((gitt_run / "results/benchmarks").rglob("slab*.tsv"))
+
+
+def test_cli_redraws_a_gitt_figure(gitt_run):
+    import subprocess
+    import sys
+
+    png = gitt_run / "results/figures/figPeSto.png"
+    png.unlink()
+    result = subprocess.run([sys.executable, "-m", "granflow", "figure", "figPeSto",
+                             "--config", str(gitt_run / "config.yaml"), "--config", str(TEST_CONFIG),
+                             "--workflow-dir", str(REPO / "workflow")],
+                            cwd=gitt_run, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert png.exists() and png.stat().st_size > 5000

@@ -1,0 +1,19 @@
+# Quiescent granular MCT correlators (issue 3): one job for the (eps, phi) of every MCT scene.
+
+MCT_CODE = ("mct/*.py", "api.py", "contact.py", "inelasticity.py", "variables.py", "io.py")
+
+
+rule mct_quiescent:
+    """Phi_q(t) of the quiescent granular MCT at every (eps, phi) the MCT scenes ask for."""
+    output:
+        gf_scenes.mct_path(),
+    params:
+        grid=gf_scenes.mct_grid(config),
+        code=code_hash(*MCT_CODE),
+    log:
+        "results/logs/mct_quiescent.log",
+    benchmark:
+        "results/benchmarks/mct_quiescent.tsv"
+    threads: 1
+    script:
+        "../scripts/mct_quiescent.py"

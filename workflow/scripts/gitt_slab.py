@@ -1,0 +1,45 @@
+"""Snakemake adapter: one phi slab of a GITT dataset (Bagnold or fixed-Pe grid) -> results/gitt/slabs/..."""
+
+import json
+
+import numpy as np
+
+import granflow
+from granflow.io import write_dataset
+from granflow.progress import configure_logging
+
+log = configure_logging(snakemake.log[0], f"gitt.{snakemake.rule}")  # noqa: F821 (injected by Snakemake)
+job = snakemake.params.job  # noqa: F821
+gitt_cfg = snakemake.config.get("gitt") or {}  # noqa: F821
+scheduler = gitt_cfg.get("scheduler", "synchronous")  # execution only: deliberately not a rule param
+threads = int(snakemake.threads)  # noqa: F821
+phi, eps = np.asarray(job["phi"]), float(job["eps"])
+accuracy = dict(job["accuracy"])
+rtol = float(accuracy.pop("pe_max_rtol", 1e-4))
+if isinstance(accuracy.get("grid"), list):
+    accuracy["grid"] = tuple(accuracy["grid"])
+options = {**accuracy, **job["switches"]}
+log.info("%s %s eps=%g: %d phi %s, scheduler %s (%d thread(s)), options %s", job["run"], job["effect"], eps,
+         phi.size, phi.tolist(), scheduler, threads, options)
+common = dict(effect=job["effect"], scheduler=scheduler, num_workers=threads)
+if job["run"] == "bagnold":
+    if "rtol" in accuracy:
+        raise ValueError("granflow.bagnold takes rtol as the Pe_max tolerance: the solver rtol cannot be set "
+                         "for Bagnold runs (use pe_max_rtol)")
+    ds = granflow.bagnold("gitt", phi, [eps], rtol=rtol, **common, **options)
+    title = f"granflow GITT Bagnold points, effect {job['effect']}, eps = {eps:g}"
+else:
+    ds = granflow.evaluate("gitt", phi, [eps], np.asarray(job["pe"]), keep_correlators=job["correlators"],
+                           **common, **options)
+    title = f"granflow GITT at fixed Pe {job['pe']}, effect {job['effect']}, eps = {eps:g}"
+ds.attrs.update(title=title, gitt_run=job["run"], gitt_accuracy=json.dumps(job["accuracy"], sort_keys=True),
+                gitt_switches=json.dumps(job["switches"], sort_keys=True), dask_scheduler=scheduler)
+n_bad = int((~ds["converged"].values).sum())
+log.info("done: %d of %d points converged, wall time %.1f s summed over points, statuses %s",
+         ds["converged"].size - n_bad, ds["converged"].size, float(ds["wall_time"].sum()),
+         dict(zip(*np.unique(ds["status"].values, return_counts=True))))
+if n_bad:
+    log.warning("%d point(s) not converged (kept, flagged by converged/status)", n_bad)
+write_dataset(ds, snakemake.output[0], config=job,  # noqa: F821
+              history=f"snakemake rule {snakemake.rule}, slab {job['slab']} of {job['stem']}")  # noqa: F821
+log.info("wrote %s", snakemake.output[0])  # noqa: F821

@@ -507,7 +507,8 @@ def draw_correlators(data: SceneData):
     ax.set_xscale("log")
     ax.set_xlabel("ω_c t")
     ax.set_ylabel(f"Φ_q(t), q σ = {q_used:.2f}" if q_used is not None else "Φ_q(t)")
-    ax.set_ylim(-0.02, 1.02)
+    low = min([-0.02] + [float(np.nanmin(line.get_ydata())) - 0.02 for line in ax.get_lines()])
+    ax.set_ylim(low, 1.02)  # the data's own range: underdamped gas correlators swing below zero
     pe_text = ", ".join(f"{p:g}" for p in scene.gitt.pe)
     ax.set_title(_wrap(f"{scene.figure}: {scene.title}") + f"\nε = {', '.join(f'{e:g}' for e in scene.eps)}, "
                  f"Pe = {pe_text}", fontsize=10)
@@ -543,22 +544,24 @@ def draw_regime_map_liquid_gas(data: SceneData):
     left.set_title("μ(φ) at Pe_max (GITT full); ★ interior maximum, △ maximum at the grid edge", fontsize=9)
     left.grid(alpha=0.3)
     left.legend(fontsize=8)
-    eps_arr = np.array([f[0] for f in found])
+    one_minus = 1.0 - np.array([f[0] for f in found])
     pm = np.array([f[1] for f in found])
     inner = np.array([f[3] for f in found], bool)
-    right.plot(eps_arr[inner], pm[inner], "o-", color="k", label="interior maximum (parabolic refinement)")
-    right.plot(eps_arr[~inner], pm[~inner], "^", ms=10, color="tab:red", mfc="none", mew=1.8,
-               label="no interior maximum: μ largest at the grid edge")
-    for e, p, _, interior in found:
-        right.annotate(f"{p:.3f}" if interior else f"edge {p:.2f}", (e, p), textcoords="offset points",
-                       xytext=(5, 6), fontsize=8)
+    right.plot(one_minus[inner], pm[inner], "o-", color="k", label="interior maximum (parabolic refinement)")
+    right.plot(one_minus[~inner], pm[~inner], "^", ms=10, color="tab:red", mfc="none", mew=1.8,
+               label=f"no interior maximum: μ largest at the grid edge φ = {float(scene.phi.max()):g}")
+    for x, (_, p, _, interior) in zip(one_minus, found):
+        if interior:
+            right.annotate(f"{p:.3f}", (x, p), textcoords="offset points", xytext=(5, 6), fontsize=8)
     right.axhspan(float(scene.phi.min()), float(scene.phi.max()), color="0.9", zorder=0, label="φ range computed")
     right.set_ylim(float(scene.phi.min()) - 0.03, float(scene.phi.max()) + 0.03)
+    right.set_xscale("log")
     right.margins(x=0.12)
-    right.set_xlabel("restitution coefficient ε")
+    right.set_xlabel("inelasticity 1 - ε")
     right.set_ylabel("φ of the maximum of μ(φ)")
-    right.set_title("liquid-gas transition: φ at the maximum of μ", fontsize=9)
-    right.grid(alpha=0.3)
+    right.set_title("liquid-gas transition: φ at the maximum of μ (ε = " +
+                    ", ".join(f"{f[0]:g}" for f in found) + ")", fontsize=9)
+    right.grid(alpha=0.3, which="both")
     right.legend(fontsize=8, loc="lower left")
     fig.suptitle(f"{scene.figure}: {scene.title}", fontsize=11)
     return fig

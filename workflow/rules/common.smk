@@ -45,11 +45,47 @@ def transitions_settings():
     }
 
 
+# --- GITT (gitt.smk) ------------------------------------------------------------------------
+
+GITT_DATASETS = gf_scenes.gitt_datasets(config)
+
+#: Package sources the GITT datasets depend on (an edit reruns their jobs).
+GITT_CODE = ("gitt/*.py", "mct/*.py", "bagnold.py", "parallel.py", "contact.py", "inelasticity.py",
+             "variables.py", "api.py", "io.py")
+
+
+def gitt_slab_settings(stem, slab):
+    """Rule params of one slab: the dataset settings with the slab's phi values."""
+    return GITT_DATASETS[stem].settings(int(slab))
+
+
+def gitt_dataset_settings(stem):
+    return GITT_DATASETS[stem].settings()
+
+
+def _slab_params(run, effect):
+    def params(wildcards):
+        return gitt_slab_settings(f"{run}/{effect}_{wildcards.tail}", wildcards.slab)
+
+    return params
+
+
+def _slab_runtime(run, effect):
+    """Minutes for a cluster job: ~2 s per Bagnold point, ~5 s per fixed-Pe point, with margin."""
+
+    def runtime(wildcards):
+        job = gitt_slab_settings(f"{run}/{effect}_{wildcards.tail}", wildcards.slab)
+        per_point = 2.0 if run == "bagnold" else 5.0
+        return max(10, int(10 * per_point * len(job["phi"]) * max(1, len(job["pe"])) / 60))
+
+    return runtime
+
+
 def all_targets():
     """Every model dataset, the transitions, the GITT and MCT datasets and both formats of every scene figure."""
     targets = [gf_scenes.model_path(m) for m in GAS_MODELS]
     targets.append(gf_scenes.transitions_path())
-    targets += [d.path for d in gf_scenes.gitt_datasets(config).values()]
+    targets += [d.path for d in GITT_DATASETS.values()]
     if gf_scenes.mct_grid(config):
         targets.append(gf_scenes.mct_path())
     for name in SCENES:

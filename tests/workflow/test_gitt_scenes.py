@@ -76,3 +76,23 @@ def test_locate_maximum():
     valid[-1] = False  # an unconverged point is not a maximum
     assert locate_maximum(phi, phi ** 2, valid)[0] == pytest.approx(phi[-2])
     assert np.isnan(locate_maximum(phi, phi, np.zeros_like(phi, bool))[0])
+
+
+def test_regime_map_draws_interior_and_edge_maxima(config):
+    """draw_regime_map_liquid_gas on synthetic Bagnold data: one eps with an interior maximum, one without."""
+    import xarray as xr
+
+    from granflow.plotting import SceneData, draw_regime_map_liquid_gas
+
+    scene = scenes.load_scenes(config)["regime_map_liquid_gas"]
+    results = {}
+    for (effect, eps), path in scenes.scene_gitt_datasets(scene).items():
+        mu = 1.0 - (scene.phi - 0.41) ** 2 if eps < 0.9 else scene.phi ** 2
+        results[path] = xr.Dataset({"mu": (("eps", "phi"), mu[None, :]),
+                                    "converged": (("eps", "phi"), np.ones((1, scene.phi.size), bool))},
+                                   coords={"eps": [eps], "phi": scene.phi})
+    fig = draw_regime_map_liquid_gas(SceneData(scene, results=results))
+    right = fig.axes[1]
+    interior, edge = right.get_lines()[:2]
+    assert np.allclose(interior.get_ydata(), 0.41, atol=1e-9) and len(interior.get_xdata()) == 2
+    assert np.allclose(edge.get_ydata(), scene.phi.max()) and len(edge.get_xdata()) == 2

@@ -65,7 +65,7 @@ def _gas_bagnold(model, phi, d, options):
     return out
 
 
-def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", rtol: float = 1e-4,
+def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", pe_max_rtol: float = 1e-4,
             scheduler: str = "synchronous", num_workers: int | None = None, **options) -> xr.Dataset:
     """The Bagnold point of ``model`` on a (phi, eps) grid.
 
@@ -77,8 +77,8 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", rtol: fl
         As in :func:`granflow.evaluate` (arrays become dimensions).
     effect : {"full", "kernel", "enskog"}
         GITT stress terms (``enskog`` is closed form and runs no solver).
-    rtol : float
-        Relative tolerance on Pe_max (GITT).
+    pe_max_rtol : float
+        Relative tolerance on Pe_max (GITT); the solver's own ``rtol`` is an accuracy option.
     scheduler, num_workers
         How the GITT points are spread (:func:`granflow.parallel.map_points`).
     **options
@@ -105,7 +105,7 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", rtol: fl
         raise TypeError(f"unknown GITT options: {sorted(rest)}")
     phis, ds_ = np.atleast_1d(phi_in), np.atleast_1d(d_in)
     items = [(a, b, float(p), float(1.0 - dd)) for a, dd in enumerate(ds_) for b, p in enumerate(phis)]
-    results = map_points(lambda it: bagnold_point(it[2], it[3], effect, switches, accuracy, rtol),
+    results = map_points(lambda it: bagnold_point(it[2], it[3], effect, switches, accuracy, pe_max_rtol),
                          items, scheduler, num_workers, label=f"bagnold gitt {effect}")
     shape = (ds_.size, phis.size)
     data = {}
@@ -122,7 +122,7 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", rtol: fl
             arr[it[:2]] = res[key]
         data[name] = (("eps", "phi"), arr.astype(str), {"long_name": name.replace("_", " "), "units": "1", "description": desc})
     out = xr.Dataset(data, coords={"phi": ("phi", phis), "eps": ("eps", 1.0 - ds_), "d": ("eps", ds_)},
-                     attrs={"model": "gitt", "effect": effect, "pe_max_rtol": rtol, **switches.as_attrs(), **accuracy.as_attrs()})
+                     attrs={"model": "gitt", "effect": effect, "pe_max_rtol": pe_max_rtol, **switches.as_attrs(), **accuracy.as_attrs()})
     for name, attrs in coordinate_attrs().items():
         if name in out.coords:
             out[name].attrs.update(attrs)

@@ -36,7 +36,7 @@ def point_record(ds) -> dict:
         if var.ndim:
             raise ValueError(f"{name} is not a single value (dims {var.dims}); give scalar --phi/--eps")
         value = var.values.item()
-        record[name] = value if isinstance(value, str) else _float(value)
+        record[name] = value if isinstance(value, (str, bool)) else _float(value)
     for key in ("model", "convention", "variant"):
         if key in ds.attrs and key not in record:
             record[key] = str(ds.attrs[key])

@@ -23,10 +23,7 @@ log.info("%s %s eps=%g: %d phi %s, scheduler %s (%d thread(s)), options %s", job
          phi.size, phi.tolist(), scheduler, threads, options)
 common = dict(effect=job["effect"], scheduler=scheduler, num_workers=threads)
 if job["run"] == "bagnold":
-    if "rtol" in accuracy:
-        raise ValueError("granflow.bagnold takes rtol as the Pe_max tolerance: the solver rtol cannot be set "
-                         "for Bagnold runs (use pe_max_rtol)")
-    ds = granflow.bagnold("gitt", phi, [eps], rtol=rtol, **common, **options)
+    ds = granflow.bagnold("gitt", phi, [eps], pe_max_rtol=rtol, **common, **options)
     title = f"granflow GITT Bagnold points, effect {job['effect']}, eps = {eps:g}"
 else:
     ds = granflow.evaluate("gitt", phi, [eps], np.asarray(job["pe"]), keep_correlators=job["correlators"],

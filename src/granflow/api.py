@@ -19,7 +19,7 @@ import xarray as xr
 
 from .inelasticity import resolve_d
 
-__all__ = ["evaluate", "sweep", "register", "MODELS", "model_variants", "coordinate_attrs"]
+__all__ = ["evaluate", "sweep", "register", "MODELS", "model_variants", "coordinate_attrs", "label_grid"]
 
 #: name -> "module:function" of its evaluator, imported lazily so that
 #: ``import granflow`` stays light (the MCT solver may compile on import).
@@ -65,6 +65,21 @@ def coordinate_attrs() -> dict[str, dict[str, str]]:
     }
 
 
+def label_grid(ds: xr.Dataset, phi: np.ndarray, d: np.ndarray) -> xr.Dataset:
+    """Attach the ``phi``, ``eps`` and ``d`` coordinates (with CF attributes) to a model Dataset on the
+    ``(eps, phi)`` grid, and squeeze the dimension of a scalar input."""
+    ds = ds.assign_coords(phi=("phi", np.atleast_1d(phi)), eps=("eps", 1.0 - np.atleast_1d(d)),
+                          d=("eps", np.atleast_1d(d)))
+    for name, attrs in coordinate_attrs().items():
+        if name in ds.coords:
+            ds[name].attrs.update(attrs)
+    if np.ndim(phi) == 0:
+        ds = ds.squeeze("phi")
+    if np.ndim(d) == 0:
+        ds = ds.squeeze("eps")
+    return ds
+
+
 def evaluate(model: str, phi, eps=None, pe=None, *, d=None, **options) -> xr.Dataset:
     """Evaluate one model at packing fractions ``phi`` and restitution ``eps`` (or ``d = 1 - eps``).
 
@@ -98,19 +113,7 @@ def evaluate(model: str, phi, eps=None, pe=None, *, d=None, **options) -> xr.Dat
     kwargs = dict(options)
     if pe is not None:
         kwargs["pe"] = np.atleast_1d(np.asarray(pe, dtype=float))
-    ds = _evaluator(model)(np.atleast_1d(phi_in), np.atleast_1d(d_in), **kwargs)
-    ds = ds.assign_coords(
-        phi=("phi", np.atleast_1d(phi_in)),
-        eps=("eps", 1.0 - np.atleast_1d(d_in)),
-        d=("eps", np.atleast_1d(d_in)),
-    )
-    for name, attrs in coordinate_attrs().items():
-        if name in ds.coords:
-            ds[name].attrs.update(attrs)
-    if phi_in.ndim == 0:
-        ds = ds.squeeze("phi")
-    if d_in.ndim == 0:
-        ds = ds.squeeze("eps")
+    ds = label_grid(_evaluator(model)(np.atleast_1d(phi_in), np.atleast_1d(d_in), **kwargs), phi_in, d_in)
     if pe is not None and np.ndim(pe) == 0 and "pe" in ds.dims:
         ds = ds.squeeze("pe")
     ds.attrs.setdefault("model", model)

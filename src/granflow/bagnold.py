@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .api import coordinate_attrs, evaluate
+from .api import evaluate, label_grid
 from .contact import chi_cs
 from .inelasticity import resolve_d
 from .parallel import map_points
@@ -121,13 +121,7 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", pe_max_r
         for it, res in zip(items, results):
             arr[it[:2]] = res[key]
         data[name] = (("eps", "phi"), arr.astype(str), {"long_name": name.replace("_", " "), "units": "1", "description": desc})
-    out = xr.Dataset(data, coords={"phi": ("phi", phis), "eps": ("eps", 1.0 - ds_), "d": ("eps", ds_)},
-                     attrs={"model": "gitt", "effect": effect, "pe_max_rtol": pe_max_rtol, **switches.as_attrs(), **accuracy.as_attrs()})
-    for name, attrs in coordinate_attrs().items():
-        if name in out.coords:
-            out[name].attrs.update(attrs)
-    if phi_in.ndim == 0:
-        out = out.squeeze("phi")
-    if d_in.ndim == 0:
-        out = out.squeeze("eps")
+    out = xr.Dataset(data, attrs={"model": "gitt", "effect": effect, "pe_max_rtol": pe_max_rtol,
+                                  **switches.as_attrs(), **accuracy.as_attrs()})
+    out = label_grid(out, phi_in, d_in)
     return out

@@ -47,14 +47,18 @@ def _cmd_eval(args) -> int:
     from .api import evaluate
 
     options = {k: v for k, v in (("convention", args.convention), ("variant", args.variant)) if v is not None}
-    ds = evaluate(args.model, args.phi, eps=args.eps, d=args.d, **options)
+    return _print_point(evaluate(args.model, args.phi, eps=args.eps, d=args.d, **options), args.json)
+
+
+def _print_point(ds, as_json: bool) -> int:
+    """Print a 0-d Dataset as one JSON object, or one ``name = value  long_name`` line per variable."""
     record = point_record(ds)
-    if args.json:
+    if as_json:
         print(json.dumps(record, sort_keys=False))
     else:
         for name, value in record.items():
             attrs = ds[name].attrs if name in ds.variables else {}
-            print(f"{name:>12} = {value}  {attrs.get('long_name', '')}")
+            print(f"{name:>14} = {value}  {attrs.get('long_name', '')}")
     return 0
 
 
@@ -64,14 +68,7 @@ def _cmd_bagnold(args) -> int:
     options = {k: v for k, v in (("convention", args.convention), ("variant", args.variant)) if v is not None}
     if args.model == "gitt":
         options["effect"] = args.effect
-    ds = bagnold(args.model, args.phi, eps=args.eps, d=args.d, **options)
-    record = point_record(ds)
-    if args.json:
-        print(json.dumps(record, sort_keys=False))
-    else:
-        for name, value in record.items():
-            print(f"{name:>14} = {value}")
-    return 0
+    return _print_point(bagnold(args.model, args.phi, eps=args.eps, d=args.d, **options), args.json)
 
 
 def _jsonable(obj):

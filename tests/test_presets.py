@@ -5,8 +5,9 @@ import inspect
 import numpy as np
 import pytest
 
-import granflow
 from granflow import presets
+from granflow.bagnold import bagnold as bagnold_api
+from granflow.gitt.bagnold import bagnold_point
 from granflow.gitt.correlators import DEFAULT_SETTINGS
 from granflow.gitt.rheology import Accuracy
 from granflow.mct.statics import grid_from_name
@@ -19,16 +20,27 @@ def test_every_preset_sets_every_knob():
         assert presets.resolve(name) == presets.PRESETS[name]
 
 
-def test_default_is_the_current_gitt_default():
-    r = presets.resolve()
+def test_legacy_is_the_current_gitt_default():
+    r = presets.resolve("legacy")
     acc, pe_rtol = presets.to_accuracy(r)
     ref = Accuracy()
     assert grid_from_name(acc.grid) == grid_from_name(ref.grid) == grid_from_name("standard")
     assert acc.solver == ref.solver == SolverSettings(**DEFAULT_SETTINGS)
-    bagnold_rtol = inspect.signature(granflow.bagnold).parameters["rtol"].default
-    assert pe_rtol == bagnold_rtol == 1e-4
+    api_rtol = inspect.signature(bagnold_api).parameters["pe_max_rtol"].default
+    point_rtol = inspect.signature(bagnold_point).parameters["rtol"].default
+    assert pe_rtol == api_rtol == point_rtol == 1e-4
     assert (r["points_per_block"], r["h0"], r["decay_threshold"], r["rtol"], r["atol"]) == (64, 1e-6, 1e-6, 1e-9, 1e-12)
     assert presets.q_cutoff(r) == pytest.approx(40.0)
+
+
+def test_default_differs_from_legacy_in_the_measured_knobs_only():
+    d, legacy = presets.resolve(), presets.resolve("legacy")
+    changed = {k for k in presets.KNOBS if d[k] != legacy[k]}
+    assert changed == {"grid_m", "grid_dq", "points_per_block", "h0"}
+    assert (d["grid_m"], d["grid_dq"], d["points_per_block"]) == (200, 0.2, 512)
+    ref, fast = presets.resolve("reference"), presets.resolve("fast")
+    assert fast["points_per_block"] <= d["points_per_block"] <= ref["points_per_block"]
+    assert fast["grid_dq"] >= d["grid_dq"] >= ref["grid_dq"]
 
 
 def test_every_preset_keeps_the_model_cutoff_and_builds_solver_settings():
@@ -68,7 +80,8 @@ def test_a_table_from_config_completes_partial_entries():
     r = presets.resolve("default", table=table)
     assert r["points_per_block"] == 256 and r["h0"] == presets.PRESETS["default"]["h0"]
     t = presets.resolve("talk", table=table)
-    assert (t["grid_m"], t["grid_dq"]) == (50, 0.8) and t["points_per_block"] == 64
+    assert (t["grid_m"], t["grid_dq"]) == (50, 0.8)
+    assert t["points_per_block"] == presets.PRESETS["default"]["points_per_block"]
     with pytest.raises(ValueError, match="unknown preset 'fast'"):
         presets.resolve("fast", table=table)
     with pytest.raises(ValueError, match="unknown accuracy knob"):
@@ -76,16 +89,16 @@ def test_a_table_from_config_completes_partial_entries():
 
 
 def test_options_for_evaluate_bagnold_and_config():
-    r = presets.resolve("default")
+    r = presets.resolve("legacy")
     opts = presets.gitt_options(r)
     acc, rest = Accuracy.from_options(opts)
     assert not rest and acc.solver == Accuracy().solver
     cfg = presets.config_accuracy(r)
     assert {"grid", "points_per_block", "h0", "t_max", "decay_threshold", "pe_max_rtol"} <= set(cfg)
-    b = presets.bagnold_options(r)
-    assert b["rtol"] == 1e-4 and "atol" in b
-    with pytest.raises(ValueError, match="Pe_max tolerance"):
-        presets.bagnold_options(presets.resolve("default", {"rtol": 1e-6}))
+    b = presets.bagnold_options(presets.resolve("fast", {"rtol": 1e-6}))
+    assert b["pe_max_rtol"] == 1e-3 and b["rtol"] == 1e-6
+    params = inspect.signature(bagnold_api).parameters
+    assert "pe_max_rtol" in params and "rtol" not in params   # the solver rtol travels in **options
 
 
 def test_scale_grid_and_presets_dataset():
@@ -98,3 +111,15 @@ def test_scale_grid_and_presets_dataset():
     for v in ds.data_vars:
         assert {"units", "long_name", "description"} <= set(ds[v].attrs), v
     assert np.allclose(ds.q_cutoff, 40.0)
+
+
+def test_options_drive_granflow_bagnold_and_evaluate_like_to_accuracy():
+    import granflow
+
+    r = presets.resolve("legacy", {"grid": (30, 40.0 / 30), "points_per_block": 32, "rtol": 1e-8})
+    acc, pe_rtol = presets.to_accuracy(r)
+    direct = bagnold_point(0.4, 0.85, "full", None, acc, pe_rtol)
+    ds = bagnold_api("gitt", 0.4, 0.85, **presets.bagnold_options(r))
+    assert float(ds.pe_max) == direct["pe_max"] and ds.attrs["solver_rtol"] == 1e-8
+    ev = granflow.evaluate("gitt", 0.4, 0.85, direct["pe_max"], **presets.gitt_options(r))
+    assert float(ev.mu) == pytest.approx(direct["mu"], rel=1e-12)

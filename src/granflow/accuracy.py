@@ -50,7 +50,7 @@ from typing import Mapping, Sequence
 import numpy as np
 import xarray as xr
 
-from .presets import KNOBS, resolve, to_accuracy
+from .presets import KNOBS, resolve, to_accuracy  # noqa: F401 (resolve re-exported for scripts)
 from .variables import Variable
 
 __all__ = ["STUDY", "CHEAP_STUDY", "GAS_STUDY", "REGIMES", "OBSERVABLES", "knob_setting", "study",
@@ -98,8 +98,8 @@ CHEAP_STUDY: dict = {
 
 #: the gas-model scan study: n_scan values (the last is the reference), eps values, cases (None: all).
 GAS_STUDY: dict = {
-    "n_scan": [75, 150, 300, 600, 1200, 4800],
-    "eps": [0.85, 0.99, 0.9999],
+    "n_scan": [40, 75, 150, 300, 600, 1200, 4800],
+    "eps": {"start": 0.5, "stop": 0.9999, "num": 40, "spacing": "log_d"},
     "conventions": ["paper"],
     "cases": None,
     "phi_range": [1e-3, 0.6],
@@ -508,14 +508,18 @@ def gas_scan_study(config: Mapping | None = None) -> xr.Dataset:
 
     ``config`` replaces keys of :data:`GAS_STUDY` (``n_scan`` list, the largest is the reference;
     ``eps``; ``conventions``; ``cases``: list of [model, variant] or None for all; ``phi_range``;
-    ``repeats``).  Returns dims ``(n_scan, convention, case, eps, minimum)``: ``phi_min``,
-    ``error_phi_min`` (absolute distance to the nearest reference minimum... of the reference's
-    minima, NaN padding), ``n_minima``, ``missed_minima``, and per ``n_scan``: ``wall_time``,
-    ``max_error_phi_min``, ``total_missed``.
+    ``repeats``; ``eps`` is a grid specification as in ``config.yaml``).  Returns dims
+    ``(n_scan, convention, case, eps, minimum)``: ``phi_min``, ``error_phi_min`` (for each minimum of
+    the reference, the distance to the nearest one found; NaN padding), ``n_minima``,
+    ``missed_minima``; ``(n_scan, convention, case, threshold)``: ``eps_threshold`` and its error; and
+    per ``n_scan``: ``wall_time``, ``max_error_phi_min``, ``max_error_eps_threshold``, ``total_missed``.
     """
     from .transitions import gas_transitions
 
+    from .scenes import grid_values
+
     cfg = _config(config, GAS_STUDY)
+    cfg["eps"] = [float(e) for e in grid_values(cfg["eps"])]
     n_values = sorted(int(n) for n in cfg["n_scan"])
     cases = [tuple(c) for c in cfg["cases"]] if cfg.get("cases") else None
     runs, walls = {}, {}
@@ -540,8 +544,23 @@ def gas_scan_study(config: Mapping | None = None) -> xr.Dataset:
             err[(a,) + idx + (slice(0, e.size),)] = e
             missed[(a,) + idx] = miss + max(0, int(np.sum(np.isfinite(r.phi_min.values[idx]))) -
                                             int(np.sum(np.isfinite(ref.phi_min.values[idx]))))
+    n_thr = max(r.sizes["threshold"] for r in runs.values())
+    thr = np.full((len(n_values),) + ref.eps_threshold.shape[:2] + (n_thr,), np.nan)
+    thr_err = np.full_like(thr, np.nan)
+    for a, n in enumerate(n_values):
+        r = runs[n]
+        thr[a, ..., : r.sizes["threshold"]] = r.eps_threshold.values
+        for idx in np.ndindex(*thr.shape[1:3]):
+            e, _ = _match_minima(r.eps_threshold.values[idx], ref.eps_threshold.values[idx])
+            thr_err[(a,) + idx + (slice(0, e.size),)] = e
     dims = ("n_scan", "convention", "case", "eps", "minimum")
+    tdims = ("n_scan", "convention", "case", "threshold")
     out = xr.Dataset({
+        "eps_threshold": (tdims, thr, {"units": "1", "long_name": "restitution coefficient where a minimum appears or disappears",
+                                       "description": "gas_transitions eps_threshold at this n_scan; undefined (NaN) padding"}),
+        "error_eps_threshold": (tdims, thr_err, {"units": "1", "long_name": "error of the threshold eps",
+                                                 "description": "|eps* - eps*_ref| for each reference threshold, nearest found; "
+                                                                "undefined (NaN) padding or none found"}),
         "phi_min": (dims, phi_min, {"units": "1", "long_name": "packing fraction of the minimum of mu",
                                     "description": "gas_transitions phi_min at this n_scan; undefined (NaN) beyond n_minima"}),
         "error_phi_min": (dims, err, {"units": "1", "long_name": "error of the located minimum",
@@ -554,11 +573,13 @@ def gas_scan_study(config: Mapping | None = None) -> xr.Dataset:
                       {"units": "s", "long_name": "wall time of gas_transitions", "description": f"median of {cfg.get('repeats', 1)} runs"}),
     }, coords={"n_scan": ("n_scan", n_values, {"units": "1", "long_name": "phi scan points"}),
                "convention": ref.convention, "case": ref.case, "eps": ref.eps,
-               "minimum": ("minimum", np.arange(n_min))},
+               "minimum": ("minimum", np.arange(n_min)), "threshold": ("threshold", np.arange(n_thr))},
         attrs={"title": "gas-model minima of mu(phi) against the phi scan density", "source": "granflow.accuracy",
                "reference_n_scan": n_values[-1], "phi_range": list(map(float, cfg["phi_range"]))})
     out["max_error_phi_min"] = out.error_phi_min.max(dims[1:]).fillna(0.0).assign_attrs(
         {"units": "1", "long_name": "largest error of the located minima", "description": "max over cases, eps, minima"})
+    out["max_error_eps_threshold"] = out.error_eps_threshold.max(tdims[1:]).fillna(0.0).assign_attrs(
+        {"units": "1", "long_name": "largest error of the threshold eps", "description": "max over cases and thresholds"})
     out["total_missed"] = out.missed_minima.sum(dims[1:4]).assign_attrs(
         {"units": "1", "long_name": "minima missed or spurious", "description": "sum over cases and eps"})
     return out
@@ -617,7 +638,7 @@ def main(argv=None) -> None:
     elif args.cmd == "gas":
         ds = gas_scan_study()
         ds.to_netcdf(args.out)
-        print(ds[["wall_time", "max_error_phi_min", "total_missed"]].to_dataframe().to_string())
+        print(ds[["wall_time", "max_error_phi_min", "max_error_eps_threshold", "total_missed"]].to_dataframe().to_string())
     elif args.cmd == "table":
         print(summary_table(xr.load_dataset(args.path)))
 

@@ -1,4 +1,4 @@
-"""Accuracy presets ``fast``, ``default`` and ``reference`` for every numerical knob (issue 6 §1).
+"""Accuracy presets ``fast``, ``default``, ``reference`` (and ``legacy``) for every numerical knob (issue 6 §1).
 
 A preset is a plain dict of knobs (below).  :func:`resolve` picks one by name from a table (the
 built-in :data:`PRESETS`, or one read from ``config.yaml``) and applies overrides;
@@ -27,27 +27,41 @@ Knobs
 
 The presets and why (measured by :mod:`granflow.accuracy`, ``python -m granflow.accuracy``;
 errors are the largest relative error over the six hard points phi = 0.05, 0.40, 0.55 x eps = 0.85,
-0.99, in the Bagnold state and at Pe = 1e-5; see ``benchmarks/README.md`` for the table)
+0.99, in the Bagnold state and at Pe = 1e-5, against ``reference``; tables in ``benchmarks/README.md``)
 -------------------------------------------------------------------------------------------------
-The dominant knob by far is the number of points per block N: in the gas (phi = 0.05) the weakly
-damped sound modes ``Omega_q ~ q`` up to q = 40 oscillate with period ~0.16 while the correlator
-lives to t ~ 1/gammadot ~ 10-20, and the time-doubling step ``h = 2 t / N`` only resolves them for
-large N.  The error in mu falls from ~5 % at N = 64 to ~0.2 % at N = 512 (first order in 1/N there,
-the N^-2 of the scheme only sets in late).  The wavenumber spacing at fixed cutoff comes second
-(~1 % at phi = 0.55 and low Pe for the standard grid against dq = 0.2); h0, the iteration
-tolerance and the decay threshold matter little once h0 <= 1e-6, rtol <= 1e-6 and
-decay_threshold <= 1e-4.  The cutoff ``M dq`` is *not* converged (mu grows by several per cent
-from 40 to 48): it is part of the model (the standard Franosch et al. cutoff, physics.md §5), not a
-numerical knob, so every preset keeps ``M dq = 40``.
+Two knobs matter; the others do not at the hard points:
 
-* ``reference``: grid (200, 0.2), N = 512, h0 = 1e-7, rtol = 1e-9, atol = 1e-12,
-  decay_threshold = 1e-8, pe_max_rtol = 1e-7; the finest that the study can afford (N = 1024 at
-  M = 200 costs ~12 s a solve, ~1 min a Bagnold point in the gas).  Its own error, from N = 512
-  against 1024 at M = 100, is ~0.3 % in mu at (0.05, 0.99) and < 0.02 % at the other points.
-* ``default``: the current GITT defaults (standard grid, N = 64, h0 = 1e-6, decay 1e-6, rtol 1e-9,
-  atol 1e-12, pe_max_rtol 1e-4) *unchanged*, although they miss the 0.1 % target: see
-  :data:`RECOMMENDED` and the report in ``benchmarks/README.md`` for what it costs to meet it.
-* ``fast``: the cheapest settings found; see ``benchmarks/README.md`` for its measured errors.
+* points per block N, in the gas: at phi = 0.05 the weakly damped sound modes ``Omega_q ~ q`` (up
+  to q = 40, period ~0.16) outlive many doublings of the time step ``h = 2 t / N``; mu at low Pe is
+  5 % off at N = 64, 3 % at 128, 1.2 % at 256, 0.4 % at 384 (roughly ~1/N).  In the liquid N = 128
+  is already within 0.05 %.
+* the wavenumber spacing at fixed cutoff, in the liquid: the standard grid (M = 100, dq = 0.4) is
+  0.7 % off the dq = 0.2 grid at phi = 0.55 (M = 50: 7 %).
+* h0 = 1e-5 ... 1e-7, rtol 1e-6 ... 1e-9 and decay_threshold 1e-3 ... 1e-8 change mu by < 1e-4.
+* the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu and Pe_max by 3-4 %): it is part of the
+  model (the standard Franosch et al. cutoff, physics.md §5), not a numerical knob, and every preset
+  keeps ``M dq = 40``.
+
+Presets:
+
+* ``reference``: grid (200, 0.2), N = 512, h0 = 1e-7, decay_threshold = 1e-8, pe_max_rtol = 1e-7
+  (rtol 1e-9 as everywhere: tighter changes nothing).  The finest the study affords (N = 1024 at
+  M = 200 costs ~12 s a solve).  Its own error, from N = 1024, is reported in benchmarks/README.md;
+  it is largest in the gas (phi = 0.05), where the N sequence has not converged.
+* ``default``: grid (200, 0.2) ("fine"), N = 512, h0 = 1e-5, decay_threshold = 1e-6,
+  pe_max_rtol = 1e-4: within 0.1 % of the reference (measured ~1e-4), ~20 x the cost of ``legacy``.
+  **Changed** from the current GITT defaults, which miss 0.1 % by a factor 50 (5.1 % in mu, 2.4 %
+  in Pe_max, in the gas at low Pe): N = 512 fixes the gas, dq = 0.2 the liquid.
+* ``fast``: standard grid (100, 0.4), N = 384, h0 = 1e-5, decay_threshold = 1e-4, pe_max_rtol = 1e-3:
+  within 1 % of the reference (~0.75 % in mu, ~0.5 % in Pe_max), ~5 x the cost of ``legacy``.
+  N = 256 would miss 1 % in the gas.
+* ``legacy``: the current GITT defaults (granflow.gitt.correlators.DEFAULT_SETTINGS, SolverSettings
+  tolerances, Bagnold rtol 1e-4; what config.yaml ``gitt.accuracy`` holds today): a quick look only.
+
+Scene grid densities are not accuracy-tested (their cost is linear in the number of points,
+``benchmarks/scaling.py``): ``fast`` halves the config.yaml grids, ``reference`` doubles them.  The gas
+minima of mu(phi) are located by Brent to ~3e-8 from any scan of >= 40 points at no extra cost
+(``gas_scan_study``), so ``n_scan`` only needs to be dense enough not to miss a shallow minimum.
 """
 
 from __future__ import annotations
@@ -59,7 +73,7 @@ from typing import Mapping
 import numpy as np
 import xarray as xr
 
-__all__ = ["KNOBS", "PRESETS", "RECOMMENDED", "PRESET_NAMES", "resolve", "to_accuracy", "gitt_options",
+__all__ = ["KNOBS", "PRESETS", "PRESET_NAMES", "resolve", "to_accuracy", "gitt_options",
            "config_accuracy", "bagnold_options", "scale_grid", "q_cutoff", "presets_dataset"]
 
 #: knob -> (type, units, long name, description)
@@ -82,16 +96,17 @@ KNOBS: dict[str, tuple[type, str, str, str]] = {
 
 _SOLVER = ("points_per_block", "h0", "t_max", "rtol", "atol", "max_iterations", "decay_threshold")
 
-#: the built-in table; ``default`` is the current GITT default (granflow.gitt.correlators.DEFAULT_SETTINGS,
-#: SolverSettings tolerances, bagnold rtol 1e-4) and the current config.yaml scene grids.
+#: the built-in table (see the module docstring for the measurements behind it); ``legacy`` is the current
+#: GITT default (granflow.gitt.correlators.DEFAULT_SETTINGS, SolverSettings tolerances, bagnold rtol 1e-4)
+#: and the current config.yaml scene grids.
 PRESETS: dict[str, dict] = {
     "fast": {
-        "grid_m": 50, "grid_dq": 0.8, "points_per_block": 128, "h0": 1e-6, "t_max": 1e10, "rtol": 1e-9,
+        "grid_m": 100, "grid_dq": 0.4, "points_per_block": 384, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-4, "pe_max_rtol": 1e-3,
         "phi_density": 0.5, "pe_density": 0.5, "eps_density": 0.5, "n_scan": 300,
     },
     "default": {
-        "grid_m": 100, "grid_dq": 0.4, "points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "rtol": 1e-9,
+        "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
@@ -100,11 +115,11 @@ PRESETS: dict[str, dict] = {
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7,
         "phi_density": 2.0, "pe_density": 2.0, "eps_density": 2.0, "n_scan": 4800,
     },
-}
-
-#: what the study says ``default`` should become to meet 0.1 % (not applied: the lead decides).
-RECOMMENDED: dict[str, dict] = {
-    "default": {"points_per_block": 512},
+    "legacy": {
+        "grid_m": 100, "grid_dq": 0.4, "points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "rtol": 1e-9,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4,
+        "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
+    },
 }
 
 PRESET_NAMES = tuple(PRESETS)
@@ -214,22 +229,12 @@ def config_accuracy(resolved: Mapping) -> dict:
 
 
 def bagnold_options(resolved: Mapping) -> dict:
-    """Keyword options of ``granflow.bagnold("gitt", ...)``: ``rtol`` there is the Pe_max tolerance.
+    """Keyword options of ``granflow.bagnold("gitt", ...)``: :func:`gitt_options` plus ``pe_max_rtol``.
 
-    ``granflow.bagnold`` takes ``rtol`` for Pe_max, so the *solver* rtol cannot be passed through it and
-    stays at the SolverSettings default (1e-9).  A resolved solver rtol other than that raises
-    ValueError: use ``granflow.gitt.bagnold.bagnold_point(..., accuracy=to_accuracy(r)[0], rtol=...)``.
+    The same mapping as :func:`config_accuracy` (``granflow.bagnold`` names the Pe_max tolerance
+    ``pe_max_rtol``, so the solver ``rtol`` passes through as an accuracy option).
     """
-    from .mct.timedoubling import SolverSettings
-
-    default_rtol = SolverSettings.__dataclass_fields__["rtol"].default
-    if not math.isclose(resolved["rtol"], default_rtol, rel_tol=1e-12):
-        raise ValueError(f"granflow.bagnold cannot take a solver rtol (its rtol is the Pe_max tolerance): solver rtol "
-                         f"{resolved['rtol']:g} != {default_rtol:g}; call granflow.gitt.bagnold.bagnold_point with "
-                         "accuracy=to_accuracy(resolved)[0] instead")
-    opts = gitt_options(resolved)
-    opts.pop("rtol")
-    return {**opts, "rtol": float(resolved["pe_max_rtol"])}
+    return config_accuracy(resolved)
 
 
 def scale_grid(spec, density: float):

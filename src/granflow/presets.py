@@ -38,7 +38,7 @@ Two knobs matter; the others do not at the hard points:
 * the wavenumber spacing at fixed cutoff, in the liquid: the standard grid (M = 100, dq = 0.4) is
   0.7 % off the dq = 0.2 grid at phi = 0.55 (M = 50: 7 %).
 * h0 = 1e-5 ... 1e-7, rtol 1e-6 ... 1e-9 and decay_threshold 1e-3 ... 1e-8 change mu by < 1e-4.
-* the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu and Pe_max by 3-4 %): it is part of the
+* the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu by up to 9 %, Pe_max by 4 %): it is part of the
   model (the standard Franosch et al. cutoff, physics.md §5), not a numerical knob, and every preset
   keeps ``M dq = 40``.
 
@@ -46,8 +46,8 @@ Presets:
 
 * ``reference``: grid (200, 0.2), N = 512, h0 = 1e-7, decay_threshold = 1e-8, pe_max_rtol = 1e-7
   (rtol 1e-9 as everywhere: tighter changes nothing).  The finest the study affords (N = 1024 at
-  M = 200 costs ~12 s a solve).  Its own error, from N = 1024, is reported in benchmarks/README.md;
-  it is largest in the gas (phi = 0.05), where the N sequence has not converged.
+  M = 200 costs ~12 s a solve).  Its own error, from N = 1024 at phi = 0.05 (the only points where
+  N still matters): 0.63 % in mu at low Pe, 0.01-0.22 % in the Bagnold mu, 0.04-0.24 % in Pe_max.
 * ``default``: grid (200, 0.2) ("fine"), N = 512, h0 = 1e-5, decay_threshold = 1e-6,
   pe_max_rtol = 1e-4: within 0.1 % of the reference (measured ~1e-4), ~20 x the cost of ``legacy``.
   **Changed** from the current GITT defaults, which miss 0.1 % by a factor 50 (5.1 % in mu, 2.4 %

@@ -1,8 +1,8 @@
 """Regime transitions of the gas models: the minima of mu(phi) (dilute gas -> dense gas).
 
 For each gas model, variant and convention, and for every eps of a grid, every
-interior minimum of ``mu(phi)`` is located by a fine scan refined with Brent's
-method, and its depth (prominence: the rise of mu to the lower of the two bounding
+interior minimum of ``mu(phi)`` is located by a fine scan of the slope ``d mu/d phi`` (a sign change
+from - to +) refined with Brent's root finder on the slope, and its depth (prominence: the rise of mu to the lower of the two bounding
 maxima or scan ends) is recorded.  The minima are shallow (about 0.3 % within
 +-0.03 of the minimum, physics.md K hard spot 4), so depth matters as much as
 location.  Where the number of minima changes between neighbouring eps values,
@@ -47,29 +47,29 @@ def mu_function(model: str, variant: str, convention: str):
     return lambda phi, d: module.values(np.asarray(phi, dtype=float), np.asarray(d, dtype=float), convention, variant)["mu"]
 
 
-def _interior_minima(mu: np.ndarray) -> np.ndarray:
-    return np.flatnonzero((mu[1:-1] < mu[:-2]) & (mu[1:-1] <= mu[2:])) + 1
-
-
 def find_minima(f, phi_scan: np.ndarray, d: float, xtol: float = 1e-10) -> list[dict]:
     """Interior minima of ``mu(phi)`` at ``d = 1 - eps``: scan on ``phi_scan``, refine with Brent.
 
-    Returns a list of dicts with ``phi`` (location), ``mu`` (value), ``depth``
-    (prominence), ``side`` (+1 if the lower bounding maximum lies at larger phi,
-    -1 otherwise) and ``partner`` (the scan phi of that maximum or scan end).
+    A minimum is a sign change of ``d mu/d phi`` from negative to non-negative between two scan
+    points (central differences); Brent's root finder locates the zero of the slope inside that
+    interval.  This sees a minimum as soon as it lies inside the scanned range, also in its first or
+    last interval, consistently with :func:`boundary_crossing`.
+
+    Returns a list of dicts with ``phi`` (location), ``mu`` (value), ``depth`` (prominence: the rise
+    to the lower of the two bounding maxima, or scan ends), ``side`` (+1 if that maximum lies at
+    larger phi, -1 otherwise) and ``partner`` (its scan phi).
     """
     mu = f(phi_scan, d)
-    idx = _interior_minima(mu)
+    slope = _slope(f, phi_scan, d)
+    idx = np.flatnonzero((slope[:-1] < 0) & (slope[1:] >= 0))
     out = []
     for k, i in enumerate(idx):
-        res = minimize_scalar(lambda p: float(f(p, d)), bracket=(phi_scan[i - 1], phi_scan[i], phi_scan[i + 1]),
-                              method="brent", options={"xtol": xtol})
-        phi_min = float(np.clip(res.x, phi_scan[i - 1], phi_scan[i + 1]))
-        mu_min = min(float(res.fun), float(mu[i]))
-        lo = idx[k - 1] if k > 0 else 0
+        phi_min = float(brentq(lambda p: float(_slope(f, p, d)), phi_scan[i], phi_scan[i + 1], xtol=xtol))
+        mu_min = float(f(phi_min, d))
+        lo = idx[k - 1] + 1 if k > 0 else 0
         hi = idx[k + 1] if k + 1 < len(idx) else len(mu) - 1
         left = lo + int(np.argmax(mu[lo: i + 1]))
-        right = i + int(np.argmax(mu[i: hi + 1]))
+        right = i + 1 + int(np.argmax(mu[i + 1: hi + 1]))
         side = 1 if mu[right] <= mu[left] else -1
         partner = right if side == 1 else left
         out.append({"phi": phi_min, "mu": mu_min, "depth": float(mu[partner]) - mu_min,

@@ -1,0 +1,82 @@
+"""Figures of the accuracy study (issue 6): error against wall time, the Pareto front of each observable.
+
+Drawn from the netCDF results of :mod:`granflow.accuracy` only (study, preset settings, gas scan).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from .accuracy import OBSERVABLES, pareto
+
+__all__ = ["draw_pareto", "draw_gas_scan"]
+
+_LABELS = {"mu": r"$\mu$", "pressure": r"$\bar P$", "pe_max": r"$\mathrm{Pe}_{max}$"}
+
+
+def draw_pareto(fig, study: xr.Dataset, presets: xr.Dataset | None = None) -> None:
+    """One panel per observable: max relative error against total wall time, one curve per knob.
+
+    Each knob's settings are joined in order of its value (the reference marked by a star); the
+    Pareto front of all (knob, setting) candidates is drawn as a grey staircase; the presets, if
+    given, as labelled black markers.
+    """
+    observables = [o for o in OBSERVABLES if f"max_error_{o}" in study]
+    axes = fig.subplots(1, len(observables), sharey=False)
+    axes = np.atleast_1d(axes)
+    front = pareto(study)
+    floor = 1e-8
+    for ax, obs in zip(axes, observables):
+        err_name = f"max_error_{obs}"
+        for knob in study.knob.values:
+            sub = study.sel(knob=knob)
+            ok = np.isfinite(sub.value.values)
+            order = np.argsort(sub.value.values[ok])
+            t = sub.total_wall_time.values[ok][order]
+            e = np.maximum(sub[err_name].values[ok][order], floor)
+            ax.plot(t, e, "o-", ms=4, label=str(knob))
+            ref = sub.is_reference.values[ok][order].astype(bool)
+            ax.plot(t[ref], e[ref], "*", color="k", ms=11)
+            for ti, ei, v in zip(t, e, sub.value.values[ok][order]):
+                ax.annotate(f"{v:g}", (ti, ei), fontsize=6, xytext=(2, 2), textcoords="offset points")
+        on = front[f"on_front_{obs}"].values.astype(bool)
+        ft, fe = front.total_wall_time.values[on], np.maximum(front[err_name].values[on], floor)
+        k = np.argsort(ft)
+        ax.step(ft[k], fe[k], where="post", color="0.6", lw=2, alpha=0.6, label="Pareto front")
+        if presets is not None:
+            for name in presets.name.values:
+                p = presets.sel(name=name)
+                ax.plot(float(p.total_wall_time), max(float(p[err_name]), floor), "kD", ms=6)
+                ax.annotate(str(name), (float(p.total_wall_time), max(float(p[err_name]), floor)), fontsize=8,
+                            xytext=(4, -10), textcoords="offset points", weight="bold")
+        for level in (1e-2, 1e-3):
+            ax.axhline(level, color="0.8", ls=":", lw=1)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("total wall time over the hard points [s]")
+        ax.set_ylabel(f"largest relative error of {_LABELS.get(obs, obs)}")
+        ax.set_title(_LABELS.get(obs, obs))
+        ax.grid(True, which="both", alpha=0.2)
+    axes[0].legend(fontsize=7, loc="best")
+
+
+def draw_gas_scan(fig, gas: xr.Dataset) -> None:
+    """Gas models: largest error of the located minima and of the threshold eps against cost, per n_scan."""
+    ax1, ax2 = fig.subplots(1, 2)
+    n = gas.n_scan.values
+    t = gas.wall_time.values if gas.wall_time.ndim == 1 else gas.wall_time.max([d for d in gas.wall_time.dims if d != "n_scan"]).values
+    floor = 1e-16
+    ax1.loglog(t, np.maximum(gas.max_error_phi_min.values, floor), "o-", label="location of the minima of mu")
+    ax1.loglog(t, np.maximum(gas.max_error_eps_threshold.values, floor), "s--", label="threshold eps")
+    for ti, ni in zip(t, n):
+        ax1.annotate(str(int(ni)), (ti, np.maximum(float(gas.max_error_phi_min.sel(n_scan=ni)), floor)), fontsize=7,
+                     xytext=(2, 2), textcoords="offset points")
+    ax1.set_xlabel("wall time of the transitions scan [s]")
+    ax1.set_ylabel("largest absolute error against the finest scan")
+    ax1.legend(fontsize=8)
+    ax1.grid(True, which="both", alpha=0.2)
+    ax2.semilogx(n, gas.total_missed.values, "o-")
+    ax2.set_xlabel("phi scan points n_scan")
+    ax2.set_ylabel("minima missed or spurious (against the finest scan)")
+    ax2.grid(True, which="both", alpha=0.2)

@@ -23,6 +23,8 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/kinetic.smk"
 include: "workflow/rules/gitt.smk"
 include: "workflow/rules/mct.smk"
+include: "workflow/rules/analysis.smk"
+include: "workflow/rules/claims.smk"
 include: "workflow/rules/figures.smk"
 
 

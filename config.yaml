@@ -58,6 +58,27 @@ mct:
   elastic_d: 1.0e-9
   accuracy: {grid: standard, points_per_block: 64, h0: 1.0e-9, t_max: 1.0e+10}
 
+# Master-curve analyses results/analysis/master_curve/<flow-curve dataset>.nc (figMas99/85): the
+# collapse metric is the ln-x weighted RMS of ln(y / y_master); the "good collapse" range is the longest
+# run of phi with metric <= threshold (the global master law is refitted on that run until it is stable).
+master_curve:
+  threshold: 0.05
+
+# The claims table results/claims.csv (+ .nc), granflow.claims: claim input key -> the GITT dataset of a
+# scene ({scene, effect, eps}; default its first solved effect and eps) or its master-curve analysis
+# (analysis: true); gas keys are the model datasets and transitions.nc. `settings`: scenes with
+# alternative GITT switches whose eps = 0.85 Bagnold grid gets the mu-maximum claim (one row each).
+claims:
+  conventions: [paper, consistent]
+  inputs:
+    bagnold_full_085: {scene: figMu85}
+    bagnold_full_099: {scene: figMu99}
+    bagnold_full_gas: {scene: figMuSto, effect: full}
+    bagnold_kernel_gas: {scene: figMuSto, effect: kernel}
+    master_curve_085: {scene: figMas85, analysis: true}
+    master_curve_099: {scene: figMas99, analysis: true}
+  settings: [switch_pressure_sign, switch_unadvected, switch_both]
+
 # One figure per scene: results/figures/<scene>.png and .pdf, drawn by
 # workflow/scripts/fig_<scene>.py from the netCDF results only.
 scenes:
@@ -269,3 +290,70 @@ scenes:
     phi: [0.50, 0.51, 0.515, 0.52, 0.53]
     q: 7.0
     outputs: [phi_q]
+
+  # --- master curves, time-scale model, synthesis, switch settings (issue 5) ---------------------
+  figMas99: &mas
+    figure: figMas99
+    title: "GITT master curve below the Bagnold point: μ/μ(Pe_max) against Pe/Pe_max"
+    models: [gitt]
+    gitt: &flow {run: flow_curve, effects: [full], ratios: {start: 1.0e-4, stop: 1.0, num: 11, spacing: log}}
+    analysis: master_curve
+    eps: [0.99]
+    phi: [0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4]
+    outputs: [y]
+  figMas85:
+    <<: *mas
+    figure: figMas85
+    eps: [0.85]
+    phi: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55]
+  toy_model_fit:
+    figure: toy_model_fit
+    title: "Time-scale laws fitted to GITT: Padé μ(Wi, I) on the flow curves, μ(I) on the liquid Bagnold branch"
+    models: [gitt]
+    gitt: *flow
+    analysis: toy_model_fit
+    relaxation: figPhi        # its fixed-Pe correlators give Gamma (Wi = Pe / Gamma-bar)
+    fit: {q: 7.0, liquid_phi_min: 0.42}
+    eps: [0.85]
+    phi: [0.1, 0.2, 0.3, 0.4, 0.42, 0.45, 0.48, 0.5, 0.52, 0.55, 0.58]
+    outputs: [mu]
+  figRecap:
+    figure: figRecap
+    title: "Synthesis: μ(φ) of the dilute elastic, sheared Enskog and GITT models with the regime transitions"
+    models: [dilute_elastic, sheared_enskog, gitt]
+    variants: {dilute_elastic: [full], sheared_enskog: [total]}
+    gitt: {run: bagnold, effects: [full]}
+    conventions: [paper]
+    eps: [0.85]
+    phi: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.34, 0.38, 0.42, 0.46, 0.5, 0.54, 0.58]
+    transitions: true
+    outputs: [mu]
+  regime_map:
+    figure: regime_map
+    title: "Regime map: dilute/dense-gas (minimum of μ) and gas/liquid (maximum of GITT μ) transitions"
+    models: [dilute_elastic, sheared_enskog, maxwell, bgk, gitt]
+    gitt: {run: bagnold, effects: [full]}
+    conventions: [paper]
+    eps: [0.7, 0.85, 0.95, 0.99]
+    phi: {start: 0.30, stop: 0.58, num: 15}
+    transitions: true
+    model_datasets: false
+    outputs: [phi_min]
+  switch_pressure_sign: &switch
+    figure: switch_pressure_sign
+    title: "GITT Bagnold μ with the kernel pressure P2 sign flipped (pressure_sign = -1)"
+    models: [gitt]
+    gitt: {run: bagnold, effects: [full], switches: {pressure_sign: -1}}
+    eps: [0.85]
+    phi: [0.3, 0.4, 0.5, 0.55]
+    outputs: [mu]
+  switch_unadvected:
+    <<: *switch
+    figure: switch_unadvected
+    title: "GITT Bagnold μ with the unadvected stress correlator (stress_correlator = unadvected)"
+    gitt: {run: bagnold, effects: [full], switches: {stress_correlator: unadvected}}
+  switch_both:
+    <<: *switch
+    figure: switch_both
+    title: "GITT Bagnold μ with pressure_sign = -1 and the unadvected stress correlator"
+    gitt: {run: bagnold, effects: [full], switches: {pressure_sign: -1, stress_correlator: unadvected}}

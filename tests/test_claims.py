@@ -48,3 +48,64 @@ def test_missing_input_fails_loudly(gas_results, tmp_path):
     del paths["bgk"]
     with pytest.raises(MissingInput, match="bgk"):
         claims_table(paths, claims=GAS_CLAIMS)
+
+
+# --- master-curve, Pe_E and switch-setting claims (issue 5), on synthetic result files -------------
+import xarray as xr  # noqa: E402
+
+from granflow.analysis.master_curve import master_curve_dataset  # noqa: E402
+from granflow.claims import ANALYSIS_CLAIMS, GITT_CLAIMS, setting_claims  # noqa: E402
+
+
+def _flow(phi, x0_of_phi, ratios=np.geomspace(1e-4, 1, 9)):
+    """Friction curves following eqMupe exactly with x0 = Pe0/Pe_max per phi."""
+    pe_max = 0.1 * (1 + np.asarray(phi))
+    pe = pe_max[:, None] * ratios[None, :]
+    x0 = np.asarray([x0_of_phi(p) for p in phi])
+    mu = 0.5 / (1 + (x0 * pe_max)[:, None] / pe)
+    ds = xr.Dataset({"pe": (("phi", "ratio"), pe), "mu": (("phi", "ratio"), mu),
+                     "pe_max": ("phi", pe_max), "mu_max": ("phi", mu[:, -1])},
+                    coords={"phi": np.asarray(phi), "ratio": ratios})
+    out = master_curve_dataset(ds)
+    out.attrs.update(switch_kappa=1.0, switch_pressure_sign=1)
+    return out
+
+
+def test_master_curve_claims_on_exact_and_broken_collapses(tmp_path):
+    phi85 = np.array([0.05, 0.1, 0.2, 0.3, 0.35, 0.45, 0.55])
+    good = _flow(phi85, lambda p: 0.02 if 0.1 <= p <= 0.35 else 0.5)  # collapses on [0.10, 0.35] only
+    phi99 = np.array([0.01, 0.05, 0.1, 0.2, 0.3, 0.4])
+    gas = _flow(phi99, lambda p: 0.3 if p in (0.01, 0.4) else 0.02)
+    paths = {"master_curve_085": tmp_path / "m85.nc", "master_curve_099": tmp_path / "m99.nc"}
+    good.to_netcdf(paths["master_curve_085"])
+    gas.to_netcdf(paths["master_curve_099"])
+    claims = [c for c in ANALYSIS_CLAIMS if c.key.startswith(("master_", "mu_increasing"))]
+    table = claims_table(paths, claims=claims)
+    result = dict(zip(table.key.values, table.result.values))
+    assert result == {"master_collapse_085": "PASS", "master_collapse_099": "PASS",
+                      "mu_increasing_085": "PASS", "mu_increasing_099": "PASS"}
+    assert set(table.setting.values) == {"kappa=1.0, pressure_sign=1"}
+    assert good.attrs["collapse_phi_min"] == 0.1 and good.attrs["collapse_phi_max"] == 0.35
+    # every curve collapsing: the 0.99 ends are no longer worse -> FAIL
+    _flow(phi99, lambda p: 0.02).to_netcdf(paths["master_curve_099"])
+    table = claims_table(paths, claims=claims)
+    assert dict(zip(table.key.values, table.result.values))["master_collapse_099"] == "FAIL"
+
+
+def test_pe_e_claim_and_setting_claims(gas_results, tmp_path):
+    table = claims_table(gas_results, claims=[c for c in ANALYSIS_CLAIMS if c.key == "pe_e_between"])
+    assert table.sizes["claim"] == 2 and set(table.convention.values) == {"paper", "consistent"}
+    assert np.all((table.value.values >= 0) & (table.value.values <= 1))
+    phi = np.array([0.3, 0.4, 0.5, 0.55])
+    paths = {}
+    for name, mu in (("setting_a", 1 - (phi - 0.41) ** 2), ("setting_b", phi)):
+        paths[name] = tmp_path / f"{name}.nc"
+        xr.Dataset({"mu": (("eps", "phi"), mu[None]), "pe_max": (("eps", "phi"), np.ones((1, 4)))},
+                   coords={"eps": [0.85], "phi": phi}, attrs={"switch_pressure_sign": -1 if name == "setting_a" else 1}
+                   ).to_netcdf(paths[name])
+    table = claims_table(paths, claims=setting_claims(paths))
+    assert list(table.key.values) == ["gitt_mu_max_085[a]", "gitt_mu_max_085[b]"]
+    assert list(table.result.values) == ["PASS", "FAIL"]  # b: still rising at the edge
+    assert list(table.setting.values) == ["pressure_sign=-1", "pressure_sign=1"]
+    with pytest.raises(MissingInput, match="master_curve_085"):
+        claims_table(paths, claims=ANALYSIS_CLAIMS + GITT_CLAIMS)

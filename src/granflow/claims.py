@@ -17,7 +17,8 @@ from typing import Callable, Mapping
 import numpy as np
 import xarray as xr
 
-__all__ = ["Claim", "GAS_CLAIMS", "GITT_CLAIMS", "claims_table", "write_claims_csv", "MissingInput"]
+__all__ = ["Claim", "GAS_CLAIMS", "GITT_CLAIMS", "ANALYSIS_CLAIMS", "setting_claims", "claims_table", "write_claims_csv",
+           "MissingInput"]
 
 
 class MissingInput(FileNotFoundError):
@@ -240,7 +241,7 @@ def _enskog_meets_full(data, c):
     full = _bag(data, "bagnold_full_gas")
     pe = full.pe_max.squeeze(drop=True)
     kappa = float(full.attrs.get("switch_kappa", 1.0))
-    ratio = pe / pe_max_enskog(pe.phi, float(1 - full.eps), kappa)
+    ratio = pe / pe_max_enskog(pe.phi, float(1 - full.eps.squeeze()), kappa)  # eps: a length-1 dim or scalar
     r0 = float(ratio.isel(phi=0))
     return r0, bool(abs(r0 - 1) < 0.02), f"Pe_max(full)/Pe_max(enskog) at phi = {float(pe.phi[0]):.3g}"
 
@@ -301,3 +302,82 @@ def write_claims_csv(table: xr.Dataset, path) -> Path:
             writer.writerow([table[n].values[i] for n in names])
     tmp.replace(path)
     return path
+
+
+# ------------------------------------------------- master curves, Pe_E and the GITT switch settings
+#: Collapse-metric threshold of the master-curve claims (a relative RMS distance; as the analysis).
+COLLAPSE_THRESHOLD = 0.05
+
+
+def _collapse_range_085(data, c):
+    mc = data["master_curve_085"]
+    lo, hi = float(mc.attrs["collapse_phi_min"]), float(mc.attrs["collapse_phi_max"])
+    thr = float(mc.attrs.get("threshold", COLLAPSE_THRESHOLD))
+    metric = mc.collapse_metric
+    inside = metric.where((mc.phi >= 0.10 - 1e-9) & (mc.phi <= 0.35 + 1e-9), drop=True)
+    worst = float(inside.max())
+    ok = bool(worst <= thr)
+    return worst, ok, (f"max collapse metric over phi in [0.10, 0.35] (threshold {thr:g}); measured collapse range "
+                       f"[{lo:.2f}, {hi:.2f}] on {float(mc.phi.min()):.2f}..{float(mc.phi.max()):.2f}")
+
+
+def _collapse_gas_099(data, c):
+    mc = data["master_curve_099"]
+    thr = float(mc.attrs.get("threshold", COLLAPSE_THRESHOLD))
+    metric = mc.collapse_metric
+    ends = (mc.phi <= 0.01 + 1e-9) | (mc.phi >= 0.40 - 1e-9)
+    interior = float(metric.where(~ends, drop=True).max())
+    end_values = ", ".join(f"{float(p):.2f}: {float(m):.3f}" for p, m in zip(mc.phi[ends.values], metric[ends.values]))
+    worse = bool(metric.where(ends, drop=True).min() > interior) if bool(ends.any()) else False
+    return interior, bool(interior <= thr and worse), (
+        f"max collapse metric for 0.01 < phi < 0.40 (threshold {thr:g}); end curves {end_values} "
+        f"(must be worse than every interior one); measured range [{float(mc.attrs['collapse_phi_min']):.2f}, "
+        f"{float(mc.attrs['collapse_phi_max']):.2f}]")
+
+
+def _mu_increasing(key):
+    def check(data, c):
+        mc = data[key]
+        mu = mc.mu.where(np.isfinite(mc.mu))
+        rising = (mu.diff(mu.dims[1]) > 0) | mu.diff(mu.dims[1]).isnull()
+        per_curve = rising.all(mu.dims[1])
+        frac = float(per_curve.mean())
+        bad = [f"{float(p):.2f}" for p in mc.phi[~per_curve.values]]
+        return frac, frac == 1.0, ("fraction of phi whose mu(Pe/Pe_max) increases at every step"
+                                   + (f" (not: phi = {', '.join(bad)})" if bad else ""))
+    return check
+
+
+def _pe_e_between(data, c):
+    s = data["sheared_enskog"].sel(convention=c).sel(eps=0.99, method="nearest")
+    eps = float(s.eps)
+    gamma_d = (1.0 - eps ** 2) / 3.0
+    pe_e = np.sqrt(4.0 * gamma_d / (5.0 * s.viscosity))
+    lo, hi = np.minimum(s.pe_max_1, s.pe_max_2), np.maximum(s.pe_max_1, s.pe_max_2)
+    gas = s.phi <= 0.40
+    inside = ((pe_e >= lo * (1 - 1e-9)) & (pe_e <= hi * (1 + 1e-9))).where(gas, drop=True)
+    frac = float(inside.mean())
+    return frac, frac == 1.0, (f"fraction of phi <= 0.40 at eps = {eps:g} where Pe_E = sqrt(4 Gamma_d/(5 eta_E)) lies "
+                               "between the sEe Pe(1) and Pe(2) (kappa = 1)")
+
+
+ANALYSIS_CLAIMS = (
+    Claim("master_collapse_085", "figMas85", "the master-curve collapse is still good for phi in [0.10, 0.35] at eps = 0.85",
+          ("master_curve_085",), _collapse_range_085, False),
+    Claim("master_collapse_099", "figMas99", "at eps = 0.99 the collapse is convincing apart from phi = 0.01 and 0.40",
+          ("master_curve_099",), _collapse_gas_099, False),
+    Claim("mu_increasing_085", "figMas85", "mu increases with Pe/Pe_max below the Bagnold point (eps = 0.85)",
+          ("master_curve_085",), _mu_increasing("master_curve_085"), False),
+    Claim("mu_increasing_099", "figMas99", "mu increases with Pe/Pe_max below the Bagnold point (eps = 0.99)",
+          ("master_curve_099",), _mu_increasing("master_curve_099"), False),
+    Claim("pe_e_between", "figPeMath", "the Enskog-only Pe_E lies between the sEe Pe(1) and Pe(2)",
+          ("sheared_enskog",), _pe_e_between),
+)
+
+
+def setting_claims(keys) -> tuple[Claim, ...]:
+    """The mu-maximum claim (figMu85) once per Bagnold dataset ``keys`` (alternative GITT switch settings,
+    eps = 0.85): the table's ``setting`` column copies each dataset's ``switch_*`` attributes."""
+    return tuple(Claim(f"gitt_mu_max_085[{key.removeprefix('setting_')}]", "figMu85 (switch setting)",
+                       "mu_GITT has its maximum near phi = 0.40 at eps = 0.85 and decreases above",
+                       (key,), _mu_max_04(key), False) for key in keys)

@@ -14,6 +14,7 @@ form they evaluate is the Enskog-only GITT Bagnold point
 
 from __future__ import annotations
 
+import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,8 +29,8 @@ import xarray as xr  # noqa: E402
 
 from .io import read_dataset  # noqa: E402
 from .progress import configure_logging  # noqa: E402
-from .scenes import (Curve, Scene, load_scenes, mct_path, model_path, scene_gitt_datasets,  # noqa: E402
-                     transitions_path)
+from .scenes import (Curve, Scene, analysis_path, load_scenes, mct_path, model_path,  # noqa: E402
+                     scene_gitt_datasets, scene_master_curves, transitions_path)
 
 __all__ = [
     "MODEL_LABELS",
@@ -53,6 +54,10 @@ __all__ = [
     "draw_bagnold",
     "draw_regime_map_liquid_gas",
     "draw_quiescent_correlators",
+    "draw_master_curve",
+    "draw_toy_model_fit",
+    "draw_recap",
+    "draw_regime_map_all",
 ]
 
 #: Legend names of the models (the paper's wording).
@@ -84,7 +89,8 @@ class SceneData:
         paths = {str(Path(p)) for p in inputs}
         datasets = {m: read_dataset(model_path(m)) for m in scene.models if model_path(m) in paths}
         transitions = read_dataset(transitions_path()) if transitions_path() in paths else None
-        results = {p: read_dataset(p) for p in sorted(paths) if p.startswith("results/gitt/") or p == mct_path()}
+        results = {p: read_dataset(p) for p in sorted(paths)
+                   if p.startswith(("results/gitt/", "results/analysis/")) or p == mct_path()}
         return cls(scene, datasets, transitions, results)
 
     def gitt(self, effect: str, eps: float) -> xr.Dataset:
@@ -596,4 +602,176 @@ def draw_quiescent_correlators(data: SceneData):
         q_used = float(corr["q"])
     axes[0, 0].set_ylabel(f"Φ_q(t), q σ = {q_used:.2f}")
     fig.suptitle(f"{scene.figure}: {scene.title}", fontsize=11)
+    return fig
+
+
+# --- master curves, time-scale fits, synthesis (issue 5) ----------------------------------------
+
+def draw_master_curve(data: SceneData):
+    """figMas99/85: ``mu/mu(Pe_max)`` against ``Pe/Pe_max`` (log-log), one curve per phi, the global
+    master law over the collapsing curves (black), the collapse metric per curve in the legend and the
+    measured collapse range in the title (from the master-curve analysis dataset only)."""
+    scene = data.scene
+    fig, ax = plt.subplots(figsize=(7.2, 5.0), layout="constrained")
+    cmap = plt.get_cmap("viridis")
+    for (effect, eps), path in scene_master_curves(scene).items():
+        mc = data.results[path]
+        mc = mc.sel(phi=scene.phi, method="nearest", tolerance=_PHI_TOL)
+        thr = float(mc.attrs["threshold"])
+        for i, phi in enumerate(mc.phi.values):
+            row = mc.sel(phi=phi)
+            metric = float(row.collapse_metric)
+            good = bool(row.in_collapse_range)
+            ax.plot(row.x, row.y, "o-" if good else "s--", ms=3.5, lw=1.3 if good else 0.9,
+                    color=cmap(i / max(1, mc.sizes["phi"] - 1)),
+                    label=f"φ = {phi:g}: d = {metric:.3f}" + ("" if good else " ✗"))
+        x = np.geomspace(float(np.nanmin(mc.x)), 1.0, 200)
+        x0, x0e = float(mc.x0_global), float(mc.x0_global_err)
+        ax.plot(x, (1 + x0) / (1 + x0 / x), "k--", lw=1.4, alpha=0.9, zorder=5,
+                label=f"master law (1+x0)/(1+x0/x), x0 = {x0:.3g} ± {x0e:.2g}")
+        lo, hi = mc.attrs["collapse_phi_min"], mc.attrs["collapse_phi_max"]
+        measured = (f"measured collapse range φ ∈ [{lo:.2f}, {hi:.2f}] (d ≤ {thr:g})" if np.isfinite(lo)
+                    else f"no φ with d ≤ {thr:g}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("Pe / Pe_max")
+    ax.set_ylabel("μ / μ(Pe_max)")
+    ax.set_title(_wrap(f"{scene.figure}: {scene.title}") + f"\nε = {', '.join(f'{e:g}' for e in scene.eps)}; "
+                 + measured, fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, title="d: collapse metric (RMS of ln y/y_master); ✗ outside the range",
+              title_fontsize=7, loc="lower right")
+    return fig
+
+
+def _fit_text(ds: xr.Dataset, prefix: str, names) -> str:
+    parts = []
+    for n in names:
+        v, e = float(ds[f"{prefix}{n}"]), float(ds[f"{prefix}{n}_err"])
+        parts.append(f"{n} = {v:.3g} ± {e:.2g}")
+    return ", ".join(parts)
+
+
+def draw_toy_model_fit(data: SceneData):
+    """toy_model_fit: left, GITT flow curves mu against I with the fitted Pade law eqMuGITT per phi;
+    right, the liquid Bagnold branch mu(I) with the fitted eqMuI (all from results/analysis/<scene>.nc)."""
+    scene = data.scene
+    ds = data.results[analysis_path(scene.name)]
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11.5, 4.8), layout="constrained")
+    cmap = plt.get_cmap("plasma")
+    n = ds.sizes["phi"]
+    for i, phi in enumerate(ds.phi.values):
+        row = ds.sel(phi=phi)
+        color = cmap(0.9 * i / max(1, n - 1))
+        used = row.in_pade_fit.values.astype(bool)
+        left.plot(row.inertial.values, row.mu.values, "o" if used.any() else "x", ms=3.5, color=color,
+                  mfc=color if used.any() else "none", label=f"φ = {phi:g}" + ("" if used.any() else " (not fitted)"))
+        if "mu_pade" in ds and used.any():
+            left.plot(row.inertial.values[used], row.mu_pade.values[used], "-", color=color, lw=1.2)
+    pade_ok = bool(ds.attrs.get("pade_success", 0))
+    left.plot([], [], "k-", label="Padé eqMuGITT fit" + ("" if pade_ok else " (fit not converged)"))
+    left.set_xscale("log")
+    left.set_yscale("log")
+    left.set_xlabel("inertial number I")
+    left.set_ylabel("effective friction μ")
+    left.set_title(_wrap("Padé μ(Wi, I): " + _fit_text(ds, "pade_", ("mu1", "mu2", "wi0", "i0"))
+                         + f"; rms rel. residual {float(ds.attrs.get('pade_rms', np.nan)):.3g}", 75), fontsize=8)
+    left.grid(alpha=0.3, which="both")
+    left.legend(fontsize=7, ncol=2)
+    right.plot(ds.mui_inertial, ds.mui_mu_sample, "o", color="C0", label="GITT Bagnold points (liquid branch)")
+    for x, y, p in zip(ds.mui_inertial.values, ds.mui_mu_sample.values, ds.mui_phi.values):
+        right.annotate(f"{p:g}", (x, y), textcoords="offset points", xytext=(4, -10), fontsize=7)
+    i_grid = np.geomspace(float(ds.mui_inertial.min()) / 1.5, float(ds.mui_inertial.max()) * 1.5, 200)
+    mu1, mu2, i0 = (float(ds[f"mui_{k}"]) for k in ("mu1", "mu2", "i0"))
+    right.plot(i_grid, mu1 + (mu2 - mu1) / (1 + i0 / i_grid), "k-",
+               label="μ(I) fit: " + _fit_text(ds, "mui_", ("mu1", "mu2", "i0")))
+    right.set_xscale("log")
+    right.set_xlabel("inertial number I at Pe_max")
+    right.set_ylabel("effective friction μ at Pe_max")
+    right.set_title(f"μ(I) law eqMuI on φ ≥ {float(ds.attrs['liquid_phi_min']):g} (numbers: φ)", fontsize=9)
+    right.grid(alpha=0.3, which="both")
+    right.legend(fontsize=7)
+    fig.suptitle(_wrap(f"{scene.figure}: {scene.title}", 110) + f"  (ε = {float(ds.eps):g})", fontsize=10)
+    return fig
+
+
+_DEFAULT_VARIANTS = {"dilute_elastic": "full", "sheared_enskog": "total", "maxwell": "bare", "bgk": "bare"}
+
+
+def draw_recap(data: SceneData):
+    """figRecap: mu(phi) of the gas models and of GITT (Bagnold) at one eps on one axis, with the
+    dilute/dense-gas transitions (transitions.nc) and the gas/liquid transition (maximum of the GITT mu,
+    or "none in range") marked."""
+    scene = data.scene
+    eps = scene.eps[0]
+    conv = scene.conventions[0]
+    fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
+    log = logging.getLogger(f"figure.{scene.name}")
+    hi = float(scene.phi.max())
+    for k, model in enumerate(scene.gas_models):
+        variant = scene.model_variants(model)[0] or _DEFAULT_VARIANTS.get(model)
+        curve = Curve(model, variant, conv, eps, "mu")
+        da = curve_data(data.datasets[model], curve).sel(phi=slice(0, hi + 1e-9))
+        color = f"C{k}"
+        ax.plot(da.phi, da, color=color, lw=1.8, label=f"{MODEL_LABELS.get(model, model)} ({variant})")
+        for phi_t, mu_t in _transition_points(data, curve):
+            ax.axvline(phi_t, color=color, ls="--", lw=1.0)
+            ax.plot([phi_t], [mu_t], "o", color=color, ms=6, mec="k",
+                    label=f"dilute/dense-gas transition ({MODEL_LABELS.get(model, model)}): φ = {phi_t:.3f}")
+    phi, mu, conv_ok = _bagnold_points(data, "full", eps, "mu")
+    ax.plot(phi[conv_ok], mu[conv_ok], "D-", color="C3", ms=4, lw=1.6, label=EFFECT_LABELS["full"] + " at Pe_max")
+    if (~conv_ok).any():
+        ax.plot(phi[~conv_ok], mu[~conv_ok], "x", color="red", ms=8, mew=2, label="not converged")
+    p_max, m_max, interior = locate_maximum(phi, mu, conv_ok)
+    if interior:
+        ax.axvline(p_max, color="C3", ls=":", lw=1.4)
+        ax.plot([p_max], [m_max], "*", color="C3", ms=14, mec="k", label=f"gas/liquid transition (max of GITT μ): φ = {p_max:.3f}")
+    else:
+        ax.plot([], [], " ", label=f"gas/liquid transition (max of GITT μ): none in range φ ≤ {phi.max():g}")
+    log.info("GITT maximum of mu: phi=%.4f mu=%.4f interior=%s", p_max, m_max, interior)
+    ax.set_xlabel("packing fraction φ")
+    ax.set_ylabel("effective friction coefficient μ = τ/P")
+    ax.set_xlim(0, hi * 1.03)
+    ax.set_yscale("log")
+    ax.set_title(_wrap(f"{scene.figure}: {scene.title}") + f"\nε = {eps:g}, {conv} convention", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    return fig
+
+
+def draw_regime_map_all(data: SceneData):
+    """regime_map: the dilute/dense-gas transition (first and further minima of mu, transitions.nc) of
+    every gas model and the gas/liquid transition (maximum of the GITT Bagnold mu per eps) against 1 - eps."""
+    scene, tr = data.scene, data.transitions
+    conv = scene.conventions[0]
+    fig, ax = plt.subplots(figsize=(7.4, 5.0), layout="constrained")
+    one_minus = 1.0 - tr["eps"].values
+    styles = ("-", "--", "-.", ":")
+    for k, model in enumerate(scene.gas_models):
+        variant = scene.model_variants(model)[0] or _DEFAULT_VARIANTS.get(model)
+        match = np.flatnonzero((tr["case_model"].values == model) & (tr["case_variant"].values == variant))
+        if not match.size:
+            continue
+        pm = tr["phi_min"].sel(convention=conv).isel(case=int(match[0]))
+        minima = pm.transpose("minimum", ...) if "minimum" in pm.dims else pm.expand_dims("minimum")
+        for m in range(minima.sizes["minimum"]):
+            ax.plot(one_minus, minima.isel(minimum=m), ls=styles[k % 4], color=f"C{k}", lw=2.0 if m == 0 else 0.8,
+                    label=f"dilute/dense gas: {MODEL_LABELS.get(model, model)} ({variant})" if m == 0 else None)
+    found = []
+    for eps in scene.eps:
+        phi, mu, ok = _bagnold_points(data, "full", eps, "mu")
+        found.append((1.0 - eps, *locate_maximum(phi, mu, ok)))
+    found = np.array(found, dtype=float)
+    inner = found[:, 3].astype(bool)
+    ax.plot(found[inner, 0], found[inner, 1], "k*-", ms=12, label="gas/liquid: max of GITT μ (interior)")
+    ax.plot(found[~inner, 0], found[~inner, 1], "^", ms=10, color="k", mfc="none", mew=1.6,
+            label=f"gas/liquid: no interior GITT maximum (μ largest at φ = {float(scene.phi.max()):g})")
+    ax.axhspan(float(scene.phi.min()), float(scene.phi.max()), color="0.92", zorder=0, label="φ range of the GITT grid")
+    ax.set_xscale("log")
+    ax.set_xlabel("inelasticity 1 - ε")
+    ax.set_ylabel("packing fraction φ of the transition")
+    ax.set_ylim(0, 0.65)
+    ax.set_title(_wrap(f"{scene.figure}: {scene.title}") + f"\n{conv} convention", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, loc="upper left")
     return fig

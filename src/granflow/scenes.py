@@ -9,7 +9,8 @@ model dataset must hold) and the figure scripts (which curves to draw).
 
 GITT scenes (``models`` holding ``gitt``) add a ``gitt:`` request: a Bagnold grid
 (``run: bagnold``, one point per (phi, eps, effect)) or a fixed-Pe grid
-(``run: fixed_pe`` with ``pe`` values, optionally keeping the correlators).  The
+(``run: fixed_pe`` with ``pe`` values, optionally keeping the correlators) or friction curves below
+the Bagnold point (``run: flow_curve`` with ``ratios`` = Pe/Pe_max, figMas99/85).  The
 GITT datasets ``results/gitt/<run>/<effect>_eps<eps>[...].nc`` are derived from
 the scenes: one per (run, effect, eps, Pe values, correlators, accuracy and
 switches), holding the union of the phi of every scene asking for it, computed
@@ -18,6 +19,13 @@ in phi slabs (``gitt.slab_size`` values per job, :func:`gitt_datasets`).  The
 it is drawn from the sheared Enskog viscosity (the scene must list
 ``sheared_enskog``).  Quiescent MCT scenes (``models: [mct]``) read
 ``results/mct/quiescent_correlators.nc`` (:func:`mct_grid`).
+
+Analyses of GITT datasets are result files of their own under ``results/analysis/``: a scene with
+``analysis: master_curve`` reads ``results/analysis/master_curve/<scene>/<flow-curve dataset>.nc`` (one per
+flow-curve dataset of the scene, restricted to the scene's phi, :func:`master_curve_path`), a scene with ``analysis: toy_model_fit`` reads
+``results/analysis/<scene>.nc`` (:func:`analysis_path`), fitted from its flow curves and the
+fixed-Pe correlators of the scene named by ``relaxation`` (the relaxation rate Gamma of Wi).
+:func:`claims_inputs` maps the claims-table keys to result files (``claims:`` in the config).
 """
 
 from __future__ import annotations
@@ -52,7 +60,16 @@ __all__ = [
     "scene_gitt_datasets",
     "mct_path",
     "mct_grid",
+    "master_curve_path",
+    "analysis_path",
+    "scene_master_curves",
+    "toy_fit_inputs",
+    "claims_inputs",
+    "ANALYSES",
 ]
+
+#: Analyses a scene may request (``analysis:``).
+ANALYSES = ("master_curve", "toy_model_fit")
 
 #: The closed-form gas models of the paper's section II, in plotting order.
 GAS_MODELS = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")
@@ -162,6 +179,9 @@ class Scene:
     q: float | None = None
     gas_phi: np.ndarray | None = field(default=None, repr=False, compare=False)
     gas_outputs: tuple[str, ...] = ()
+    analysis: str | None = None
+    relaxation: str | None = None
+    fit: Mapping = field(default_factory=dict, compare=False)
 
     @property
     def gas_models(self) -> tuple[str, ...]:
@@ -216,19 +236,29 @@ class GittRequest:
     accuracy: Mapping = field(default_factory=dict, compare=False)
     switches: Mapping = field(default_factory=dict, compare=False)
     tag: str = ""
+    ratios: tuple[float, ...] = ()
 
     @property
     def solved_effects(self) -> tuple[str, ...]:
         """Effects that need GITT datasets (a Bagnold ``enskog`` is closed form)."""
-        if self.run == "bagnold":
+        if self.run in ("bagnold", "flow_curve"):
             return tuple(e for e in self.effects if e in SOLVED_EFFECTS)
         return self.effects
 
     def dataset_stem(self, effect: str, eps: float) -> str:
-        """``<run>/<effect>_eps<eps>[_pe<pe>][_corr][_<tag>]``: the dataset of one (effect, eps)."""
+        """``<run>/<effect>_eps<eps>[_pe<pe>][_x<ratios>][_corr][_<tag>]``: the dataset of one (effect, eps).
+
+        Flow curves are named by their ratio grid ``_x<min>-<max>n<count>`` (plus a hash of the values
+        when they are not log-spaced between the ends).
+        """
         stem = f"{self.run}/{effect}_eps{eps:g}"
         if self.run == "fixed_pe":
             stem += "_pe" + "-".join(f"{p:g}" for p in self.pe)
+        if self.run == "flow_curve":
+            r = self.ratios
+            stem += f"_x{r[0]:g}-{r[-1]:g}n{len(r)}"
+            if not np.allclose(r, np.geomspace(r[0], r[-1], len(r)), rtol=1e-9):
+                stem += "h" + hashlib.sha256(json.dumps(list(r)).encode()).hexdigest()[:6]
         if self.correlators:
             stem += "_corr"
         return stem + (f"_{self.tag}" if self.tag else "")
@@ -248,6 +278,7 @@ class GittDataset:
     switches: Mapping = field(compare=False)
     phi: tuple[float, ...] = ()
     slab_size: int = 5
+    ratios: tuple[float, ...] = ()
 
     @property
     def path(self) -> str:
@@ -269,6 +300,8 @@ class GittDataset:
         out = {"stem": self.stem, "run": self.run, "effect": self.effect, "eps": self.eps,
                "pe": list(self.pe), "correlators": self.correlators,
                "accuracy": dict(self.accuracy), "switches": dict(self.switches)}
+        if self.run == "flow_curve":
+            out["ratios"] = list(self.ratios)
         if slab is None:
             out.update(phi=list(self.phi), slabs=self.slab_paths())
         else:
@@ -314,12 +347,17 @@ def _gitt_request(config: Mapping, name: str, raw: Mapping | None, models) -> Gi
     pe = tuple(float(p) for p in grid_values(raw["pe"])) if run == "fixed_pe" else ()
     if run == "fixed_pe" and not pe:
         raise ValueError(f"scene {name}: run fixed_pe needs pe values")
+    ratios = tuple(float(r) for r in grid_values(raw["ratios"])) if run == "flow_curve" and raw.get("ratios") else ()
+    if run == "flow_curve" and (not ratios or ratios[-1] != 1.0 or ratios[0] <= 0):
+        raise ValueError(f"scene {name}: run flow_curve needs ratios = Pe/Pe_max in (0, 1], ending at 1")
+    if run == "flow_curve" and "enskog" in effects:
+        raise ValueError(f"scene {name}: flow curves are solved for the full or kernel effect only")
     if run == "bagnold" and "enskog" in effects and "sheared_enskog" not in models:
         raise ValueError(f"scene {name}: the closed-form Bagnold enskog curve is drawn from the sheared Enskog "
                          "viscosity; add sheared_enskog to models")
     accuracy, switches = gitt_settings(config, raw)
     return GittRequest(run=run, effects=effects, pe=pe, correlators=bool(raw.get("correlators", False)),
-                       accuracy=accuracy, switches=switches, tag=_settings_tag(config, raw))
+                       accuracy=accuracy, switches=switches, tag=_settings_tag(config, raw), ratios=ratios)
 
 
 def load_scenes(config: Mapping) -> dict[str, Scene]:
@@ -336,6 +374,14 @@ def load_scenes(config: Mapping) -> dict[str, Scene]:
         phi = grid_values(_phi_spec(config, raw.get("phi", "paper")))
         solver_scene = any(m in SOLVER_MODELS for m in models)
         gas_phi = grid_values(_phi_spec(config, raw.get("gas_phi", "paper"))) if solver_scene else phi
+        analysis = raw.get("analysis")
+        if analysis is not None and analysis not in ANALYSES:
+            raise ValueError(f"scene {name}: unknown analysis {analysis!r} (choose from {ANALYSES})")
+        gitt_raw = raw.get("gitt") or {}
+        if analysis and gitt_raw.get("run") != "flow_curve":
+            raise ValueError(f"scene {name}: analysis {analysis} needs a gitt flow_curve request")
+        if analysis == "toy_model_fit" and not raw.get("relaxation"):
+            raise ValueError(f"scene {name}: toy_model_fit needs relaxation: <scene with fixed-Pe correlators>")
         scenes[name] = Scene(
             name=name,
             figure=raw.get("figure", name),
@@ -355,7 +401,16 @@ def load_scenes(config: Mapping) -> dict[str, Scene]:
             q=float(raw["q"]) if raw.get("q") is not None else None,
             gas_phi=gas_phi,
             gas_outputs=tuple(raw.get("gas_outputs", ())),
+            analysis=analysis,
+            relaxation=raw.get("relaxation"),
+            fit=dict(raw.get("fit") or {}),
         )
+    for name, scene in scenes.items():
+        if scene.relaxation is not None:
+            other = scenes.get(scene.relaxation)
+            if other is None or other.gitt is None or other.gitt.run != "fixed_pe" or not other.gitt.correlators:
+                raise ValueError(f"scene {name}: relaxation {scene.relaxation!r} must be a GITT fixed_pe scene "
+                                 "with correlators")
     return scenes
 
 
@@ -414,7 +469,8 @@ def gitt_datasets(config: Mapping) -> dict[str, GittDataset]:
         req, effect, eps = first[stem]
         out[stem] = GittDataset(stem=stem, run=req.run, effect=effect, eps=eps, pe=req.pe,
                                 correlators=req.correlators, accuracy=dict(req.accuracy),
-                                switches=dict(req.switches), phi=tuple(sorted(phis[stem])), slab_size=slab_size)
+                                switches=dict(req.switches), phi=tuple(sorted(phis[stem])), slab_size=slab_size,
+                                ratios=req.ratios)
     return out
 
 
@@ -450,4 +506,75 @@ def scene_inputs(config: Mapping, name: str) -> list[str]:
     paths += list(dict.fromkeys(scene_gitt_datasets(scene).values()))
     if "mct" in scene.models:
         paths.append(mct_path())
+    if scene.analysis == "master_curve":
+        paths += list(scene_master_curves(scene).values())
+    elif scene.analysis == "toy_model_fit":
+        paths.append(analysis_path(scene.name))
+    return paths
+
+
+# --- analyses and the claims table ---------------------------------------------------------------
+
+def master_curve_path(scene: str, stem: str) -> str:
+    """Master-curve analysis of the flow-curve dataset ``flow_curve/<name>`` on the phi of ``scene``:
+    results/analysis/master_curve/<scene>/<name>.nc (a dataset may hold other scenes' phi too)."""
+    return f"results/analysis/master_curve/{scene}/{stem.removeprefix('flow_curve/')}.nc"
+
+
+def analysis_path(scene: str) -> str:
+    """Per-scene analysis result (the toy-model fits): results/analysis/<scene>.nc."""
+    return f"results/analysis/{scene}.nc"
+
+
+def scene_master_curves(scene: Scene) -> dict[tuple[str, float], str]:
+    """``{(effect, eps): master-curve analysis path}`` of a master-curve scene."""
+    if scene.analysis != "master_curve":
+        return {}
+    return {(e, eps): master_curve_path(scene.name, scene.gitt.dataset_stem(e, eps))
+            for e in scene.gitt.solved_effects for eps in scene.eps}
+
+
+def toy_fit_inputs(config: Mapping, name: str) -> dict[str, str]:
+    """Inputs of a ``toy_model_fit`` scene's analysis: its flow curves (``flow_curves``, first solved
+    effect and eps) and the correlators of its ``relaxation`` scene (``correlators``)."""
+    all_scenes = load_scenes(config)
+    scene = all_scenes[name]
+    relax = all_scenes[scene.relaxation]
+    eps = scene.eps[0]
+    flow = scene_gitt_datasets(scene)[(scene.gitt.solved_effects[0], eps)]
+    corr = scene_gitt_datasets(relax)
+    match = [p for (e, ep), p in corr.items() if abs(ep - eps) < 1e-12]
+    if not match:
+        raise ValueError(f"scene {name}: relaxation scene {scene.relaxation} has no eps = {eps:g}")
+    return {"flow_curves": flow, "correlators": match[0]}
+
+
+def claims_inputs(config: Mapping) -> dict[str, str]:
+    """Claims-table key -> result file (``claims.inputs`` of the config plus the gas datasets).
+
+    An entry ``{scene, effect, eps}`` names the GITT dataset of that scene (default: its first solved
+    effect and first eps); ``analysis: true`` names the scene's master-curve analysis instead.
+    ``claims.settings`` lists scenes with alternative GITT switches: key ``setting_<scene>``.
+    """
+    cfg = config.get("claims") or {}
+    all_scenes = load_scenes(config)
+    paths = {m: model_path(m) for m in GAS_MODELS}
+    paths["transitions"] = transitions_path()
+
+    def resolve(key, entry):
+        scene = all_scenes[entry["scene"]]
+        if scene.gitt is None:
+            raise ValueError(f"claims input {key}: scene {scene.name} has no GITT request")
+        effect = entry.get("effect", scene.gitt.solved_effects[0])
+        eps = float(entry.get("eps", scene.eps[0]))
+        table = scene_master_curves(scene) if entry.get("analysis") else scene_gitt_datasets(scene)
+        try:
+            return table[(effect, eps)]
+        except KeyError:
+            raise ValueError(f"claims input {key}: scene {scene.name} has no ({effect}, eps = {eps:g})") from None
+
+    for key, entry in (cfg.get("inputs") or {}).items():
+        paths[key] = resolve(key, entry)
+    for name in cfg.get("settings") or ():
+        paths[f"setting_{name}"] = resolve(name, {"scene": name})
     return paths

@@ -21,3 +21,11 @@ scenes:
   figPeMath: {phi: [0.05, 0.2]}
   regime_map_liquid_gas: {eps: [0.85, 0.99], phi: [0.2, 0.4, 0.55]}
   quiescent_correlators: {phi: [0.5, 0.53]}
+  figMas99: {phi: [0.1, 0.3], gitt: {ratios: [0.01, 0.1, 1.0]}}
+  figMas85: {phi: [0.2, 0.5], gitt: {ratios: [0.01, 0.1, 1.0]}}
+  toy_model_fit: {phi: [0.3, 0.5], gitt: {ratios: [0.01, 0.1, 1.0]}}
+  figRecap: {phi: [0.2, 0.4, 0.55]}
+  regime_map: {eps: [0.85, 0.99], phi: [0.2, 0.4, 0.55]}
+  switch_pressure_sign: {phi: [0.3, 0.5]}
+  switch_unadvected: {phi: [0.3, 0.5]}
+  switch_both: {phi: [0.3, 0.5]}

@@ -24,6 +24,9 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     assert counts.pop("transitions") == 1
     assert counts.pop("all") == 1
     assert counts.pop("mct_quiescent") == 1
+    assert counts.pop("master_curve") == 2  # figMas99, figMas85
+    assert counts.pop("toy_model_fit") == 1
+    assert counts.pop("claims") == 1
     datasets = gitt_datasets(_config())
     assert counts.pop("gitt_assemble") == len(datasets)
     for rule in [r for r in counts if r.startswith("gitt_")]:
@@ -34,7 +37,8 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     for figure in ("figLun1", "figLun2", "figPS1", "figPS2", "figMuS1", "figMuS2", "figMuMu3",
                    *(f"figIMMMu{k}{i}" for k in ("", "e", "v") for i in (1, 2, 3)),
                    "figPhi", "figPhig", "figMu85", "figMu99", "figMuSto", "figPeSto", "figPeMath",
-                   "regime_map_liquid_gas", "quiescent_correlators"):
+                   "regime_map_liquid_gas", "quiescent_correlators", "figMas99", "figMas85", "toy_model_fit",
+                   "figRecap", "regime_map", "switch_pressure_sign", "switch_unadvected", "switch_both"):
         assert f"figure_{figure}" in counts, figure
     # phi slabs: several phi per job, never one job per point
     assert all(len(d.phi) / len(d.slab_paths()) >= 3 for d in datasets.values())

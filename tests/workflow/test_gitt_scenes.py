@@ -35,8 +35,8 @@ def test_scene_overrides_name_their_datasets_apart(config):
     cfg = copy.deepcopy(config)
     cfg["scenes"]["figMu85"]["gitt"] = {"run": "bagnold", "effects": ["full"], "switches": {"kappa": 1.5}}
     ds = scenes.gitt_datasets(cfg)
-    tagged = [k for k in ds if k.startswith("bagnold/full_eps0.85_s")]
-    assert len(tagged) == 1 and ds[tagged[0]].switches["kappa"] == 1.5
+    tagged = [k for k in ds if k.startswith("bagnold/full_eps0.85_s") and ds[k].switches["kappa"] == 1.5]
+    assert len(tagged) == 1  # (the switch_* scenes have tagged datasets of their own)
     assert ds["bagnold/full_eps0.85"].switches["kappa"] == 1.0  # regime map keeps the defaults
     assert tagged[0] + ".nc" in scenes.scene_inputs(cfg, "figMu85")[0]
 

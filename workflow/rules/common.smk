@@ -75,17 +75,34 @@ def _slab_runtime(run, effect):
 
     def runtime(wildcards):
         job = gitt_slab_settings(f"{run}/{effect}_{wildcards.tail}", wildcards.slab)
-        per_point = 2.0 if run == "bagnold" else 5.0
-        return max(10, int(10 * per_point * len(job["phi"]) * max(1, len(job["pe"])) / 60))
+        if run == "flow_curve":  # one Bagnold search and one solve per ratio
+            per_point, n = 2.0 + 0.5 * len(job["ratios"]), 1
+        else:
+            per_point, n = (2.0 if run == "bagnold" else 5.0), max(1, len(job["pe"]))
+        return max(10, int(10 * per_point * len(job["phi"]) * n / 60))
 
     return runtime
 
 
+# --- analyses (analysis.smk) and the claims table (claims.smk) -----------------------------------
+
+#: master-curve analysis paths of every master-curve scene
+MASTER_CURVES = [p for s in SCENES.values() for p in gf_scenes.scene_master_curves(s).values()]
+TOY_FIT_SCENES = [s.name for s in SCENES.values() if s.analysis == "toy_model_fit"]
+CLAIMS_INPUTS = gf_scenes.claims_inputs(config) if config.get("claims") else {}
+ANALYSIS_CODE = ("analysis/*.py", "io.py")
+
+
 def all_targets():
-    """Every model dataset, the transitions, the GITT and MCT datasets and both formats of every scene figure."""
+    """Every model dataset, the transitions, the GITT and MCT datasets, the analyses, the claims table and
+    both formats of every scene figure."""
     targets = [gf_scenes.model_path(m) for m in GAS_MODELS]
     targets.append(gf_scenes.transitions_path())
     targets += [d.path for d in GITT_DATASETS.values()]
+    targets += MASTER_CURVES
+    targets += [gf_scenes.analysis_path(s) for s in TOY_FIT_SCENES]
+    if CLAIMS_INPUTS:
+        targets += ["results/claims.csv", "results/claims.nc"]
     if gf_scenes.mct_grid(config):
         targets.append(gf_scenes.mct_path())
     for name in SCENES:

@@ -1,6 +1,6 @@
 # GITT grids (paper section III): one job per phi slab of every dataset the scenes need
 # (granflow.scenes.gitt_datasets), dask over the points inside a job, then one assemble job per
-# dataset concatenating its slabs by phi. A Bagnold `enskog` effect is closed form and has no job.
+# dataset concatenating its slabs by phi. Flow curves (run flow_curve) are mu(Pe = x Pe_max) per phi. A Bagnold `enskog` effect is closed form and has no job.
 # Helpers (GITT_DATASETS, the slab params) are in common.smk.
 
 # One rule per (run, effect) in use, so a job list names what runs (gitt_bagnold_full, ...).
@@ -35,7 +35,7 @@ rule gitt_assemble:
     output:
         "results/gitt/{run}/{stem}.nc",
     wildcard_constraints:
-        run="bagnold|fixed_pe",
+        run="bagnold|fixed_pe|flow_curve",
         stem=r"[^/]+",
     params:
         dataset=lambda wc: gitt_dataset_settings(f"{wc.run}/{wc.stem}"),

@@ -175,6 +175,44 @@ properties:
           max_iterations: {type: integer, minimum: 1}
         default: {}
     default: {}
+  master_curve:
+    description: master-curve analyses (granflow.analysis.master_curve.master_curve_dataset)
+    type: object
+    additionalProperties: false
+    properties:
+      threshold: {type: number, exclusiveMinimum: 0, default: 0.05, description: "collapse-metric threshold"}
+      fit_range:
+        type: array
+        items: {type: number}
+        minItems: 2
+        maxItems: 2
+        description: "phi range of the global fit (default: refined on the collapsing run)"
+    default: {}
+  claims:
+    description: the claims table results/claims.csv (+ .nc); inputs key -> scene dataset
+    type: object
+    additionalProperties: false
+    properties:
+      conventions:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/convention"}
+        default: [paper, consistent]
+      inputs:
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [scene]
+          properties:
+            scene: {type: string}
+            effect: {type: string, enum: [full, kernel]}
+            eps: {type: number}
+            analysis: {type: boolean, description: "the scene's master-curve analysis instead of its dataset"}
+      settings:
+        type: array
+        items: {type: string}
+        description: scenes with alternative GITT switches (eps = 0.85 Bagnold) checked by the mu-maximum claim
   scenes:
     description: one figure each, results/figures/<scene>.png and .pdf
     type: object
@@ -228,8 +266,10 @@ properties:
           properties:
             run:
               type: string
-              enum: [bagnold, fixed_pe]
-              description: "bagnold: Pe_max per (phi, eps, effect); fixed_pe: a (phi, eps, pe) grid"
+              enum: [bagnold, fixed_pe, flow_curve]
+              description: >
+                bagnold: Pe_max per (phi, eps, effect); fixed_pe: a (phi, eps, pe) grid; flow_curve:
+                mu(Pe = x Pe_max) per phi for the ratios x (figMas99/85)
             effects:
               type: array
               minItems: 1
@@ -240,6 +280,7 @@ properties:
                 viscosity (list sheared_enskog in models), and runs no GITT job
             pe: {$ref: "#/$defs/grid", description: "Peclet numbers (fixed_pe)"}
             correlators: {type: boolean, default: false, description: "store phi_q(t, q) (fixed_pe)"}
+            ratios: {$ref: "#/$defs/grid", description: "Pe/Pe_max values in (0, 1], ending at 1 (flow_curve)"}
             accuracy: {$ref: "#/$defs/gitt_accuracy", description: "overrides of gitt.accuracy"}
             switches: {$ref: "#/$defs/gitt_switches", description: "overrides of gitt.switches"}
         q: {type: number, exclusiveMinimum: 0, description: "wavenumber of the correlators drawn (nearest grid q)"}
@@ -252,4 +293,20 @@ properties:
           description: sheared Enskog variables drawn for comparison in a GITT scene
           type: array
           items: {type: string}
+        analysis:
+          type: string
+          enum: [master_curve, toy_model_fit]
+          description: >
+            an analysis result the figure reads (needs a gitt flow_curve request): master_curve =
+            results/analysis/master_curve/<dataset>.nc; toy_model_fit = results/analysis/<scene>.nc
+        relaxation:
+          type: string
+          description: "toy_model_fit: the GITT fixed_pe scene with correlators giving Gamma (Wi = Pe/Gamma-bar)"
+        fit:
+          description: toy_model_fit settings
+          type: object
+          additionalProperties: false
+          properties:
+            q: {type: number, exclusiveMinimum: 0, description: "wavenumber of the 1/e relaxation time"}
+            liquid_phi_min: {type: number, description: "smallest phi of the liquid Bagnold branch (mu(I) fit)"}
 required: [scenes]

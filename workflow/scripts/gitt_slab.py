@@ -3,6 +3,7 @@
 import json
 
 import numpy as np
+import xarray as xr
 
 import granflow
 from granflow.io import write_dataset
@@ -25,6 +26,19 @@ common = dict(effect=job["effect"], scheduler=scheduler, num_workers=threads)
 if job["run"] == "bagnold":
     ds = granflow.bagnold("gitt", phi, [eps], pe_max_rtol=rtol, **common, **options)
     title = f"granflow GITT Bagnold points, effect {job['effect']}, eps = {eps:g}"
+elif job["run"] == "flow_curve":
+    from granflow.gitt.flowcurve import flow_curves
+    from granflow.gitt.rheology import Accuracy
+    from granflow.gitt.switches import Switches
+
+    switches, rest = Switches.from_options(options)
+    acc, rest = Accuracy.from_options(rest)
+    if rest:
+        raise ValueError(f"unknown GITT options {sorted(rest)}")
+    ds = flow_curves(phi, eps, np.asarray(job["ratios"]), effect=job["effect"], switches=switches, accuracy=acc,
+                     pe_rtol=rtol, scheduler=scheduler, num_workers=threads)
+    ds["status"] = xr.where(ds["converged"], "converged", "failed")
+    title = f"granflow GITT flow curves mu(Pe) below the Bagnold point, effect {job['effect']}, eps = {eps:g}"
 else:
     ds = granflow.evaluate("gitt", phi, [eps], np.asarray(job["pe"]), keep_correlators=job["correlators"],
                            **common, **options)

@@ -1,0 +1,125 @@
+"""Issue 5 scenes: master curves, toy-model fits, synthesis, switch settings and the claims rule.
+
+Dry runs of the new scenes' job lists, the claims rule refusing to run without its inputs, and a tiny
+real run of figMas99 (2 phi, 3 ratios, coarse grid) through the flow-curve slabs, the assembly, the
+master-curve analysis and the figure.
+"""
+
+import copy
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from granflow import scenes
+
+from .conftest import PROVENANCE, REPO, job_counts, run_snakemake
+
+pytestmark = pytest.mark.workflow
+TEST_CONFIG = REPO / "tests/workflow/config.test.yaml"
+
+
+@pytest.fixture(scope="module")
+def config():
+    return yaml.safe_load((REPO / "config.yaml").read_text())
+
+
+def _slabs(config, stem):
+    return len(scenes.gitt_datasets(config)[stem].slab_paths())
+
+
+def test_figMas99_runs_only_its_flow_curves_analysis_and_figure(tmp_path, config):
+    result = run_snakemake(tmp_path, "-n", "results/figures/figMas99.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    stem = "flow_curve/full_eps0.99_x0.0001-1n11"
+    assert job_counts(result.stdout) == {"gitt_flow_curve_full": _slabs(config, stem), "gitt_assemble": 1,
+                                         "master_curve": 1, "figure_figMas99": 1}
+    assert "results/analysis/master_curve/figMas99/full_eps0.99_x0.0001-1n11.nc" in result.stdout
+    assert "eps0.85" not in result.stdout and "kinetic" not in result.stdout
+
+
+def test_figMas85_and_toy_fit_share_the_flow_curves(tmp_path, config):
+    result = run_snakemake(tmp_path, "-n", "results/figures/figMas85.png", "results/figures/toy_model_fit.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    counts = job_counts(result.stdout)
+    ds = scenes.gitt_datasets(config)["flow_curve/full_eps0.85_x0.0001-1n11"]
+    wanted = set(scenes.load_scenes(config)["figMas85"].phi) | set(scenes.load_scenes(config)["toy_model_fit"].phi)
+    assert set(ds.phi) == wanted
+    # flow curves at 0.85 + the figPhi correlators (relaxation rate) for the fit
+    assert counts == {"gitt_flow_curve_full": len(ds.slab_paths()),
+                      "gitt_fixed_pe_full": _slabs(config, "fixed_pe/full_eps0.85_pe2e-07_corr"),
+                      "gitt_assemble": 2, "master_curve": 1, "toy_model_fit": 1,
+                      "figure_figMas85": 1, "figure_toy_model_fit": 1}
+
+
+def test_recap_and_regime_map_job_lists(tmp_path, config):
+    result = run_snakemake(tmp_path, "-n", "results/figures/figRecap.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    counts = job_counts(result.stdout)
+    assert counts == {"kinetic_model": 2, "transitions": 1, "gitt_bagnold_full": _slabs(config, "bagnold/full_eps0.85"),
+                      "gitt_assemble": 1, "figure_figRecap": 1}
+    result = run_snakemake(tmp_path, "-n", "results/figures/regime_map.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    counts = job_counts(result.stdout)
+    assert counts.pop("transitions") == 1 and counts.pop("figure_regime_map") == 1
+    assert counts.pop("gitt_assemble") == 4 and "kinetic_model" not in counts  # eps 0.7, 0.85, 0.95, 0.99
+    assert set(counts) == {"gitt_bagnold_full"}
+
+
+def test_switch_settings_get_their_own_small_datasets(config):
+    ds = scenes.gitt_datasets(config)
+    paths = scenes.claims_inputs(config)
+    for name, switches in (("switch_pressure_sign", {"pressure_sign": -1}),
+                           ("switch_unadvected", {"stress_correlator": "unadvected"})):
+        path = paths[f"setting_{name}"]
+        d = ds[path.removeprefix("results/gitt/").removesuffix(".nc")]
+        assert d.phi == (0.3, 0.4, 0.5, 0.55) and len(d.slab_paths()) == 1
+        assert all(d.switches[k] == v for k, v in switches.items())
+    assert paths["bagnold_full_085"] == "results/gitt/bagnold/full_eps0.85.nc"  # the defaults: shared with figMu85
+
+
+def test_flow_curve_scene_validation(config):
+    cfg = copy.deepcopy(config)
+    cfg["scenes"]["figMas99"]["gitt"] = {"run": "flow_curve", "effects": ["full"], "ratios": [0.01, 0.1]}
+    with pytest.raises(ValueError, match="ending at 1"):
+        scenes.load_scenes(cfg)
+    cfg["scenes"]["figMas99"]["gitt"]["ratios"] = [0.01, 0.2, 1.0]
+    stem = scenes.load_scenes(cfg)["figMas99"].gitt.dataset_stem("full", 0.99)
+    assert stem.startswith("flow_curve/full_eps0.99_x0.01-1n3h")  # not log-spaced: hashed apart
+
+
+def test_claims_rule_refuses_to_run_without_its_inputs(tmp_path):
+    # only the claims rule may run: every input is missing and cannot be made -> fails, writes nothing
+    result = run_snakemake(tmp_path, "--cores", "1", "--allowed-rules", "claims", "results/claims.csv")
+    assert result.returncode != 0
+    assert "MissingInputException" in result.stderr + result.stdout
+    assert not (tmp_path / "results/claims.csv").exists()
+
+
+@pytest.fixture(scope="module")
+def mas_run(tmp_path_factory):
+    workdir = tmp_path_factory.mktemp("mas_run")
+    result = run_snakemake(workdir, "--cores", "2", "results/figures/figMas99.png", configfiles=[TEST_CONFIG],
+                           timeout=600)
+    assert result.returncode == 0, result.stderr[-6000:]
+    return workdir
+
+
+def test_tiny_master_curve_run(mas_run):
+    stem = "full_eps0.99_x0.01-1n3"
+    with xr.open_dataset(mas_run / f"results/gitt/flow_curve/{stem}.nc") as flow:
+        assert flow.mu.dims == ("phi", "ratio") and flow.phi.values.tolist() == [0.1, 0.3]
+        assert flow.converged.values.all() and flow.attrs["grid_M"] == 50
+        np.testing.assert_allclose(flow.pe.isel(ratio=-1), flow.pe_max, rtol=1e-12)
+    with xr.open_dataset(mas_run / f"results/analysis/master_curve/figMas99/{stem}.nc") as mc:
+        for name in ("x", "y", "y_master", "mu2", "pe0", "x0", "x0_global", "collapse_metric", "in_collapse_range"):
+            assert name in mc, name
+        np.testing.assert_allclose(mc.y.isel(ratio=-1), 1.0)
+        assert np.isfinite(mc.collapse_metric).all() and "collapse_phi_min" in mc.attrs
+        assert mc.attrs["switch_kappa"] == 1.0
+        for key in PROVENANCE:
+            assert mc.attrs.get(key), key
+    png = mas_run / "results/figures/figMas99.png"
+    assert png.exists() and png.stat().st_size > 5000
+    assert list((mas_run / "results/benchmarks/master_curve").rglob("*.tsv"))

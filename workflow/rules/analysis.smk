@@ -1,0 +1,46 @@
+# Analyses of the GITT datasets (issue 5), each its own result file under results/analysis/:
+# the master-curve collapse of every flow-curve dataset of a master-curve scene (on the scene's phi), and the
+# time-scale law fits (Pade mu(Wi, I), mu(I)) of every toy_model_fit scene. Helpers in common.smk.
+
+
+rule master_curve:
+    """Rescaled mu/mu(Pe_max) vs Pe/Pe_max, per-phi and global fits of mu2/(1 + Pe0/Pe), collapse metric."""
+    input:
+        "results/gitt/flow_curve/{stem}.nc",
+    output:
+        "results/analysis/master_curve/{scene}/{stem}.nc",
+    wildcard_constraints:
+        stem=r"[^/]+",
+    params:
+        phi=lambda wc: SCENES[wc.scene].phi.tolist(),
+        settings=dict(config.get("master_curve") or {}),
+        code=code_hash(*ANALYSIS_CODE),
+    log:
+        "results/logs/master_curve/{scene}/{stem}.log",
+    benchmark:
+        "results/benchmarks/master_curve/{scene}/{stem}.tsv"
+    threads: 1
+    script:
+        "../scripts/master_curve.py"
+
+
+rule toy_model_fit:
+    """Pade law mu(Wi, I) and mu(I) law fitted to the scene's GITT flow curves (Wi from the relaxation rate
+    of the fixed-Pe correlators, I from Pe and P-bar)."""
+    input:
+        unpack(lambda wc: gf_scenes.toy_fit_inputs(config, wc.scene)),
+    output:
+        "results/analysis/{scene}.nc",
+    wildcard_constraints:
+        scene="|".join(TOY_FIT_SCENES) or "no_toy_fit",
+    params:
+        phi=lambda wc: SCENES[wc.scene].phi.tolist(),
+        fit=lambda wc: dict(SCENES[wc.scene].fit),
+        code=code_hash(*ANALYSIS_CODE),
+    log:
+        "results/logs/toy_model_fit/{scene}.log",
+    benchmark:
+        "results/benchmarks/toy_model_fit/{scene}.tsv"
+    threads: 1
+    script:
+        "../scripts/toy_model_fit.py"

@@ -1,0 +1,29 @@
+# The claims table (issue 5 section 4): every checkable statement of the paper, measured on the result
+# files, PASS or FAIL, per convention and per GITT switch setting. The inputs (claims: in config.yaml,
+# granflow.scenes.claims_inputs) are named inputs: a missing one stops the rule (Snakemake's
+# MissingInputException, and granflow.claims.MissingInput in the script): never a partial table.
+
+
+rule claims:
+    input:
+        **CLAIMS_INPUTS,
+    output:
+        csv=report(
+            "results/claims.csv",
+            caption="../report/claims.rst",
+            category="Claims",
+            labels={"table": "claims"},
+        ),
+        nc="results/claims.nc",
+    params:
+        conventions=list((config.get("claims") or {}).get("conventions", ["paper", "consistent"])),
+        settings=[k for k in CLAIMS_INPUTS if k.startswith("setting_")],
+        code=code_hash("claims.py", "io.py", "gitt/bagnold.py"),
+    log:
+        "results/logs/claims.log",
+    benchmark:
+        "results/benchmarks/claims.tsv"
+    threads: 1
+    localrule: True
+    script:
+        "../scripts/claims.py"

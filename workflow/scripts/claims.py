@@ -1,0 +1,21 @@
+"""Snakemake adapter: the claims table results/claims.csv and results/claims.nc from the result files."""
+
+from granflow.claims import ANALYSIS_CLAIMS, GAS_CLAIMS, GITT_CLAIMS, claims_table, setting_claims, write_claims_csv
+from granflow.io import write_dataset
+from granflow.progress import configure_logging
+
+log = configure_logging(snakemake.log[0], "claims")  # noqa: F821 (injected by Snakemake)
+paths = dict(snakemake.input.items())  # noqa: F821
+claims = GAS_CLAIMS + GITT_CLAIMS + ANALYSIS_CLAIMS + setting_claims(snakemake.params.settings)  # noqa: F821
+table = claims_table(paths, claims, conventions=tuple(snakemake.params.conventions))  # noqa: F821 (raises MissingInput)
+results = table["result"].values.tolist()
+log.info("%d rows: %d PASS, %d FAIL", len(results), results.count("PASS"), results.count("FAIL"))
+for i in range(table.sizes["claim"]):
+    if results[i] == "FAIL":
+        log.info("FAIL %s [%s | %s]: %s = %.4g (%s)", table.key.values[i], table.convention.values[i],
+                 table.setting.values[i], table.statement.values[i], table.value.values[i], table.detail.values[i])
+table.attrs["inputs"] = ", ".join(f"{k}={v}" for k, v in paths.items())
+write_dataset(table, snakemake.output.nc, config={"inputs": paths, "conventions": snakemake.params.conventions},  # noqa: F821
+              history="snakemake rule claims")
+write_claims_csv(table, snakemake.output.csv)  # noqa: F821
+log.info("wrote %s and %s", snakemake.output.csv, snakemake.output.nc)  # noqa: F821

@@ -65,7 +65,7 @@ def _gas_bagnold(model, phi, d, options):
     return out
 
 
-def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", pe_max_rtol: float = 1e-4,
+def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", pe_max_rtol: float | None = None,
             scheduler: str = "synchronous", num_workers: int | None = None, **options) -> xr.Dataset:
     """The Bagnold point of ``model`` on a (phi, eps) grid.
 
@@ -77,12 +77,14 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", pe_max_r
         As in :func:`granflow.evaluate` (arrays become dimensions).
     effect : {"full", "kernel", "enskog"}
         GITT stress terms (``enskog`` is closed form and runs no solver).
-    pe_max_rtol : float
-        Relative tolerance on Pe_max (GITT); the solver's own ``rtol`` is an accuracy option.
+    pe_max_rtol : float, optional
+        Relative tolerance on Pe_max (GITT); default that of ``preset=`` if given, else 1e-4.  The
+        solver's own ``rtol`` is an accuracy option.
     scheduler, num_workers
         How the GITT points are spread (:func:`granflow.parallel.map_points`).
     **options
-        GITT switches and accuracy knobs, or the gas models' ``convention`` / ``variant``.
+        GITT switches and accuracy knobs (``preset=`` names a preset of :mod:`granflow.presets`,
+        single knobs override it), or the gas models' ``convention`` / ``variant``.
 
     Returns
     -------
@@ -98,6 +100,10 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str = "full", pe_max_r
     from .gitt.rheology import Accuracy
     from .gitt.switches import Switches
 
+    if pe_max_rtol is None:
+        from .presets import resolve
+
+        pe_max_rtol = float(resolve(options["preset"])["pe_max_rtol"]) if options.get("preset") else 1e-4
     switches, rest = Switches.from_options(options)
     accuracy, rest = Accuracy.from_options(rest)
     rest.pop("convention", None)

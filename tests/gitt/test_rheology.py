@@ -99,3 +99,16 @@ def test_evaluate_dataset_and_correlators():
         assert ds[name].attrs["units"] and ds[name].attrs["description"]
     assert ds.attrs["switch_kappa"] == 1.0 and ds.attrs["grid_M"] == 100
     np.testing.assert_allclose(ds.phi_q.isel(t=0), 1.0)
+
+
+def test_a_single_evaluation_names_a_preset_and_overrides_one_knob():
+    from granflow.presets import resolve
+
+    ds = granflow.evaluate("gitt", 0.3, 0.85, 0.01, preset="fast", points_per_block=64)
+    fast = resolve("fast")
+    assert ds.attrs["grid_M"] == fast["grid_m"] and ds.attrs["solver_h0"] == fast["h0"]
+    assert ds.attrs["solver_points_per_block"] == 64  # the override wins over the preset
+    bag = granflow.bagnold("gitt", 0.3, 0.85, effect="enskog", preset="fast")
+    assert bag.attrs["pe_max_rtol"] == fast["pe_max_rtol"]
+    with pytest.raises(ValueError, match="preset"):
+        granflow.evaluate("gitt", 0.3, 0.85, 0.01, preset="fastest")

@@ -44,11 +44,24 @@ class Accuracy:
 
     @classmethod
     def from_options(cls, options: dict) -> tuple["Accuracy", dict]:
-        """Split ``options`` into (Accuracy, the rest): ``grid`` and SolverSettings fields."""
+        """Split ``options`` into (Accuracy, the rest): ``preset``, ``grid`` and SolverSettings fields.
+
+        A ``preset`` name (:mod:`granflow.presets`: ``fast``, ``default``, ``reference``, ``legacy``)
+        sets every knob; explicit ``grid`` or solver fields override it.  Without a preset the knobs
+        start from :data:`~granflow.gitt.correlators.DEFAULT_SETTINGS` on the standard grid.
+        """
         names = set(SolverSettings.__dataclass_fields__)
-        solver = {**DEFAULT_SETTINGS, **{k: options[k] for k in options if k in names}}
-        rest = {k: v for k, v in options.items() if k not in names and k != "grid"}
-        return cls(grid=options.get("grid", "standard"), solver=SolverSettings(**solver)), rest
+        base, grid = dict(DEFAULT_SETTINGS), "standard"
+        if options.get("preset") is not None:
+            from ..presets import gitt_options, resolve
+
+            preset = gitt_options(resolve(options["preset"]))
+            grid = tuple(preset.pop("grid"))
+            base = preset
+        solver = {**base, **{k: options[k] for k in options if k in names}}
+        rest = {k: v for k, v in options.items() if k not in names and k not in ("grid", "preset")}
+        grid = options.get("grid", grid)
+        return cls(grid=tuple(grid) if isinstance(grid, list) else grid, solver=SolverSettings(**solver)), rest
 
     def as_attrs(self) -> dict:
         from ..mct.statics import grid_from_name

@@ -26,7 +26,7 @@ def test_legacy_is_the_current_gitt_default():
     ref = Accuracy()
     assert grid_from_name(acc.grid) == grid_from_name(ref.grid) == grid_from_name("standard")
     assert acc.solver == ref.solver == SolverSettings(**DEFAULT_SETTINGS)
-    api_rtol = inspect.signature(bagnold_api).parameters["pe_max_rtol"].default
+    api_rtol = bagnold_api("gitt", 0.3, 0.85, effect="enskog").attrs["pe_max_rtol"]  # no preset: 1e-4
     point_rtol = inspect.signature(bagnold_point).parameters["rtol"].default
     assert pe_rtol == api_rtol == point_rtol == 1e-4
     assert (r["points_per_block"], r["h0"], r["decay_threshold"], r["rtol"], r["atol"]) == (64, 1e-6, 1e-6, 1e-9, 1e-12)

@@ -62,21 +62,27 @@ def draw_pareto(fig, study: xr.Dataset, presets: xr.Dataset | None = None) -> No
 
 
 def draw_gas_scan(fig, gas: xr.Dataset) -> None:
-    """Gas models: largest error of the located minima and of the threshold eps against cost, per n_scan."""
+    """Gas models: largest error of the located minima and threshold eps, and the cost, against n_scan.
+
+    Errors are absolute, against the finest scan (the study's reference), floored at 1e-16 on the
+    log axis; the cost is the wall time of the whole transitions scan at each n_scan.
+    """
     ax1, ax2 = fig.subplots(1, 2)
     n = gas.n_scan.values
-    t = gas.wall_time.values if gas.wall_time.ndim == 1 else gas.wall_time.max([d for d in gas.wall_time.dims if d != "n_scan"]).values
     floor = 1e-16
-    ax1.loglog(t, np.maximum(gas.max_error_phi_min.values, floor), "o-", label="location of the minima of mu")
-    ax1.loglog(t, np.maximum(gas.max_error_eps_threshold.values, floor), "s--", label="threshold eps")
-    for ti, ni in zip(t, n):
-        ax1.annotate(str(int(ni)), (ti, np.maximum(float(gas.max_error_phi_min.sel(n_scan=ni)), floor)), fontsize=7,
-                     xytext=(2, 2), textcoords="offset points")
-    ax1.set_xlabel("wall time of the transitions scan [s]")
+    ax1.loglog(n, np.maximum(gas.max_error_phi_min.values, floor), "o-", label="location of the minima of mu")
+    ax1.loglog(n, np.maximum(gas.max_error_eps_threshold.values, floor), "s--", label="threshold eps")
+    missed = gas.total_missed.values
+    for ni, mi, ei in zip(n, missed, gas.max_error_phi_min.values):
+        if mi:
+            ax1.annotate(f"{int(mi)} missed", (ni, max(ei, floor)), fontsize=7, xytext=(2, 4), textcoords="offset points")
+    ax1.set_xlabel("phi scan points n_scan")
     ax1.set_ylabel("largest absolute error against the finest scan")
     ax1.legend(fontsize=8)
     ax1.grid(True, which="both", alpha=0.2)
-    ax2.semilogx(n, gas.total_missed.values, "o-")
+    t = gas.wall_time
+    t = t.max([dim for dim in t.dims if dim != "n_scan"]) if t.ndim > 1 else t
+    ax2.loglog(n, t.values, "o-")
     ax2.set_xlabel("phi scan points n_scan")
-    ax2.set_ylabel("minima missed or spurious (against the finest scan)")
+    ax2.set_ylabel("wall time of the transitions scan [s]")
     ax2.grid(True, which="both", alpha=0.2)

@@ -313,11 +313,21 @@ def gitt_settings(config: Mapping, overrides: Mapping | None = None) -> tuple[di
     """(accuracy, switches): ``gitt.accuracy`` / ``gitt.switches`` with ``overrides`` applied.
 
     Keyword names are those of :func:`granflow.evaluate` for ``gitt`` (``grid`` and the
-    SolverSettings fields; the Switches fields); ``bagnold_rtol`` sits in accuracy.
+    SolverSettings fields; the Switches fields); ``pe_max_rtol`` sits in accuracy.  An accuracy
+    ``preset`` (of ``config["presets"]``, :mod:`granflow.presets`) is resolved into its knobs here, with
+    the other accuracy keys overriding it; a scene that names a preset starts from it.
     """
     base = config.get("gitt") or {}
     overrides = overrides or {}
-    accuracy = {**(base.get("accuracy") or {}), **(overrides.get("accuracy") or {})}
+    base_accuracy, own = dict(base.get("accuracy") or {}), dict(overrides.get("accuracy") or {})
+    if "preset" in own:  # a scene naming a preset starts from it, not from the global knobs
+        base_accuracy = {}
+    accuracy = {**base_accuracy, **own}
+    if "preset" in accuracy:
+        from .presets import config_accuracy, resolve
+
+        name = accuracy.pop("preset")
+        accuracy = config_accuracy(resolve(name, overrides=accuracy, table=config.get("presets") or None))
     switches = {**(base.get("switches") or {}), **(overrides.get("switches") or {})}
     if isinstance(accuracy.get("grid"), (list, tuple)):
         accuracy["grid"] = [int(accuracy["grid"][0]), float(accuracy["grid"][1])]

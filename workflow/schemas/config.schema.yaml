@@ -50,6 +50,9 @@ $defs:
     type: object
     additionalProperties: false
     properties:
+      preset:
+        type: string
+        description: a preset of `presets` (granflow.presets); the other keys here override its knobs
       grid:
         oneOf:
           - {type: string, enum: [standard, coarse, fine]}
@@ -129,6 +132,20 @@ properties:
         minItems: 1
         items: {$ref: "#/$defs/convention"}
         default: [paper, consistent]
+    default: {}
+  presets:
+    description: >
+      Accuracy presets {name: {knob: value}} (granflow.presets.KNOBS; an entry may be partial, completed
+      from the built-in preset of the same name).
+    type: object
+    additionalProperties:
+      type: object
+    default: {}
+  accuracy:
+    description: >
+      The accuracy study (granflow.accuracy.STUDY keys: phi, eps, low_pe, reference, knobs, ...), plus
+      parts (knob groups, one job each), presets_compared and gas (granflow.accuracy.GAS_STUDY keys).
+    type: object
     default: {}
   gitt:
     description: >

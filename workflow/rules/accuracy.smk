@@ -1,0 +1,149 @@
+# The accuracy study (issue 6): what each numerical knob buys and what it costs.
+# Not part of `rule all` (about 25 min of CPU): build it with `snakemake -j2 accuracy`.
+
+ACCURACY = config.get("accuracy", {})
+ACCURACY_PARTS = ACCURACY.get("parts", {"time_grid": ["points_per_block", "grid_m", "q_cutoff", "pe_max_rtol"],
+                                        "tolerances": ["h0", "rtol", "decay_threshold"]})
+ACCURACY_STUDY = {k: v for k, v in ACCURACY.items() if k not in ("parts", "gas", "presets_compared")}
+ACCURACY_CODE = code_hash("accuracy.py", "presets.py", "gitt/rheology.py", "gitt/bagnold.py", "gitt/stress.py",
+                          "gitt/correlators.py", "gitt/kernel.py", "mct/timedoubling.py", "mct/kernels.py")
+
+
+rule accuracy:
+    """Target: the study datasets and their figures."""
+    input:
+        "results/accuracy/study.nc",
+        "results/accuracy/presets.nc",
+        "results/accuracy/gas.nc",
+        "results/figures/accuracy_pareto.png",
+        "results/figures/accuracy_gas.png",
+
+
+rule accuracy_reference:
+    """The reference preset at the hard points (phi 0.05, 0.40, 0.55 x eps 0.85, 0.99; Bagnold and low Pe)."""
+    output:
+        "results/accuracy/reference.nc",
+    params:
+        mode="reference",
+        study=ACCURACY_STUDY,
+        presets=config.get("presets"),
+        code=ACCURACY_CODE,
+    log:
+        "results/logs/accuracy/reference.log",
+    benchmark:
+        "results/benchmarks/accuracy/reference.tsv"
+    threads: 1
+    script:
+        "../scripts/accuracy_run.py"
+
+
+rule accuracy_study:
+    """One group of knobs varied one at a time from the reference."""
+    input:
+        "results/accuracy/reference.nc",
+    output:
+        "results/accuracy/study_{part}.nc",
+    wildcard_constraints:
+        part="|".join(ACCURACY_PARTS),
+    params:
+        mode="study",
+        knobs=lambda wc: ACCURACY_PARTS[wc.part],
+        study=ACCURACY_STUDY,
+        presets=config.get("presets"),
+        code=ACCURACY_CODE,
+    log:
+        "results/logs/accuracy/study_{part}.log",
+    benchmark:
+        "results/benchmarks/accuracy/study_{part}.tsv"
+    threads: 1
+    script:
+        "../scripts/accuracy_run.py"
+
+
+rule accuracy_combine:
+    """Join the knob groups into one study dataset."""
+    input:
+        expand("results/accuracy/study_{part}.nc", part=list(ACCURACY_PARTS)),
+    output:
+        "results/accuracy/study.nc",
+    params:
+        mode="combine",
+        code=ACCURACY_CODE,
+    log:
+        "results/logs/accuracy/combine.log",
+    localrule: True
+    script:
+        "../scripts/accuracy_run.py"
+
+
+rule accuracy_presets:
+    """Every preset measured against the reference."""
+    input:
+        "results/accuracy/reference.nc",
+    output:
+        "results/accuracy/presets.nc",
+    params:
+        mode="presets",
+        names=ACCURACY.get("presets_compared", ["legacy", "fast", "default"]),
+        study=ACCURACY_STUDY,
+        presets=config.get("presets"),
+        code=ACCURACY_CODE,
+    log:
+        "results/logs/accuracy/presets.log",
+    benchmark:
+        "results/benchmarks/accuracy/presets.tsv"
+    threads: 1
+    script:
+        "../scripts/accuracy_run.py"
+
+
+rule accuracy_gas:
+    """Gas models: how the phi scan density moves the located minima of mu(phi), against cost."""
+    output:
+        "results/accuracy/gas.nc",
+    params:
+        mode="gas",
+        gas=ACCURACY.get("gas", {}),
+        code=code_hash("accuracy.py", "transitions.py", *GAS_MODEL_CODE),
+    log:
+        "results/logs/accuracy/gas.log",
+    benchmark:
+        "results/benchmarks/accuracy/gas.tsv"
+    threads: 1
+    script:
+        "../scripts/accuracy_run.py"
+
+
+rule figure_accuracy_pareto:
+    """Error against wall time for mu, P and Pe_max: one curve per knob, the Pareto front, the presets."""
+    input:
+        study="results/accuracy/study.nc",
+        presets="results/accuracy/presets.nc",
+    output:
+        png=report("results/figures/accuracy_pareto.png", caption="../report/accuracy_pareto.rst",
+                   category="Accuracy", labels={"scene": "accuracy_pareto"}),
+        pdf="results/figures/accuracy_pareto.pdf",
+    params:
+        code=code_hash("accuracy_figures.py"),
+    log:
+        "results/logs/figures/accuracy_pareto.log",
+    localrule: True
+    script:
+        "../scripts/fig_accuracy_pareto.py"
+
+
+rule figure_accuracy_gas:
+    """Gas models: error of the located minima and threshold eps, and the cost, against the phi scan density."""
+    input:
+        gas="results/accuracy/gas.nc",
+    output:
+        png=report("results/figures/accuracy_gas.png", caption="../report/accuracy_gas.rst",
+                   category="Accuracy", labels={"scene": "accuracy_gas"}),
+        pdf="results/figures/accuracy_gas.pdf",
+    params:
+        code=code_hash("accuracy_figures.py"),
+    log:
+        "results/logs/figures/accuracy_gas.log",
+    localrule: True
+    script:
+        "../scripts/fig_accuracy_gas.py"

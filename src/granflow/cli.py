@@ -135,6 +135,15 @@ def _cmd_figure(args) -> int:
     return 0
 
 
+def _add_point_arguments(parser: argparse.ArgumentParser, models: str) -> None:
+    """MODEL, --phi and one of --eps / --d: the arguments of a one-point subcommand."""
+    parser.add_argument("model", help=models)
+    parser.add_argument("--phi", type=float, required=True, help="packing fraction, 0 < phi < 1")
+    group = parser.add_mutually_exclusive_group(required=True)
+    group.add_argument("--eps", type=float, help="restitution coefficient, 0 <= eps < 1")
+    group.add_argument("--d", type=float, help="inelasticity d = 1 - eps (for near-elastic work)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of :func:`main`."""
     parser = argparse.ArgumentParser(
@@ -144,22 +153,14 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
     ev = sub.add_parser("eval", help="evaluate one model at one (phi, eps) point")
-    ev.add_argument("model", help="dilute_elastic, sheared_enskog, maxwell, bgk, ...")
-    ev.add_argument("--phi", type=float, required=True, help="packing fraction, 0 < phi < 1")
-    group = ev.add_mutually_exclusive_group(required=True)
-    group.add_argument("--eps", type=float, help="restitution coefficient, 0 <= eps < 1")
-    group.add_argument("--d", type=float, help="inelasticity d = 1 - eps (for near-elastic work)")
+    _add_point_arguments(ev, "dilute_elastic, sheared_enskog, maxwell, bgk, ...")
     ev.add_argument("--convention", choices=("paper", "consistent"), help="normalisation (default paper)")
     ev.add_argument("--variant", help="model variant (default: the model's first)")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
     ev.set_defaults(func=_cmd_eval)
 
     bg = sub.add_parser("bagnold", help="Bagnold point Pe_max of GITT or a gas model at one (phi, eps)")
-    bg.add_argument("model", help="gitt, dilute_elastic, sheared_enskog, maxwell, bgk")
-    bg.add_argument("--phi", type=float, required=True, help="packing fraction, 0 < phi < 1")
-    group = bg.add_mutually_exclusive_group(required=True)
-    group.add_argument("--eps", type=float, help="restitution coefficient, 0 <= eps < 1")
-    group.add_argument("--d", type=float, help="inelasticity d = 1 - eps")
+    _add_point_arguments(bg, "gitt, dilute_elastic, sheared_enskog, maxwell, bgk")
     bg.add_argument("--effect", choices=("full", "kernel", "enskog"), default="full", help="GITT stress terms (default full)")
     bg.add_argument("--convention", choices=("paper", "consistent"), help="gas-model normalisation")
     bg.add_argument("--variant", help="gas-model variant")

@@ -342,7 +342,32 @@ def _settings_tag(config: Mapping, raw: Mapping) -> str:
     return "s" + digest[:8]
 
 
-def _gitt_request(config: Mapping, name: str, raw: Mapping | None, models) -> GittRequest | None:
+def scene_densities(config: Mapping, scene_raw: Mapping) -> dict:
+    """Grid densities of a scene that names an accuracy preset (``gitt: {accuracy: {preset: ...}}``).
+
+    ``{"phi": .., "pe": .., "eps": ..}``: the preset's ``phi_density``, ``pe_density``, ``eps_density``
+    (:mod:`granflow.presets`), multipliers of the ``num`` of the scene's ``{start, stop, num}`` grids
+    (:func:`granflow.presets.scale_grid`; explicit lists are kept).  All 1 for a scene that names no
+    preset: the global ``gitt.accuracy`` preset sets the numerics only, never the written grids.
+    """
+    preset = (((scene_raw or {}).get("gitt") or {}).get("accuracy") or {}).get("preset")
+    if preset is None:
+        return {"phi": 1.0, "pe": 1.0, "eps": 1.0}
+    from .presets import resolve
+
+    r = resolve(preset, table=config.get("presets") or None)
+    return {"phi": float(r["phi_density"]), "pe": float(r["pe_density"]), "eps": float(r["eps_density"])}
+
+
+def _scaled(spec, density: float):
+    if density == 1.0:
+        return spec
+    from .presets import scale_grid
+
+    return scale_grid(spec, density)
+
+
+def _gitt_request(config: Mapping, name: str, raw: Mapping | None, models, pe_density: float = 1.0) -> GittRequest | None:
     if "gitt" not in models:
         if raw:
             raise ValueError(f"scene {name}: a gitt: request needs 'gitt' in models")
@@ -354,10 +379,11 @@ def _gitt_request(config: Mapping, name: str, raw: Mapping | None, models) -> Gi
     bad = set(effects) - set(GITT_EFFECTS)
     if bad:
         raise ValueError(f"scene {name}: unknown GITT effects {sorted(bad)} (choose from {GITT_EFFECTS})")
-    pe = tuple(float(p) for p in grid_values(raw["pe"])) if run == "fixed_pe" else ()
+    pe = tuple(float(p) for p in grid_values(_scaled(raw["pe"], pe_density))) if run == "fixed_pe" else ()
     if run == "fixed_pe" and not pe:
         raise ValueError(f"scene {name}: run fixed_pe needs pe values")
-    ratios = tuple(float(r) for r in grid_values(raw["ratios"])) if run == "flow_curve" and raw.get("ratios") else ()
+    ratios = tuple(float(r) for r in grid_values(_scaled(raw["ratios"], pe_density))) \
+        if run == "flow_curve" and raw.get("ratios") else ()
     if run == "flow_curve" and (not ratios or ratios[-1] != 1.0 or ratios[0] <= 0):
         raise ValueError(f"scene {name}: run flow_curve needs ratios = Pe/Pe_max in (0, 1], ending at 1")
     if run == "flow_curve" and "enskog" in effects:
@@ -378,10 +404,11 @@ def load_scenes(config: Mapping) -> dict[str, Scene]:
         unknown = set(raw.get("variants", {})) - set(models)
         if unknown:
             raise ValueError(f"scene {name}: variants given for models it does not use: {sorted(unknown)}")
-        eps = tuple(float(e) for e in grid_values(raw["eps"]))
+        density = scene_densities(config, raw)
+        eps = tuple(float(e) for e in grid_values(_scaled(raw["eps"], density["eps"])))
         if "mct" not in models and max(eps) >= 1.0:
             raise ValueError(f"scene {name}: eps = 1 is allowed for quiescent MCT scenes only")
-        phi = grid_values(_phi_spec(config, raw.get("phi", "paper")))
+        phi = grid_values(_scaled(_phi_spec(config, raw.get("phi", "paper")), density["phi"]))
         solver_scene = any(m in SOLVER_MODELS for m in models)
         gas_phi = grid_values(_phi_spec(config, raw.get("gas_phi", "paper"))) if solver_scene else phi
         analysis = raw.get("analysis")
@@ -407,7 +434,7 @@ def load_scenes(config: Mapping) -> dict[str, Scene]:
             linestyles=tuple(raw["linestyles"]) if raw.get("linestyles") else None,
             script=raw.get("script"),
             model_datasets=bool(raw.get("model_datasets", True)),
-            gitt=_gitt_request(config, name, raw.get("gitt"), models),
+            gitt=_gitt_request(config, name, raw.get("gitt"), models, density["pe"]),
             q=float(raw["q"]) if raw.get("q") is not None else None,
             gas_phi=gas_phi,
             gas_outputs=tuple(raw.get("gas_outputs", ())),

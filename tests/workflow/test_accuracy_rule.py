@@ -54,3 +54,20 @@ def test_tiny_accuracy_study_real_run(tmp_path):
     assert list(compared.name.values) == ["tiny"] and float(compared.total_wall_time.max()) > 0
     for name in ("accuracy_pareto", "accuracy_gas"):
         assert (tmp_path / f"results/figures/{name}.png").stat().st_size > 5000
+
+
+def test_a_scene_naming_a_preset_gets_its_grid_densities(config):
+    import copy
+
+    cfg = copy.deepcopy(config)
+    raw = cfg["scenes"]["figMas99"]
+    raw["gitt"]["accuracy"] = {"preset": "fast"}     # fast: phi, Pe and eps densities 0.5
+    raw["phi"] = {"start": 0.05, "stop": 0.4, "num": 8}
+    scene = scenes.load_scenes(cfg)["figMas99"]
+    assert len(scene.phi) == 4
+    n_ratios = len(scenes.grid_values(config["scenes"]["figMas99"]["gitt"]["ratios"]))
+    assert len(scene.gitt.ratios) == max(2, round(n_ratios * 0.5))
+    assert scene.gitt.accuracy == presets.config_accuracy(presets.resolve("fast"))
+    # without a scene preset the written grids stay as they are
+    plain = scenes.load_scenes(config)["figMas99"]
+    assert len(plain.gitt.ratios) == n_ratios

@@ -69,7 +69,7 @@ presets:
               max_iterations: 10000, decay_threshold: 1.0e-8, pe_max_rtol: 1.0e-7, phi_density: 2.0, pe_density: 2.0,
               eps_density: 2.0, n_scan: 4800}
 
-# The accuracy study (granflow.accuracy; not in `all`: about 25 min of CPU, `snakemake -j2 accuracy`):
+# The accuracy study (granflow.accuracy; not in `all`: 10 min with `snakemake -j2 accuracy`):
 # from `reference`, one knob at a time at the hard points phi = 0.05, 0.40, 0.55 x eps = 0.85, 0.99, in
 # the Bagnold state and at Pe = low_pe; two jobs split the knobs (`parts`); `presets_compared` are
 # measured against the reference; `gas` is the n_scan study of the gas-model transitions.

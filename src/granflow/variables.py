@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-__all__ = ["Variable", "to_dataset"]
+__all__ = ["Variable", "to_dataset", "grid_dataset"]
 
 
 @dataclass(frozen=True)
@@ -49,3 +49,14 @@ def to_dataset(values: dict[str, np.ndarray], metadata: dict[str, Variable],
             raise FloatingPointError(f"variable {name!r} has non-finite values")
         data[name] = (dims, arr, meta.attrs())
     return xr.Dataset(data, attrs=dict(attrs or {}))
+
+
+def grid_dataset(values, metadata: dict[str, Variable], phi, d, convention: str, variant: str,
+                 attrs: dict | None = None) -> xr.Dataset:
+    """A closed-form model on the grid ``(eps, phi)``: ``values(phi[None, :], d[:, None], convention, variant)``.
+
+    ``values`` returns a dict of arrays (the model's variables); ``attrs`` adds global attributes to
+    ``convention`` and ``variant``.
+    """
+    v = values(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention, variant)
+    return to_dataset(v, metadata, attrs={"convention": convention, "variant": variant, **(attrs or {})})

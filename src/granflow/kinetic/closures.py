@@ -17,7 +17,7 @@ import numpy as np
 
 from ..contact import chi_cs
 from ..inelasticity import one_minus_eps2
-from ..variables import to_dataset
+from ..variables import grid_dataset
 from . import sheared_enskog as see
 
 __all__ = ["CLOSURES", "pressure", "DESCRIPTIONS", "closure_dataset"]
@@ -48,6 +48,5 @@ def closure_dataset(values, metadata, model: str, phi, d, convention: str, varia
     """Dataset on the grid ``(eps, phi)`` of a closure model's ``values(phi, d, convention, variant)``."""
     if variant not in CLOSURES:
         raise ValueError(f"{model} variant (pressure closure) must be one of {CLOSURES}, got {variant!r}")
-    v = values(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention, variant)
-    return to_dataset(v, metadata, attrs={"model": model, "convention": convention, "variant": variant,
-                                          "closure": DESCRIPTIONS[variant], "chi": "carnahan_starling"})
+    return grid_dataset(values, metadata, phi, d, convention, variant,
+                        {"model": model, "closure": DESCRIPTIONS[variant], "chi": "carnahan_starling"})

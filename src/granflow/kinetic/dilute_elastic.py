@@ -25,7 +25,7 @@ import numpy as np
 
 from ..contact import chi_cs
 from ..inelasticity import check_convention, one_minus_eps2
-from ..variables import Variable, to_dataset
+from ..variables import Variable, grid_dataset
 
 __all__ = ["VARIANTS", "evaluate", "values", "lun_functions", "mu", "mu_virial2_coefficients", "minimum_u"]
 
@@ -159,6 +159,5 @@ def evaluate(phi, d, *, convention="paper", variant="full"):
     convention : {"paper", "consistent"}
     variant : {"full", "boltzmann", "virial2"}
     """
-    v = values(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention, variant)
-    return to_dataset(v, _META, attrs={"model": "dilute_elastic", "convention": convention, "variant": variant,
-                                       "chi": "1" if variant == "boltzmann" else "carnahan_starling"})
+    return grid_dataset(values, _META, phi, d, convention, variant,
+                        {"model": "dilute_elastic", "chi": "1" if variant == "boltzmann" else "carnahan_starling"})

@@ -35,7 +35,7 @@ import numpy as np
 
 from ..contact import chi_cs
 from ..inelasticity import check_convention, one_minus_eps2
-from ..variables import Variable, to_dataset
+from ..variables import Variable, grid_dataset
 
 __all__ = ["VARIANTS", "OMEGA0", "Coefficients", "coefficients", "a1_squared", "state",
            "pressure_total", "pressure_eps_expanded", "pressure_virial", "taylor_coefficients", "values", "evaluate"]
@@ -272,6 +272,4 @@ def evaluate(phi, d, *, convention="paper", variant="total"):
         Which contributions enter ``tau``, ``pressure`` and the numerator of ``mu``
         (the denominator of ``mu`` is always ``P^tot``, as in the paper's figMuS2).
     """
-    v = values(np.asarray(phi, dtype=float)[None, :], np.asarray(d, dtype=float)[:, None], convention, variant)
-    return to_dataset(v, _META, attrs={"model": "sheared_enskog", "convention": convention,
-                                       "variant": variant, "chi": "carnahan_starling"})
+    return grid_dataset(values, _META, phi, d, convention, variant, {"model": "sheared_enskog", "chi": "carnahan_starling"})

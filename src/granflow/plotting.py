@@ -387,13 +387,12 @@ def enskog_bagnold(see: xr.Dataset, eps: float, *, convention: str = "paper", ka
     ``mu^E = tau^E / P0`` with ``eta_E`` the ``viscosity`` of ``results/kinetic/sheared_enskog.nc`` and
     ``Gamma_d = (1 - eps^2)/3`` (as :func:`granflow.gitt.bagnold.pe_max_enskog`; no solver involved).
     """
+    from .gitt.bagnold import pe_max_enskog
     from .gitt.stress import bare_pressure
-    from .inelasticity import one_minus_eps2
 
     visc = _near(see["viscosity"].sel(convention=convention), "eps", eps)
     d = float(visc["d"]) if "d" in visc.coords else 1.0 - eps
-    gamma_d = float(one_minus_eps2(d)) / 3.0
-    pe = np.sqrt(4.0 * kappa * gamma_d / (5.0 * visc))
+    pe = pe_max_enskog(visc["phi"], d, kappa, viscosity=visc)
     tau = 1.25 * pe * visc
     p0 = xr.DataArray(bare_pressure(visc["phi"].values, chi), coords={"phi": visc["phi"]}, dims="phi")
     return xr.Dataset({"pe_max": pe, "tau": tau, "pressure": p0, "mu": tau / p0}).drop_vars(

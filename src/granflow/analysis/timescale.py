@@ -64,6 +64,7 @@ import numpy as np
 import xarray as xr
 
 from ..contact import chi as contact_value
+from ..gitt.kernel import advection_factor as gitt_advection_factor
 from ..gitt.stress import bare_pressure, enskog_viscosity
 from ..mct import statics
 from .fitting import FitResult, log_spacing_weights, weighted_fit
@@ -90,9 +91,8 @@ def toy_correlator(t, gamma, gammadot, gamma_c):
 
 
 def advection_factor(strain):
-    """``f = |k(t)|/k = sqrt(1 + gamma^2/3)`` in the isotropic approximation (physics.md item 17)."""
-    strain = np.asarray(strain, dtype=float)
-    return np.sqrt(1.0 + strain * strain / 3.0)
+    """``f = |k(t)|/k = sqrt(1 + gamma^2/3)`` at strain ``gamma`` (physics.md item 17; the GITT kernel's own)."""
+    return gitt_advection_factor(1.0, strain)
 
 
 def strain_quadrature(wi, gamma_c, *, panel=0.5, nodes=20, strain_max=2000.0):

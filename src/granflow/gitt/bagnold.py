@@ -32,10 +32,15 @@ log = logging.getLogger(__name__)
 PE_BOUNDS = (1e-8, 1e3)
 
 
-def pe_max_enskog(phi, d, kappa: float = 1.0):
-    """Closed-form Enskog-only Bagnold point ``sqrt(4 kappa Gamma_d / (5 eta*_E))`` (physics.md 4.6). Dimensionless."""
+def pe_max_enskog(phi, d, kappa: float = 1.0, viscosity=None):
+    """Closed-form Enskog-only Bagnold point ``sqrt(4 kappa Gamma_d / (5 eta*_E))`` (physics.md 4.6). Dimensionless.
+
+    ``viscosity`` (eta*_E, e.g. the ``viscosity`` of a sheared Enskog dataset) replaces
+    :func:`~granflow.gitt.stress.enskog_viscosity` of ``phi`` when given.
+    """
     gamma_d = one_minus_eps2(d) / 3.0
-    return np.sqrt(4.0 * kappa * gamma_d / (5.0 * enskog_viscosity(phi)))
+    eta = enskog_viscosity(phi) if viscosity is None else viscosity
+    return np.sqrt(4.0 * kappa * gamma_d / (5.0 * eta))
 
 
 def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switches | None = None,

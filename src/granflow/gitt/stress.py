@@ -20,7 +20,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..contact import chi as contact_value
-from ..contact import chi_cs
 from ..mct import statics
 from .correlators import ShearedSolve
 from .kernel import advection_factor
@@ -30,9 +29,14 @@ __all__ = ["enskog_viscosity", "tau_enskog", "bare_pressure", "kernel_integrals"
 
 
 def enskog_viscosity(phi):
-    """``eta*_E = tau^{k,(1)} + tau^{c,(1)}`` of the sheared Enskog expansion (physics.md §4.4; CS chi). Dimensionless."""
-    u = np.asarray(phi, dtype=float) * chi_cs(phi)
-    return 1.0 + 3.2 * u + 2.56 * (1.0 + 12.0 / np.pi) * u * u
+    """``eta*_E = tau^{k,(1)} + tau^{c,(1)}`` of the sheared Enskog expansion (physics.md §4.4; CS chi). Dimensionless.
+
+    Taken from :func:`granflow.kinetic.sheared_enskog.coefficients`, the one place the formula lives
+    (``1 + (16/5) phi chi + (64/25)(1 + 12/pi)(phi chi)^2``, tested there against Chapman-Cowling).
+    """
+    from ..kinetic.sheared_enskog import coefficients
+
+    return coefficients(np.asarray(phi, dtype=float)).tau1
 
 
 def tau_enskog(phi, pe):

@@ -110,3 +110,12 @@ def test_early_stop_after_decay():
     sol = solve(eq, points_per_block=32, h0=1e-6, t_max=1e10, decay_threshold=1e-8)
     assert sol.report.status == "decayed" and sol.report.converged
     assert 10 < sol.t[-1] < 1e3 and abs(sol.phi[-1, 0]) < 1e-8
+
+
+def test_shared_times_is_the_longest_grid_and_refuses_other_settings():
+    from granflow.mct.timedoubling import shared_times
+
+    t = np.arange(10) * 0.5
+    np.testing.assert_array_equal(shared_times([t[:4], t, t[:7]]), t)
+    with pytest.raises(ValueError, match="time grids differ"):
+        shared_times([t, 2 * t[:5]])

@@ -1,9 +1,9 @@
 """Snakemake adapter: concatenate the phi slabs of one GITT dataset -> results/gitt/<run>/<stem>.nc."""
 
-import numpy as np
 import xarray as xr
 
 from granflow.io import read_dataset, write_dataset
+from granflow.mct.timedoubling import shared_times
 from granflow.progress import configure_logging
 
 #: per-file provenance of the slabs: replaced by the assembled file's own.
@@ -18,11 +18,8 @@ def combine_slabs(paths) -> xr.Dataset:
     """
     slabs = [read_dataset(p) for p in paths]
     if "t" in slabs[0].dims:
-        longest = max((s["t"].values for s in slabs), key=len)
-        for path, s in zip(paths, slabs):
-            if not np.array_equal(s["t"].values, longest[: s.sizes["t"]]):
-                raise ValueError(f"{path}: its time grid is not a prefix of the longest slab's (settings differ?)")
-        slabs = [s.reindex(t=longest) for s in slabs]
+        longest = shared_times(s["t"].values for s in slabs)
+        slabs = [s.assign_coords(t=longest[: s.sizes["t"]]).reindex(t=longest) for s in slabs]
     for s in slabs:
         for key in _SLAB_ATTRS:
             s.attrs.pop(key, None)

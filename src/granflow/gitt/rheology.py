@@ -17,7 +17,7 @@ import numpy as np
 import xarray as xr
 
 from ..mct.dynamics import collision_frequency
-from ..mct.timedoubling import SolverSettings
+from ..mct.timedoubling import SolverSettings, shared_times
 from ..parallel import map_points
 from ..variables import Variable
 from .correlators import DEFAULT_SETTINGS, solve_sheared
@@ -191,14 +191,11 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
                       "description": "closed_form (effect enskog), converged, decayed, max_iterations or non_finite"})
     coords = {}
     if keep_correlators and effect != "enskog":
-        longest = max((r["t"] for r in results), key=len)
+        longest = shared_times(r["t"] for r in results)
         q = results[0]["q"]
         phi_q = np.full(shape + (longest.size, q.size), np.nan)
         for it, res in zip(items, results):
-            n = res["t"].size
-            if not np.allclose(res["t"], longest[:n], rtol=1e-12, atol=0):
-                raise RuntimeError("time grids differ between points; they must share h0 and points_per_block")
-            phi_q[it[:3] + (slice(0, n),)] = res["phi_q"]
+            phi_q[it[:3] + (slice(0, res["t"].size),)] = res["phi_q"]
         data["phi_q"] = (dims + ("t", "q"), phi_q, Variable(
             "normalised density correlator Phi_q(t)", "1",
             "sheared granular MCT correlator (eqMCT with the ISHSM kernel, physics.md 4.3); NaN after the solve stopped").attrs())

@@ -24,7 +24,7 @@ from . import statics
 from .dynamics import collision_frequency, solver_coefficients
 from .glass import nonergodicity_parameter
 from .kernels import GranularMCTKernel
-from .timedoubling import STATUSES, MemoryEquation, SolverSettings, solve
+from .timedoubling import STATUSES, MemoryEquation, SolverSettings, shared_times, solve
 
 __all__ = ["evaluate", "solve_point", "VARIANTS"]
 
@@ -85,15 +85,13 @@ def evaluate(phi, d, grid="standard", closure: str = "carnahan_starling", pe=Non
     q = g.q
     shape = (eps.size, phi.size)
 
-    results, t_longest = {}, np.zeros(0)
+    results = {}
     start = time.perf_counter()
     for a, e in enumerate(eps):
         for b, p in enumerate(phi):
             kern, sol = solve_point(p, e, g, closure, cfg)
             nep = nonergodicity_parameter(kern)
             results[a, b] = (sol, nep)
-            if sol.t.size > t_longest.size:
-                t_longest = sol.t
             log.info("mct eps=%g phi=%g: %s, %d blocks, max %d iterations/point, %.2f s (total %.1f s)",
                      e, p, sol.report.status, sol.report.blocks, sol.report.max_iterations,
                      sol.report.elapsed, time.perf_counter() - start)
@@ -102,6 +100,7 @@ def evaluate(phi, d, grid="standard", closure: str = "carnahan_starling", pe=Non
             if not nep.converged:
                 log.warning("mct eps=%g phi=%g: f_q iteration not converged (%d iterations)", e, p, nep.iterations)
 
+    t_longest = shared_times(sol.t for sol, _ in results.values())
     nt = t_longest.size
     phi_q = np.full(shape + (nt, q.size), np.nan)
     m_q = np.full_like(phi_q, np.nan)
@@ -114,8 +113,6 @@ def evaluate(phi, d, grid="standard", closure: str = "carnahan_starling", pe=Non
     s_q = np.stack([statics.structure_factor(q, p) for p in phi])
     for (a, b), (sol, nep) in results.items():
         n = sol.t.size
-        if not np.allclose(sol.t, t_longest[:n], rtol=1e-12, atol=0):
-            raise RuntimeError("time grids of the points differ; they must share h0 and points_per_block")
         phi_q[a, b, :n] = sol.phi
         m_q[a, b, :n] = sol.m
         iterations[a, b, :n] = sol.report.iterations

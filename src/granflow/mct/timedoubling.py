@@ -38,7 +38,8 @@ try:  # numba is optional: the numpy functions below compute the same per-point 
 except ImportError:  # pragma: no cover - exercised only without numba
     njit = None
 
-__all__ = ["Kernel", "MemoryEquation", "SolverSettings", "SolveReport", "Solution", "solve", "STATUSES"]
+__all__ = ["Kernel", "MemoryEquation", "SolverSettings", "SolveReport", "Solution", "solve", "STATUSES",
+           "shared_times"]
 
 log = logging.getLogger(__name__)
 
@@ -495,3 +496,23 @@ def solve(eq: MemoryEquation, settings: SolverSettings | None = None, **override
                          elapsed=time.perf_counter() - start, message=message)
     return Solution(t=np.asarray(ts), phi=np.asarray(phis), m=np.asarray(ms),
                     index=np.asarray(idx), report=report, settings=settings)
+
+
+def shared_times(time_grids) -> np.ndarray:
+    """The longest of several stored time grids, checking that every other one is a prefix of it.
+
+    Solves with the same ``h0`` and ``points_per_block`` store the same times and differ only in where
+    they stop (early decay, failure); results from several solves are stacked on this grid with NaN
+    after each one's last time.
+
+    Raises
+    ------
+    ValueError
+        If a grid is not a prefix of the longest (different settings).
+    """
+    grids = [np.asarray(t, dtype=float) for t in time_grids]
+    longest = max(grids, key=len)
+    for t in grids:
+        if not np.allclose(t, longest[: t.size], rtol=1e-12, atol=0):
+            raise ValueError("time grids differ: the solves must share h0 and points_per_block")
+    return longest

@@ -22,11 +22,15 @@ class Variable:
         UDUNITS string; ``"1"`` for dimensionless quantities.
     description : str
         What it is, citing the equation (paper label or source).
+    may_be_nan : bool
+        True where NaN is a documented value (e.g. a variable a variant does not define; the
+        description says where); otherwise a non-finite value is an error.
     """
 
     long_name: str
     units: str
     description: str
+    may_be_nan: bool = False
 
     def attrs(self) -> dict[str, str]:
         return {"long_name": self.long_name, "units": self.units, "description": self.description}
@@ -38,14 +42,14 @@ def to_dataset(values: dict[str, np.ndarray], metadata: dict[str, Variable],
 
     Every array is broadcast to the common shape; every variable must have
     metadata, and non-finite values raise unless the metadata says where NaN
-    is meaningful (``"undefined"`` in the description).
+    is meaningful (``Variable.may_be_nan``).
     """
     shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
     data = {}
     for name, value in values.items():
         meta = metadata[name]
         arr = np.broadcast_to(np.asarray(value, dtype=float), shape).copy()
-        if not np.all(np.isfinite(arr)) and "undefined" not in meta.description:
+        if not np.all(np.isfinite(arr)) and not meta.may_be_nan:
             raise FloatingPointError(f"variable {name!r} has non-finite values")
         data[name] = (dims, arr, meta.attrs())
     return xr.Dataset(data, attrs=dict(attrs or {}))

@@ -117,12 +117,12 @@ _META = {
                    "mu = tau-bar/P-bar of Lun et al. (paper subsection 'The Dilute Elastic Model', mu eq.); "
                    "variant full: chi = Carnahan-Starling; boltzmann: chi = 1; virial2: mu expanded to O(phi^2)"),
     "temperature": Variable("granular temperature T/(sigma^2 gammadot^2)", "1",
-                            "T-bar = F2/((1-eps^2) F5) (paper eq. T-bar); undefined (NaN) for variant virial2"),
+                            "T-bar = F2/((1-eps^2) F5) (paper eq. T-bar); undefined (NaN) for variant virial2", may_be_nan=True),
     "pressure": Variable("pressure P/(rho sigma^2 gammadot^2)", "1",
-                         "P-bar = F1 F2/(phi (1-eps^2) F5) (paper eq. P-bar), rho = rho_p phi the bulk mass density (Lun: P = rho_p F1 T); undefined (NaN) for variant virial2"),
+                         "P-bar = F1 F2/(phi (1-eps^2) F5) (paper eq. P-bar), rho = rho_p phi the bulk mass density (Lun: P = rho_p F1 T); undefined (NaN) for variant virial2", may_be_nan=True),
     "tau": Variable("shear stress tau/(rho sigma^2 gammadot^2)", "1",
                     "tau-bar = F2^(3/2)/(c phi sqrt((1-eps^2) F5)), c = 2 (paper) or 1 (consistent), rho = rho_p phi "
-                    "(paper eq. tau-bar, physics.md K3); undefined (NaN) for variant virial2"),
+                    "(paper eq. tau-bar, physics.md K3); undefined (NaN) for variant virial2", may_be_nan=True),
 }
 
 

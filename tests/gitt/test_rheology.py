@@ -47,8 +47,8 @@ def test_kernel_stress_tends_to_zero_linearly_when_dilute_as_resolution_grows():
     Dilute correlators are underdamped (nu_q ~ omega_c ~ phi << Omega_q ~ q): Phi_q^2 decays at rate
     ~ nu_q, the vertex is ~ phi^2 and n ~ phi, so tau^K/(nT) ~ Pe phi.  The time-doubling grid
     coarsens as t grows and its backward stencils damp oscillations once h Omega_q > 1, which cuts
-    the slow envelope short: measured local exponents are 1.81 (64 points per block), 1.66 (256)
-    and 1.39 (1024), approaching 1 as the resolution grows.
+    the slow envelope short: the exponent over phi = 0.04 ... 0.01 is 1.81 (64 points per block),
+    1.62 (256) and 1.36 (1024), approaching 1 as the resolution grows (benchmarks/gitt_dilute.py).
     """
     from granflow.gitt.correlators import DEFAULT_SETTINGS
     from granflow.gitt.rheology import Accuracy

@@ -45,6 +45,9 @@ _GITT_EXTRA = {
     "tau_enskog": Variable("Enskog shear stress tau^E/(nT) at Pe_max", "1", "(5/4) Pe eta*_E (docs/physics.md item 15); NaN where the search failed", may_be_nan=True),
     "pressure_0": Variable("bare pressure P0/(nT)", "1", "1 + 4 phi chi (docs/physics.md item 16)"),
     "blocks": Variable("time-doubling blocks of the last solve", "1", "at Pe_max", dtype="int64"),
+    "points_per_block": Variable("points per time-doubling block N", "1",
+                                 "N of the solves (adaptive: granflow.gitt.resolution, docs/numerics.md §4.1; 0: closed form)",
+                                 dtype="int64"),
     "n_predictor_solves": Variable("cheap predictor solves", "1", "solves at the predictor accuracy (granflow.gitt.bagnold.PREDICTOR) that predicted the start of the search; also in wall_time",
                                    dtype="int64"),
 }

@@ -261,8 +261,10 @@ def _gitt_option_names() -> set[str]:
 
     from .gitt.switches import Switches
     from .mct.timedoubling import SolverSettings
+    from .presets import RESOLUTION_KNOBS
 
-    return {f.name for f in fields(Switches)} | set(SolverSettings.__dataclass_fields__) | {"preset", "grid", "convention"}
+    return ({f.name for f in fields(Switches)} | set(SolverSettings.__dataclass_fields__) | set(RESOLUTION_KNOBS)
+            | {"preset", "grid", "convention"})
 
 
 def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None:
@@ -288,7 +290,7 @@ def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None
     unknown = sorted(set(options) - allowed)
     if unknown:
         shown = ", ".join(f"{k}={options[k]!r}" for k in unknown)
-        takes = (f"{sorted(own)}, the GITT switches and the accuracy knobs (preset, grid and the solver settings): "
+        takes = (f"{sorted(own)}, the GITT switches and the accuracy knobs (preset, grid, the solver settings and the adaptive N): "
                  f"{sorted(allowed - own)}") if model == "gitt" else f"{sorted(allowed)}"
         raise OptionError(f"model {model} does not take {shown}; its {entry} options are {takes}")
     if options.get("convention") is not None:

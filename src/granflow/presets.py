@@ -92,7 +92,7 @@ from .mct.statics import grid_from_name
 
 __all__ = ["KNOBS", "PRESETS", "PRESET_NAMES", "DEFAULT_PRESET", "MCT_QUIESCENT", "SOLVER_KNOBS", "resolve",
            "solver_knobs", "gitt_options", "config_accuracy", "bagnold_options", "overrides_of", "record",
-           "scale_grid", "q_cutoff", "CLOSED_FORM", "inherited"]
+           "scale_grid", "q_cutoff", "CLOSED_FORM", "inherited", "RESOLUTION_KNOBS", "resolution_knobs"]
 
 #: knob -> (type, units, long name, description)
 KNOBS: dict[str, tuple[type, str, str, str]] = {
@@ -105,6 +105,10 @@ KNOBS: dict[str, tuple[type, str, str, str]] = {
     "atol": (float, "1", "absolute iteration tolerance", "point converged when |dPhi| <= atol + rtol |Phi| for all q"),
     "max_iterations": (int, "1", "iterations allowed per time point", "beyond it the solve stops (status max_iterations)"),
     "decay_threshold": (float, "1", "decay threshold of the early stop", "stop once every |Phi_q| < threshold at a block end"),
+    "points_per_quality": (float, "1", "points per block per unit sound-mode quality factor",
+                           "k of N = min(points_per_block, max(min_points_per_block, k Q)), Q = Omega/nu at q_max "
+                           "(granflow.gitt.resolution); none: N = points_per_block everywhere"),
+    "min_points_per_block": (int, "1", "fewest points per block of the adaptive N", "N_min of the adaptive N (the liquid)"),
     "pe_max_rtol": (float, "1", "relative tolerance on Pe_max", "Brent xtol in log Pe of the Bagnold root finder"),
     "phi_density": (float, "1", "phi grid density multiplier", "num of {start, stop, num} phi grids times this (scale_grid)"),
     "pe_density": (float, "1", "Pe grid density multiplier", "num of {start, stop, num} Pe grids times this (scale_grid)"),
@@ -114,27 +118,33 @@ KNOBS: dict[str, tuple[type, str, str, str]] = {
 
 #: the knobs that are :class:`~granflow.mct.timedoubling.SolverSettings` fields.
 SOLVER_KNOBS = ("points_per_block", "h0", "t_max", "rtol", "atol", "max_iterations", "decay_threshold")
+#: the knobs of the adaptive points per block (:class:`granflow.gitt.resolution.TimeResolution` fields).
+RESOLUTION_KNOBS = ("points_per_quality", "min_points_per_block")
 
 #: the table (see the module docstring for the measurements behind it), cheapest first.
 PRESETS: dict[str, dict] = {
     "draft": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4,
+        "points_per_quality": None, "min_points_per_block": 64,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "standard": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 384, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-4, "pe_max_rtol": 1e-3,
+        "points_per_quality": None, "min_points_per_block": 64,
         "phi_density": 0.5, "pe_density": 0.5, "eps_density": 0.5, "n_scan": 300,
     },
     "precise": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4,
+        "points_per_quality": None, "min_points_per_block": 64,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "reference": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-7, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7,
+        "points_per_quality": None, "min_points_per_block": 64,
         "phi_density": 2.0, "pe_density": 2.0, "eps_density": 2.0, "n_scan": 4800,
     },
 }
@@ -162,10 +172,14 @@ def _unknown(name: str, known, what: str) -> ValueError:
     return ValueError(f"unknown {what} {name!r}{hint} (known: {', '.join(sorted(known))})")
 
 
+#: knobs for which None means "off" (no early stop; fixed N).
+_NONE_ALLOWED = ("decay_threshold", "points_per_quality")
+
+
 def _coerce(knob: str, value):
     kind = KNOBS[knob][0]
     if value is None:
-        if knob == "decay_threshold":
+        if knob in _NONE_ALLOWED:
             return None
         raise ValueError(f"knob {knob!r} cannot be None")
     if kind is int:
@@ -283,12 +297,18 @@ def q_cutoff(resolved: Mapping) -> float:
     return resolved["grid_m"] * resolved["grid_dq"]
 
 
+def resolution_knobs(resolved: Mapping) -> dict:
+    """The :class:`~granflow.gitt.resolution.TimeResolution` fields of resolved knobs."""
+    return {k: resolved[k] for k in RESOLUTION_KNOBS}
+
+
 def gitt_options(resolved: Mapping) -> dict:
-    """Keyword options of ``granflow.evaluate("gitt", ...)``: ``grid`` as ``[M, dq]`` and the solver knobs.
+    """Keyword options of ``granflow.evaluate("gitt", ...)``: ``grid`` as ``[M, dq]``, the solver and resolution knobs.
 
     With ``pe_max_rtol`` added (:func:`config_accuracy`) this is the layout of ``config.yaml`` ``gitt.accuracy``.
     """
-    return {"grid": [int(resolved["grid_m"]), float(resolved["grid_dq"])], **solver_knobs(resolved)}
+    return {"grid": [int(resolved["grid_m"]), float(resolved["grid_dq"])], **solver_knobs(resolved),
+            **resolution_knobs(resolved)}
 
 
 def config_accuracy(resolved: Mapping) -> dict:

@@ -58,6 +58,8 @@ $defs:
           - {type: string, enum: [standard, coarse, fine]}
           - {type: array, items: {type: number}, minItems: 2, maxItems: 2}
       points_per_block: {type: integer, minimum: 16, multipleOf: 4}
+      points_per_quality: {type: [number, "null"], exclusiveMinimum: 0, description: "adaptive N per unit sound-mode quality factor (null: fixed N)"}
+      min_points_per_block: {type: integer, minimum: 16, multipleOf: 4}
       h0: {type: number, exclusiveMinimum: 0}
       t_max: {type: number, exclusiveMinimum: 0}
       decay_threshold: {type: [number, "null"]}

@@ -245,9 +245,9 @@ def _at_root(solves, x_root: float, phi: float, effect: str) -> dict:
 PREDICTOR = to_accuracy(presets.resolve("draft", {"decay_threshold": 1e-4}), "draft")[0]
 
 
-def _cost(accuracy: Accuracy) -> float:
-    """Relative cost of a solve, ``M^2 N`` (kernel calls ~ N per block, each O(M^2))."""
-    return grid_from_name(accuracy.grid).m ** 2 * accuracy.solver.points_per_block
+def _cost(accuracy: Accuracy, phi: float, eps: float, chi: str) -> float:
+    """Relative cost of a solve at (phi, eps), ``M^2 N`` (kernel calls ~ N per block, each O(M^2); N adaptive)."""
+    return grid_from_name(accuracy.grid).m ** 2 * accuracy.solver_at(phi, eps, chi).points_per_block
 
 
 def _extrapolate(done: list[tuple[float, float]], phi: float) -> float:
@@ -264,10 +264,10 @@ def bagnold_chain(phis, eps: float, effect: str = "full", switches: Switches | N
 
     The points are computed in increasing phi.  The start of each:
 
-    * with a ``predictor`` accuracy (``"auto"``: :data:`PREDICTOR` when it is at least 4 times cheaper
-      than ``accuracy``, else none): a Bagnold search with the cheap predictor solves, itself continued
-      along phi, then shifted by the fine-minus-predictor offset of log Pe_max extrapolated from the
-      converged neighbours, with the predictor's secant slope;
+    * with a ``predictor`` accuracy (``"auto"``: :data:`PREDICTOR` at the points where it is at least 4
+      times cheaper than ``accuracy``, else none): a Bagnold search with the cheap predictor solves, itself
+      continued along phi, then shifted by the fine-minus-predictor offset of log Pe_max extrapolated
+      from the converged neighbours, with the predictor's secant slope;
     * without: the offset ``log Pe_max - log Pe_max^E`` extrapolated from the converged neighbours
       (polynomial through up to three, in phi) and the last neighbour's secant slope.
 
@@ -279,10 +279,9 @@ def bagnold_chain(phis, eps: float, effect: str = "full", switches: Switches | N
     accuracy = accuracy or Accuracy()
     rtol = pe_max_tolerance(accuracy) if rtol is None else rtol
     d = 1.0 - eps if d is None else float(d)
-    if predictor == "auto":
-        predictor = PREDICTOR if _cost(PREDICTOR) * 4 <= _cost(accuracy) else None
+    auto = predictor == "auto"
     if not continuation:
-        predictor = None
+        predictor, auto = None, False
     phis = [float(p) for p in phis]
     order = sorted(range(len(phis)), key=lambda i: phis[i])
     log_e = lambda p: math.log(float(pe_max_enskog(p, d, switches.kappa)))  # noqa: E731
@@ -294,6 +293,9 @@ def bagnold_chain(phis, eps: float, effect: str = "full", switches: Switches | N
     for i in order:
         phi = phis[i]
         guess, pred, start = None, None, time.perf_counter()
+        if auto:
+            cheap = _cost(PREDICTOR, phi, 1.0 - d, switches.chi) * 4 <= _cost(accuracy, phi, 1.0 - d, switches.chi)
+            predictor = PREDICTOR if cheap else None
         if predictor is not None:
             cg = (log_e(phi) + _extrapolate(coarse, phi), 2.0) if coarse else None
             pred = bagnold_point(phi, eps, effect, switches, predictor, min(10 * rtol, 1e-3), max_solves, guess=cg, d=d)

@@ -36,7 +36,7 @@ from scipy.integrate import cumulative_trapezoid
 
 from ..parallel import map_points
 from ..variables import Variable
-from .bagnold import bagnold_point
+from .bagnold import bagnold_chain, bagnold_point
 from .correlators import solve_sheared
 from .rheology import Accuracy
 from .stress import kernel_integrands
@@ -101,16 +101,19 @@ def _at_q(run, q: float) -> np.ndarray:
 
 
 def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy: Accuracy | None = None,
-              rtol: float = 1e-4, q_relax: float = Q_RELAX, pe_relax: float = PE_RELAX) -> dict:
+              rtol: float = 1e-4, q_relax: float = Q_RELAX, pe_relax: float = PE_RELAX, bag: dict | None = None) -> dict:
     """The mechanism variables of one (phi, eps) at the Bagnold point (see the module docstring).
 
-    Runs the Bagnold search, one solve at Pe_max (for the time-resolved integrands) and one at
-    ``pe_relax`` (for t_Gamma).
+    Runs the Bagnold search (unless its result ``bag`` is given, e.g. from a continuation chain), one
+    solve at Pe_max (for the time-resolved integrands) and one at ``pe_relax`` (for t_Gamma).
     """
     switches = switches or Switches()
     accuracy = accuracy or Accuracy()
     start = time.perf_counter()
-    bag = bagnold_point(phi, eps, "full", switches, accuracy, rtol=rtol)
+    if bag is None:
+        bag = bagnold_point(phi, eps, "full", switches, accuracy, rtol=rtol)
+    else:
+        start -= bag["wall_time"]
     out = {k: float(bag[k]) for k in ("mu", "pe_max", "tau", "pressure", "pressure_0", "tau_kernel", "tau_enskog",
                                       "omega_c")}
     ok = bag["bagnold_status"] == "converged" and bool(bag["converged"])
@@ -118,7 +121,8 @@ def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy
     out.update(pressure_kernel_1=nan, pressure_kernel_2=nan, strain90_tau=nan, strain90_pressure=nan,
                strain_decay=nan, t_gamma=nan, strain_relax=nan, wi=nan)
     if ok:
-        run = solve_sheared(phi, eps, bag["pe_max"], switches, accuracy.grid, accuracy.solver)
+        settings = accuracy.solver_at(phi, eps, switches.chi)
+        run = solve_sheared(phi, eps, bag["pe_max"], switches, accuracy.grid, settings)
         terms = kernel_integrands(run, eps, switches)
         t, strain = terms["t"], terms["strain"]
         p_k = terms["pressure_kernel_1"] + terms["pressure_kernel_2"]
@@ -127,7 +131,7 @@ def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy
                    strain90_tau=accumulation_strain(strain, t, terms["tau_kernel"]),
                    strain90_pressure=accumulation_strain(strain, t, p_k),
                    strain_decay=run.gammadot * decay_time(t, _at_q(run, q_relax)))
-        relax = solve_sheared(phi, eps, pe_relax, switches, accuracy.grid, accuracy.solver)
+        relax = solve_sheared(phi, eps, pe_relax, switches, accuracy.grid, settings)
         t_e = decay_time(relax.solution.t, _at_q(relax, q_relax))
         out.update(t_gamma=relax.omega_c * t_e, strain_relax=relax.gammadot * t_e,
                    wi=bag["pe_max"] * relax.omega_c * t_e)
@@ -173,14 +177,23 @@ _META = {
 
 def mechanism_dataset(phi, eps, switches: Switches | None = None, accuracy: Accuracy | None = None,
                       rtol: float = 1e-4, scheduler: str = "synchronous", num_workers: int | None = None) -> xr.Dataset:
-    """:func:`decompose` on an (eps, phi) grid, as a dataset with dims ``(eps, phi)``."""
+    """:func:`decompose` on an (eps, phi) grid, as a dataset with dims ``(eps, phi)``.
+
+    The Bagnold points of each eps are one continuation chain along phi
+    (:func:`~granflow.gitt.bagnold.bagnold_chain`); ``scheduler`` distributes the eps chains.
+    """
     switches = switches or Switches()
     accuracy = accuracy or Accuracy()
     phi = np.atleast_1d(np.asarray(phi, float))
     eps = np.atleast_1d(np.asarray(eps, float))
-    items = [(i, j, float(e), float(p)) for i, e in enumerate(eps) for j, p in enumerate(phi)]
-    results = map_points(lambda it: decompose(it[3], it[2], switches, accuracy, rtol), items, scheduler, num_workers,
-                         label="gitt mechanism")
+
+    def chain(e):
+        bags = bagnold_chain(phi.tolist(), e, "full", switches, accuracy, rtol=rtol)
+        return [decompose(p, e, switches, accuracy, rtol, bag=b) for p, b in zip(phi.tolist(), bags)]
+
+    done = map_points(chain, eps.tolist(), scheduler, num_workers, label="gitt mechanism chains")
+    items = [(i, j) for i in range(eps.size) for j in range(phi.size)]
+    results = [res for row in done for res in row]
     data = {}
     for name, meta in _META.items():
         arr = np.zeros((eps.size, phi.size), dtype=bool if name == "converged" else float)

@@ -17,7 +17,7 @@ import xarray as xr
 
 from ..parallel import map_points
 from ..variables import Variable
-from .bagnold import bagnold_point
+from .bagnold import bagnold_chain
 from .rheology import Accuracy
 from .switches import Switches
 
@@ -116,27 +116,35 @@ _META = {
 def reconstruction_accuracy(name: str, accuracy: Accuracy) -> Accuracy:
     """``accuracy`` with the solver overrides of reconstruction ``name`` (:attr:`Reconstruction.solver`)."""
     own = RECONSTRUCTIONS[name].solver
-    return Accuracy(grid=accuracy.grid, solver=replace(accuracy.solver, **own)) if own else accuracy
+    return replace(accuracy, solver=replace(accuracy.solver, **own)) if own else accuracy
 
 
-def _bagnold(item):
-    name, phi, eps, base, accuracy, rtol = item
-    res = bagnold_point(phi, eps, "full", reconstruction_switches(name, base), reconstruction_accuracy(name, accuracy),
+def _bagnold_chain(item):
+    """The Bagnold points of one (reconstruction, eps) along its phi grid, by continuation (:func:`bagnold_chain`)."""
+    name, phis, eps, base, accuracy, rtol = item
+    out = bagnold_chain(phis, eps, "full", reconstruction_switches(name, base), reconstruction_accuracy(name, accuracy),
                         rtol=rtol)
-    res["converged"] = bool(res["converged"]) and res["bagnold_status"] == "converged"
-    return res
+    for res in out:
+        res["converged"] = bool(res["converged"]) and res["bagnold_status"] == "converged"
+    return out
 
 
 def study(names, phi, eps, accuracy: Accuracy | None = None, base: dict | None = None, rtol: float = 1e-4,
           scheduler: str = "synchronous", num_workers: int | None = None) -> xr.Dataset:
-    """Bagnold points of each reconstruction on the (eps, phi) grid: dims ``(reconstruction, eps, phi)``."""
+    """Bagnold points of each reconstruction on the (eps, phi) grid: dims ``(reconstruction, eps, phi)``.
+
+    Each (reconstruction, eps) is one chain along phi (continuation, :func:`~granflow.gitt.bagnold.bagnold_chain`);
+    the chains are the units ``scheduler`` distributes.
+    """
     accuracy = accuracy or Accuracy()
     names = list(names)
     phi = np.atleast_1d(np.asarray(phi, float))
     eps = np.atleast_1d(np.asarray(eps, float))
-    index = [(a, b, c) for a in range(len(names)) for b in range(eps.size) for c in range(phi.size)]
-    items = [(names[a], float(phi[c]), float(eps[b]), base, accuracy, rtol) for a, b, c in index]
-    results = map_points(_bagnold, items, scheduler, num_workers, label="gitt reconstructions")
+    chains = [(a, b) for a in range(len(names)) for b in range(eps.size)]
+    items = [(names[a], phi.tolist(), float(eps[b]), base, accuracy, rtol) for a, b in chains]
+    done = map_points(_bagnold_chain, items, scheduler, num_workers, label="gitt reconstruction chains")
+    index = [(a, b, c) for a, b in chains for c in range(phi.size)]
+    results = [res for chain in done for res in chain]
     shape = (len(names), eps.size, phi.size)
     data = {}
     for var, meta in _META.items():

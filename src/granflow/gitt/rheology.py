@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import xarray as xr
@@ -26,6 +26,7 @@ from ..mct.timedoubling import SolverSettings, shared_times
 from ..parallel import map_points
 from ..variables import Variable
 from .correlators import solve_sheared
+from .resolution import TimeResolution
 from .stress import bare_pressure, kernel_integrals, tau_enskog
 from .switches import EFFECTS, Switches
 
@@ -49,20 +50,35 @@ def _default_solver() -> SolverSettings:
     return SolverSettings(**presets.solver_knobs(presets.resolve()))
 
 
+def _default_resolution() -> TimeResolution:
+    return TimeResolution(**presets.resolution_knobs(presets.resolve()))
+
+
 _GRID_KNOBS = ("grid_m", "grid_dq")
 
 
 @dataclass(frozen=True)
 class Accuracy:
-    """Numerical knobs of one GITT evaluation: the wavenumber grid, the solver settings and their preset.
+    """Numerical knobs of one GITT evaluation: the wavenumber grid, the solver settings, the adaptive
+    points per block (``resolution``) and their preset.
 
     The default is :data:`granflow.presets.DEFAULT_PRESET`.  ``preset`` names the preset the knobs
     started from; knobs that differ from it are recorded as overrides (:meth:`as_attrs`).
+    ``solver.points_per_block`` is the largest N; :meth:`solver_at` gives the settings of one solve.
     """
 
     grid: object = field(default_factory=_default_grid)
     solver: SolverSettings = field(default_factory=_default_solver)
     preset: str = presets.DEFAULT_PRESET
+    resolution: TimeResolution = field(default_factory=_default_resolution)
+
+    def solver_at(self, phi: float, eps: float, chi: str = "clisby_mccoy") -> SolverSettings:
+        """The solver settings of one solve at (phi, eps): N from :attr:`resolution` (:mod:`.resolution`)."""
+        if not self.resolution.adaptive:
+            return self.solver
+        g = grid_from_name(self.grid)
+        n = self.resolution.points(self.solver.points_per_block, phi, eps, float(g.q[-1]), chi)
+        return self.solver if n == self.solver.points_per_block else replace(self.solver, points_per_block=n)
 
     @classmethod
     def from_options(cls, options: dict) -> tuple["Accuracy", dict]:
@@ -73,29 +89,31 @@ class Accuracy:
         ``grid`` or solver fields override it.  A name outside the table (an extra preset of a
         config, already resolved) is accepted when every grid and solver knob is given.
         """
-        names = set(SolverSettings.__dataclass_fields__)
+        names = set(SolverSettings.__dataclass_fields__) | set(presets.RESOLUTION_KNOBS)
         name = options.get("preset") or presets.DEFAULT_PRESET
         given = {k: options[k] for k in options if k in names}
         if "grid" in options:
             g = grid_from_name(tuple(options["grid"]) if isinstance(options["grid"], list) else options["grid"])
             given.update(grid_m=g.m, grid_dq=g.dq)
-        complete = set(presets.SOLVER_KNOBS) | set(_GRID_KNOBS) <= set(given)
+        complete = set(presets.SOLVER_KNOBS) | set(_GRID_KNOBS) | set(presets.RESOLUTION_KNOBS) <= set(given)
         if name not in presets.PRESETS and complete:
             knobs = {**presets.resolve(), **given}
         else:
             knobs = {**presets.resolve(name, {k: v for k, v in given.items() if k in presets.KNOBS}),
                      **{k: v for k, v in given.items() if k not in presets.KNOBS}}
-        solver = {k: knobs[k] for k in names if k in knobs}
+        solver = {k: knobs[k] for k in SolverSettings.__dataclass_fields__ if k in knobs}
+        resolution = TimeResolution(**{k: knobs[k] for k in presets.RESOLUTION_KNOBS if k in knobs})
         rest = {k: v for k, v in options.items() if k not in names and k not in ("grid", "preset")}
         grid = (int(knobs["grid_m"]), float(knobs["grid_dq"]))
-        return cls(grid=grid, solver=SolverSettings(**solver), preset=name), rest
+        return cls(grid=grid, solver=SolverSettings(**solver), preset=name, resolution=resolution), rest
 
     def knobs(self) -> dict:
         """The grid and solver knobs (:data:`granflow.presets.KNOBS` names)."""
         g = grid_from_name(self.grid)
         solver = self.solver.as_attrs()
         return {"grid_m": g.m, "grid_dq": g.dq,
-                **{k: (None if solver[k] == "none" else solver[k]) for k in presets.SOLVER_KNOBS}}
+                **{k: (None if solver[k] == "none" else solver[k]) for k in presets.SOLVER_KNOBS},
+                **{k: getattr(self.resolution, k) for k in presets.RESOLUTION_KNOBS}}
 
     def as_attrs(self, **extra_knobs) -> dict:
         """netCDF attributes: ``grid_M``, ``grid_dq``, ``solver_*`` and the preset record
@@ -115,8 +133,10 @@ def to_accuracy(resolved, preset: str | None = None) -> tuple[Accuracy, float]:
     points_per_block not a multiple of 4).
     """
     solver = SolverSettings(**presets.solver_knobs(resolved))
+    resolution = TimeResolution(**presets.resolution_knobs(resolved))
     grid = (int(resolved["grid_m"]), float(resolved["grid_dq"]))
-    return Accuracy(grid=grid, solver=solver, preset=preset or presets.DEFAULT_PRESET), float(resolved["pe_max_rtol"])
+    return (Accuracy(grid=grid, solver=solver, preset=preset or presets.DEFAULT_PRESET, resolution=resolution),
+            float(resolved["pe_max_rtol"]))
 
 
 def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Switches | None = None,
@@ -140,16 +160,17 @@ def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Swi
     t_e = float(tau_enskog(phi, pe))
     out = {"tau_enskog": t_e, "pressure_0": p0, "tau_kernel": 0.0, "pressure_kernel": 0.0,
            "status": "closed_form", "converged": True, "phi_end": 0.0, "blocks": 0, "iterations": 0,
-           "max_iterations": 0}
+           "max_iterations": 0, "points_per_block": 0}
     if effect != "enskog":
-        run = solve_sheared(phi, eps, pe, switches, accuracy.grid, accuracy.solver)
+        settings = accuracy.solver_at(phi, eps, switches.chi)
+        run = solve_sheared(phi, eps, pe, switches, accuracy.grid, settings)
         rep = run.solution.report
         k = kernel_integrals(run, eps, switches)
         phi_end = float(np.max(np.abs(run.solution.phi[-1])))
         out.update(tau_kernel=k["tau_kernel"], pressure_kernel=k["pressure_kernel_1"] + k["pressure_kernel_2"],
                    status=rep.status, converged=bool(rep.converged and phi_end < DECAYED_BELOW), phi_end=phi_end,
                    blocks=rep.blocks, iterations=int(rep.iterations.sum()), max_iterations=rep.max_iterations,
-                   omega_c=run.omega_c)
+                   omega_c=run.omega_c, points_per_block=settings.points_per_block)
         if keep_correlators:
             out.update(t=run.solution.t, phi_q=run.solution.phi, q=run.kernel.q)
         if not out["converged"]:
@@ -183,6 +204,9 @@ _META = {
     "iterations": Variable("fixed-point iterations", "1", "total implicit-step iterations of the solve (one kernel call each)",
                            dtype="int64"),
     "max_iterations": Variable("largest iterations per time point", "1", "max over the time points of the solve", dtype="int64"),
+    "points_per_block": Variable("points per time-doubling block N", "1",
+                                 "N of the solve (adaptive: granflow.gitt.resolution, docs/numerics.md §4.1; 0: closed form)",
+                                 dtype="int64"),
     "wall_time": Variable("wall time", "s", "wall-clock seconds for this point"),
 }
 

@@ -1,0 +1,81 @@
+"""Time resolution of a GITT solve: points per block from the sound modes it must resolve (docs/numerics.md §4.1).
+
+The time-doubling solver (:mod:`granflow.mct.timedoubling`) doubles its step ``h`` every block, so a
+solve with N points per block has ``h ~ 2 t / N`` at time ``t``.  The shortest-lived structure it must
+resolve is the sound mode at the wavenumber cutoff: it oscillates at ``Omega_q`` (eqMCT,
+``Omega_q^2 = q^2/S_q [(1+eps)/2 + (1-eps)/2 S_q]``) and is damped by the binary collisions at
+``nu_q = (1+eps)/3 omega_c [1 - j0(q) + 2 j2(q)]`` (docs/physics.md §4.1).  Its amplitude lives until
+``t ~ 2/nu``, where the step is ``h ~ 4/(nu N)``; the time points per oscillation period there are
+
+    P = (2 pi / Omega) / h = (pi/2) N / Q,   Q = Omega_qmax / nu_qmax,
+
+the quality factor of the cutoff mode.  ``Q ~ 3 q_max/((1+eps) omega_c)`` falls as 1/(phi chi): 89 at
+phi = 0.05, 14 at 0.2, 3.4 at 0.4, 1.2 at 0.55 (eps = 0.85, cutoff 40).  The error of mu from the time
+grid measured at fixed ``N/Q`` is nearly independent of phi for 0.1 <= phi <= 0.4 (about ``0.03 Q/N``,
+docs/numerics.md §4.1), so a solve needs ``N`` proportional to ``Q``:
+
+    N = min(N_max, max(N_min, 4 ceil(k Q / 4))),
+
+with ``k`` = ``points_per_quality``, ``N_min`` = ``min_points_per_block`` (the liquid, where the
+structural relaxation, not sound, sets the error) and ``N_max`` = ``points_per_block`` (the dilute
+gas, where the error saturates as phi -> 0 and the preset's N is kept).  ``points_per_quality =
+None`` keeps ``N = points_per_block`` everywhere.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..mct import statics
+from ..mct.dynamics import enskog_damping, sound_frequency_squared
+
+__all__ = ["TimeResolution", "sound_quality"]
+
+
+def sound_quality(phi: float, eps: float, q: float, chi: str = "clisby_mccoy") -> float:
+    """Quality factor ``Q = Omega_q / nu_q`` of the sound mode at wavenumber ``q`` (dimensionless).
+
+    ``Omega_q`` and ``nu_q`` of eqMCT (docs/physics.md §4.1): the oscillations the mode completes in its
+    collisional damping time, times 2 pi.  Diverges as ``1/phi`` in the dilute gas (``omega_c ~ phi``).
+    """
+    qq = np.array([float(q)])
+    s = statics.structure_factor(qq, phi)
+    omega = np.sqrt(sound_frequency_squared(qq, s, eps))
+    return float(omega[0] / enskog_damping(qq, phi, eps, chi)[0])
+
+
+@dataclass(frozen=True)
+class TimeResolution:
+    """The rule ``N(phi, eps)`` of the module docstring.
+
+    Parameters
+    ----------
+    points_per_quality : float or None
+        ``k``: points per block per unit quality factor of the cutoff sound mode; None: fixed N.
+    min_points_per_block : int
+        ``N_min`` (a multiple of 4, at least 16).
+    """
+
+    points_per_quality: float | None = None
+    min_points_per_block: int = 64
+
+    def __post_init__(self):
+        k, n = self.points_per_quality, self.min_points_per_block
+        if k is not None and not (math.isfinite(k) and k > 0):
+            raise ValueError(f"points_per_quality must be positive or None, got {k!r}")
+        if n < 16 or n % 4:
+            raise ValueError(f"min_points_per_block must be a multiple of 4 and at least 16, got {n!r}")
+
+    @property
+    def adaptive(self) -> bool:
+        return self.points_per_quality is not None
+
+    def points(self, n_max: int, phi: float, eps: float, q_max: float, chi: str = "clisby_mccoy") -> int:
+        """Points per block for one solve at (phi, eps) on a grid with largest wavenumber ``q_max``; at most ``n_max``."""
+        if not self.adaptive:
+            return int(n_max)
+        want = 4 * math.ceil(self.points_per_quality * sound_quality(phi, eps, q_max, chi) / 4)
+        return int(min(n_max, max(self.min_points_per_block, want)))

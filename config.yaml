@@ -55,12 +55,14 @@ gitt:
     chi: clisby_mccoy
     memory_kernel: one_time  # two_time: eqmMCT as printed (docs/two_time_kernel.md), ~N/6 x the cost
 
-# The accuracy study (granflow.accuracy; not in `all`: 10 min with `snakemake -j2 accuracy`):
-# from `reference`, one knob at a time at the hard points phi = 0.05, 0.40, 0.55 x eps = 0.85, 0.99, in
-# the Bagnold state and at Pe = low_pe; two jobs split the knobs (`parts`); `presets_compared` are
-# measured against the reference; `gas` is the n_scan study of the gas-model transitions.
+# The accuracy study (granflow.accuracy; not in `all`: `snakemake -j2 accuracy`): from `reference`, one
+# knob at a time at the hard points (the dilutest phi of the scenes, 0.01, and 0.05; the densest phi of
+# every scene, 0.3, 0.4, 0.55, 0.58) x eps = 0.85, 0.99, in the Bagnold state and at Pe = low_pe; `parts`
+# split the knobs over jobs; `presets_compared` are measured against the reference, with the presets
+# before their shortcuts (fixed N, the former decay threshold) in the same run; `gas` is the n_scan study
+# of the gas-model transitions.
 accuracy:
-  phi: [0.05, 0.40, 0.55]
+  phi: [0.01, 0.05, 0.30, 0.40, 0.55, 0.58]
   eps: [0.85, 0.99]
   low_pe: 1.0e-5
   reference: reference
@@ -72,10 +74,16 @@ accuracy:
     h0: [1.0e-6, 1.0e-5]
     rtol: [1.0e-6]
     decay_threshold: [1.0e-5, 1.0e-3]
+    points_per_quality: [10, 100]
   parts:
     time_grid: [points_per_block, grid_m, q_cutoff, pe_max_rtol]
-    tolerances: [h0, rtol, decay_threshold]
-  presets_compared: [draft, standard, precise]
+    tolerances: [h0, rtol, decay_threshold, points_per_quality]
+  presets_compared:
+    - draft
+    - standard
+    - precise
+    - standard_fixed_n: {preset: standard, points_per_quality: null, decay_threshold: 1.0e-4}
+    - precise_fixed_n: {preset: precise, points_per_quality: null, decay_threshold: 1.0e-6}
   gas: {}
 
 # The DEM ground truth (LAMMPS; granflow.dem, docs/dem.md). Not in `all`: `snakemake -j2 dem`.

@@ -111,3 +111,29 @@ def test_gas_scan_study_structure():
     assert float(ds.max_error_phi_min.sel(n_scan=240)) == 0.0
     assert (ds.wall_time > 0).all()
     assert {"units", "long_name", "description"} <= set(ds.error_phi_min.attrs)
+
+
+def test_named_settings_take_preset_names_and_presets_with_a_shortcut_undone():
+    got = accuracy.named_settings(["draft", {"standard_fixed_n": {"preset": "standard", "points_per_quality": None}}])
+    assert got["draft"] == "draft"
+    fixed = got["standard_fixed_n"]
+    assert fixed["points_per_quality"] is None
+    assert {k: v for k, v in fixed.items() if k != "points_per_quality"} == \
+        {k: v for k, v in accuracy.resolve("standard").items() if k != "points_per_quality"}
+    with pytest.raises(ValueError):
+        accuracy.named_settings([{"a": {}, "b": {}}])
+    with pytest.raises(ValueError, match="unknown accuracy knob"):
+        accuracy.named_settings([{"x": {"preset": "standard", "points_per_qualty": 3}}])
+
+
+def test_a_knob_that_is_off_in_the_reference_is_studied_from_its_limit():
+    # points_per_quality None (fixed N) is the limit k -> inf; k = 2 gives N = 16 in the liquid (Q ~ 3.4 at 0.4)
+    ref = {**CHEAP["reference"], "points_per_quality": None, "min_points_per_block": 16}
+    cfg = {**CHEAP, "reference": ref, "knobs": {"points_per_quality": [2.0]}, "memory": False}
+    ds = accuracy.study(cfg)
+    sub = ds.sel(knob="points_per_quality")
+    assert np.isinf(sub.value.values).sum() == 1 and 2.0 in sub.value.values
+    assert bool(sub.is_reference.values[np.isinf(sub.value.values)][0])
+    coarse = sub.isel(setting=int(np.flatnonzero(sub.value.values == 2.0)[0]))
+    assert float(coarse.max_error_mu) > 0
+    assert "| points_per_quality | none (ref) |" in accuracy.summary_table(ds)

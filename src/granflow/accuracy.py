@@ -58,7 +58,7 @@ from .transitions import gas_transitions
 from .variables import Variable
 
 __all__ = ["STUDY", "CHEAP_STUDY", "GAS_STUDY", "REGIMES", "OBSERVABLES", "knob_setting", "study",
-           "reference_run", "evaluate_settings", "combine", "pareto_front", "pareto", "summary_table",
+           "reference_run", "named_settings", "evaluate_settings", "combine", "pareto_front", "pareto", "summary_table",
            "gas_scan_study", "presets_dataset"]
 
 log = logging.getLogger(__name__)
@@ -67,9 +67,10 @@ REGIMES = ("bagnold", "low_pe")
 #: observables of the Pareto fronts: error variable -> long name
 OBSERVABLES = {"mu": "effective friction mu", "pressure": "pressure P-bar", "pe_max": "Bagnold Peclet number Pe_max"}
 
-#: the full study (10-30 min on one core): hard points in the gas, near the transition and in the liquid.
+#: the full study (20-40 min on one core): hard points in the dilute gas (the dilutest phi of the scenes,
+#: 0.01, and 0.05), and the densest phi of every scene (0.3, 0.4, 0.55, 0.58; 0.4 is near the transition).
 STUDY: dict = {
-    "phi": [0.05, 0.40, 0.55],
+    "phi": [0.01, 0.05, 0.30, 0.40, 0.55, 0.58],
     "eps": [0.85, 0.99],
     "low_pe": 1e-5,
     "effect": "full",
@@ -84,6 +85,7 @@ STUDY: dict = {
         "rtol": [1e-6],
         "decay_threshold": [1e-3, 1e-5],
         "pe_max_rtol": [1e-2, 1e-4],
+        "points_per_quality": [10.0, 100.0],
     },
 }
 
@@ -139,9 +141,11 @@ def knob_setting(reference: Mapping, knob: str, value) -> dict:
 
 
 def _knob_value(resolved: Mapping, knob: str) -> float:
+    """The study value of a knob; a knob that is off (None: no early stop, fixed N) counts as infinite,
+    its limit (``points_per_quality -> inf`` gives N = points_per_block everywhere)."""
     if knob == "q_cutoff":
         return resolved["grid_m"] * resolved["grid_dq"]
-    return float(resolved[knob])
+    return math.inf if resolved[knob] is None else float(resolved[knob])
 
 
 def _timed(fn, repeats: int):
@@ -392,6 +396,25 @@ def combine(parts: Sequence[xr.Dataset]) -> xr.Dataset:
     return out
 
 
+def named_settings(entries: Sequence, table=None) -> dict:
+    """``{label: setting}`` for :func:`evaluate_settings` from a config list (``accuracy.presets_compared``).
+
+    An entry is a preset name (its own label), or ``{label: {"preset": name, knob: value, ...}}``: the
+    preset with knobs overridden (e.g. a preset without one of its shortcuts, measured in the same run).
+    """
+    out = {}
+    for entry in entries:
+        if isinstance(entry, str):
+            out[entry] = entry
+            continue
+        if not (isinstance(entry, Mapping) and len(entry) == 1):
+            raise ValueError(f"a compared setting is a preset name or {{label: {{preset: ..., knob: value}}}}, got {entry!r}")
+        (label, spec), = entry.items()
+        spec = dict(spec)
+        out[str(label)] = resolve(spec.pop("preset", None), spec, table=table)
+    return out
+
+
 def evaluate_settings(settings: Mapping[str, Mapping | str], reference: xr.Dataset, config: Mapping | None = None,
                       table=None) -> xr.Dataset:
     """Named complete settings (preset names or knob mappings) measured against a reference.
@@ -472,10 +495,11 @@ def summary_table(ds: xr.Dataset) -> str:
             sub = ds.sel(knob=knob)
             for s in sub.setting.values:
                 row = sub.sel(setting=s)
-                if not np.isfinite(row.value):
+                if np.isnan(row.value):   # padding
                     continue
                 mark = " (ref)" if bool(row.is_reference) else ""
-                lines.append(_row(str(knob), f"{float(row.value):g}{mark}", row))
+                value = "none" if np.isinf(row.value) else f"{float(row.value):g}"
+                lines.append(_row(str(knob), f"{value}{mark}", row))
     else:
         for name in ds.name.values:
             lines.append(_row(str(name), "", ds.sel(name=name)))

@@ -131,14 +131,14 @@ PRESETS: dict[str, dict] = {
     },
     "standard": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 384, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-4, "pe_max_rtol": 1e-3,
-        "points_per_quality": None, "min_points_per_block": 64,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-3,
+        "points_per_quality": 10.0, "min_points_per_block": 128,
         "phi_density": 0.5, "pe_density": 0.5, "eps_density": 0.5, "n_scan": 300,
     },
     "precise": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4,
-        "points_per_quality": None, "min_points_per_block": 64,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-4,
+        "points_per_quality": 100.0, "min_points_per_block": 256,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "reference": {

@@ -18,8 +18,8 @@ elif mode == "study":
 elif mode == "combine":
     ds = accuracy.combine([xr.load_dataset(p) for p in smk.input])
 elif mode == "presets":
-    names = list(smk.params.names)
-    ds = accuracy.evaluate_settings({n: n for n in names}, xr.load_dataset(smk.input[0]), smk.params.study, table=table)
+    settings = accuracy.named_settings(list(smk.params.names), table=table)
+    ds = accuracy.evaluate_settings(settings, xr.load_dataset(smk.input[0]), smk.params.study, table=table)
 elif mode == "gas":
     ds = accuracy.gas_scan_study(smk.params.gas)
 else:

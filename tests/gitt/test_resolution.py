@@ -1,0 +1,68 @@
+"""The adaptive points per block: the quality factor of the cutoff sound mode and the rule N(phi, eps)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from granflow.contact import chi
+from granflow.gitt.resolution import TimeResolution, sound_quality
+from granflow.gitt.rheology import Accuracy, point
+from granflow.mct.statics import grid_from_name
+
+Q_MAX = float(grid_from_name((100, 0.4)).q[-1])
+
+
+@pytest.mark.parametrize("eps", [0.5, 0.85, 1.0 - 1e-9])
+def test_quality_factor_at_large_q_is_q_over_the_collisional_damping(eps):
+    # S -> 1 and j0, j2 -> 0 at large q: Omega -> q, nu -> (1+eps)/3 omega_c, omega_c = 24 phi chi / sqrt(pi)
+    phi, q = 0.3, 4000.0
+    omega_c = 24 * phi * chi(phi, "clisby_mccoy") / math.sqrt(math.pi)
+    assert sound_quality(phi, eps, q) == pytest.approx(3 * q / ((1 + eps) * omega_c), rel=1e-3)
+
+
+def test_quality_factor_diverges_as_one_over_phi_chi_in_the_dilute_gas():
+    q = [sound_quality(p, 0.85, Q_MAX) * p * chi(p, "clisby_mccoy") for p in (1e-6, 1e-5, 1e-4)]
+    np.testing.assert_allclose(q, q[0], rtol=1e-3)
+    # and falls through the liquid: the damping grows with phi chi
+    qs = [sound_quality(p, 0.85, Q_MAX) for p in (0.05, 0.2, 0.4, 0.58)]
+    assert all(a > b for a, b in zip(qs, qs[1:])) and qs[-1] < 1.5 < 50 < qs[0]
+
+
+def test_the_rule_lies_between_its_bounds_in_multiples_of_four_and_falls_with_phi():
+    rule = TimeResolution(points_per_quality=10.0, min_points_per_block=128)
+    n = [rule.points(384, p, 0.85, Q_MAX) for p in np.linspace(0.01, 0.6, 40)]
+    assert all(128 <= x <= 384 and x % 4 == 0 for x in n)
+    assert all(a >= b for a, b in zip(n, n[1:]))
+    assert n[0] == 384 and n[-1] == 128        # the dilute gas keeps the preset's N, the liquid gets N_min
+    mid = rule.points(384, 0.2, 0.85, Q_MAX)   # k Q rounded up to a multiple of 4
+    assert mid == 4 * math.ceil(10 * sound_quality(0.2, 0.85, Q_MAX) / 4)
+
+
+def test_no_rule_keeps_the_preset_n_and_bad_knobs_are_refused():
+    assert TimeResolution().points(384, 0.5, 0.85, Q_MAX) == 384
+    for bad in ({"points_per_quality": 0.0}, {"points_per_quality": math.inf}, {"min_points_per_block": 30}):
+        with pytest.raises(ValueError):
+            TimeResolution(**bad)
+
+
+def test_accuracy_gives_each_solve_its_n_and_the_point_reports_it():
+    acc, _ = Accuracy.from_options({"preset": "standard"})
+    assert acc.resolution.adaptive
+    fixed, _ = Accuracy.from_options({"preset": "standard", "points_per_quality": None})
+    assert fixed.solver_at(0.5, 0.85) is fixed.solver
+    liquid = acc.solver_at(0.5, 0.85)
+    assert liquid.points_per_block == acc.resolution.min_points_per_block < acc.solver.points_per_block
+    r = point(0.5, 0.85, 1e-2, accuracy=acc)
+    assert r["points_per_block"] == liquid.points_per_block and r["converged"]
+
+
+def test_the_liquid_needs_few_points_per_block():
+    # in the liquid the time-grid error of mu is ~0.03 Q/N (Q ~ 2 at phi = 0.45): N = 128 against 384
+    # must agree to well within the standard preset's 1 %
+    adaptive, _ = Accuracy.from_options({"preset": "standard"})
+    fixed, _ = Accuracy.from_options({"preset": "standard", "points_per_quality": None})
+    a, b = point(0.45, 0.85, 1e-2, accuracy=adaptive), point(0.45, 0.85, 1e-2, accuracy=fixed)
+    assert (a["points_per_block"], b["points_per_block"]) == (128, 384)
+    assert a["mu"] == pytest.approx(b["mu"], rel=1e-3)
+    assert a["pressure"] == pytest.approx(b["pressure"], rel=1e-3)

@@ -48,6 +48,8 @@ _GITT_EXTRA = {
     "points_per_block": Variable("points per time-doubling block N", "1",
                                  "N of the solves (adaptive: granflow.gitt.resolution, docs/numerics.md §4.1; 0: closed form)",
                                  dtype="int64"),
+    "grid_m": Variable("wavenumbers M of the solves", "1", "M at the cutoff M dq = 40 (refined from fine_grid_phi on: "
+                       "granflow.gitt.resolution; 0: closed form)", dtype="int64"),
     "n_predictor_solves": Variable("cheap predictor solves", "1", "solves at the predictor accuracy (granflow.gitt.bagnold.PREDICTOR) that predicted the start of the search; also in wall_time",
                                    dtype="int64"),
 }

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from granflow.contact import chi
-from granflow.gitt.resolution import TimeResolution, sound_quality
+from granflow.gitt.resolution import Resolution, sound_quality
 from granflow.gitt.rheology import Accuracy, point
 from granflow.mct.statics import grid_from_name
 
@@ -30,7 +30,7 @@ def test_quality_factor_diverges_as_one_over_phi_chi_in_the_dilute_gas():
 
 
 def test_the_rule_lies_between_its_bounds_in_multiples_of_four_and_falls_with_phi():
-    rule = TimeResolution(points_per_quality=10.0, min_points_per_block=128)
+    rule = Resolution(points_per_quality=10.0, min_points_per_block=128)
     n = [rule.points(384, p, 0.85, Q_MAX) for p in np.linspace(0.01, 0.6, 40)]
     assert all(128 <= x <= 384 and x % 4 == 0 for x in n)
     assert all(a >= b for a, b in zip(n, n[1:]))
@@ -40,10 +40,10 @@ def test_the_rule_lies_between_its_bounds_in_multiples_of_four_and_falls_with_ph
 
 
 def test_no_rule_keeps_the_preset_n_and_bad_knobs_are_refused():
-    assert TimeResolution().points(384, 0.5, 0.85, Q_MAX) == 384
+    assert Resolution().points(384, 0.5, 0.85, Q_MAX) == 384
     for bad in ({"points_per_quality": 0.0}, {"points_per_quality": math.inf}, {"min_points_per_block": 30}):
         with pytest.raises(ValueError):
-            TimeResolution(**bad)
+            Resolution(**bad)
 
 
 def test_accuracy_gives_each_solve_its_n_and_the_point_reports_it():
@@ -66,3 +66,27 @@ def test_the_liquid_needs_few_points_per_block():
     assert (a["points_per_block"], b["points_per_block"]) == (128, 384)
     assert a["mu"] == pytest.approx(b["mu"], rel=1e-3)
     assert a["pressure"] == pytest.approx(b["pressure"], rel=1e-3)
+
+
+def test_the_refined_grid_keeps_the_cutoff_and_starts_at_fine_grid_phi():
+    rule = Resolution(fine_grid_phi=0.5)
+    coarse, fine = rule.grid((100, 0.4), 0.49), rule.grid((100, 0.4), 0.5)
+    assert (coarse.m, coarse.dq) == (100, 0.4) and (fine.m, fine.dq) == (200, 0.2)
+    assert coarse.m * coarse.dq == pytest.approx(fine.m * fine.dq)
+    assert Resolution().grid((100, 0.4), 0.6).m == 100
+    with pytest.raises(ValueError):
+        Resolution(fine_grid_phi=-0.1)
+
+
+def test_correlators_of_a_refined_solve_come_back_on_the_preset_grid():
+    import granflow
+    from granflow.gitt.rheology import on_grid
+
+    # on_grid from the refined midpoint grid to its parent is the mean of each pair
+    fine, coarse = grid_from_name((200, 0.2)).q, grid_from_name((100, 0.4)).q
+    rows = np.vstack([np.cos(fine), fine**2])
+    np.testing.assert_allclose(on_grid(rows, fine, coarse), 0.5 * (rows[:, 0::2] + rows[:, 1::2]), rtol=1e-12)
+    ds = granflow.evaluate("gitt", [0.3, 0.5], 0.85, 1e-2, preset="draft", fine_grid_phi=0.4, keep_correlators=True)
+    assert ds.grid_m.values.ravel().tolist() == [100, 200]
+    assert ds.q.size == 100 and np.isfinite(ds.phi_q.isel(t=0)).all()
+    np.testing.assert_allclose(ds.phi_q.isel(t=0), 1.0, atol=1e-6)   # Phi_q(0) = 1 on any grid

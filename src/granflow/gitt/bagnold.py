@@ -246,8 +246,8 @@ PREDICTOR = to_accuracy(presets.resolve("draft", {"decay_threshold": 1e-4}), "dr
 
 
 def _cost(accuracy: Accuracy, phi: float, eps: float, chi: str) -> float:
-    """Relative cost of a solve at (phi, eps), ``M^2 N`` (kernel calls ~ N per block, each O(M^2); N adaptive)."""
-    return grid_from_name(accuracy.grid).m ** 2 * accuracy.solver_at(phi, eps, chi).points_per_block
+    """Relative cost of a solve at (phi, eps), ``M^2 N`` (kernel calls ~ N per block, each O(M^2); M and N adaptive)."""
+    return grid_from_name(accuracy.grid_at(phi)).m ** 2 * accuracy.solver_at(phi, eps, chi).points_per_block
 
 
 def _extrapolate(done: list[tuple[float, float]], phi: float) -> float:

@@ -122,7 +122,7 @@ def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy
                strain_decay=nan, t_gamma=nan, strain_relax=nan, wi=nan)
     if ok:
         settings = accuracy.solver_at(phi, eps, switches.chi)
-        run = solve_sheared(phi, eps, bag["pe_max"], switches, accuracy.grid, settings)
+        run = solve_sheared(phi, eps, bag["pe_max"], switches, accuracy.grid_at(phi), settings)
         terms = kernel_integrands(run, eps, switches)
         t, strain = terms["t"], terms["strain"]
         p_k = terms["pressure_kernel_1"] + terms["pressure_kernel_2"]
@@ -131,7 +131,7 @@ def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy
                    strain90_tau=accumulation_strain(strain, t, terms["tau_kernel"]),
                    strain90_pressure=accumulation_strain(strain, t, p_k),
                    strain_decay=run.gammadot * decay_time(t, _at_q(run, q_relax)))
-        relax = solve_sheared(phi, eps, pe_relax, switches, accuracy.grid, settings)
+        relax = solve_sheared(phi, eps, pe_relax, switches, accuracy.grid_at(phi), settings)
         t_e = decay_time(relax.solution.t, _at_q(relax, q_relax))
         out.update(t_gamma=relax.omega_c * t_e, strain_relax=relax.gammadot * t_e,
                    wi=bag["pe_max"] * relax.omega_c * t_e)

@@ -1,5 +1,7 @@
-"""Time resolution of a GITT solve: points per block from the sound modes it must resolve (docs/numerics.md §4.1).
+"""Resolution of a GITT solve per (phi, eps): points per block from the sound modes it must resolve, and the
+wavenumber spacing the dense liquid needs (docs/numerics.md §4.1).
 
+**Points per block.**
 The time-doubling solver (:mod:`granflow.mct.timedoubling`) doubles its step ``h`` every block, so a
 solve with N points per block has ``h ~ 2 t / N`` at time ``t``.  The shortest-lived structure it must
 resolve is the sound mode at the wavenumber cutoff: it oscillates at ``Omega_q`` (eqMCT,
@@ -20,6 +22,12 @@ with ``k`` = ``points_per_quality``, ``N_min`` = ``min_points_per_block`` (the l
 structural relaxation, not sound, sets the error) and ``N_max`` = ``points_per_block`` (the dilute
 gas, where the error saturates as phi -> 0 and the preset's N is kept).  ``points_per_quality =
 None`` keeps ``N = points_per_block`` everywhere.
+
+**Wavenumber grid.**  The grid error of mu is ~1e-4 in the gas and grows steeply through the dense
+liquid into the sheared glass (Delta q = 0.4 against 0.2: ~1e-3 at phi = 0.4, 0.8 % at 0.55, 3.6 % at
+0.58): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
+correlators depend on the distance to it.  From ``fine_grid_phi`` on, a solve uses the grid refined
+twice at the same cutoff, ``(2M, Delta q / 2)``; ``fine_grid_phi = None`` keeps the preset's grid.
 """
 
 from __future__ import annotations
@@ -32,7 +40,7 @@ import numpy as np
 from ..mct import statics
 from ..mct.dynamics import enskog_damping, sound_frequency_squared
 
-__all__ = ["TimeResolution", "sound_quality"]
+__all__ = ["Resolution", "sound_quality", "refined"]
 
 
 def sound_quality(phi: float, eps: float, q: float, chi: str = "clisby_mccoy") -> float:
@@ -47,9 +55,14 @@ def sound_quality(phi: float, eps: float, q: float, chi: str = "clisby_mccoy") -
     return float(omega[0] / enskog_damping(qq, phi, eps, chi)[0])
 
 
+def refined(grid: statics.Grid) -> statics.Grid:
+    """The grid refined twice at the same cutoff: ``(2M, Delta q / 2)``."""
+    return statics.Grid(2 * grid.m, grid.dq / 2)
+
+
 @dataclass(frozen=True)
-class TimeResolution:
-    """The rule ``N(phi, eps)`` of the module docstring.
+class Resolution:
+    """The rules ``N(phi, eps)`` and ``grid(phi)`` of the module docstring.
 
     Parameters
     ----------
@@ -57,17 +70,22 @@ class TimeResolution:
         ``k``: points per block per unit quality factor of the cutoff sound mode; None: fixed N.
     min_points_per_block : int
         ``N_min`` (a multiple of 4, at least 16).
+    fine_grid_phi : float or None
+        Packing fraction from which the grid is refined twice; None: the preset's grid everywhere.
     """
 
     points_per_quality: float | None = None
     min_points_per_block: int = 64
+    fine_grid_phi: float | None = None
 
     def __post_init__(self):
-        k, n = self.points_per_quality, self.min_points_per_block
+        k, n, f = self.points_per_quality, self.min_points_per_block, self.fine_grid_phi
         if k is not None and not (math.isfinite(k) and k > 0):
             raise ValueError(f"points_per_quality must be positive or None, got {k!r}")
         if n < 16 or n % 4:
             raise ValueError(f"min_points_per_block must be a multiple of 4 and at least 16, got {n!r}")
+        if f is not None and not (math.isfinite(f) and f > 0):
+            raise ValueError(f"fine_grid_phi must be positive or None, got {f!r}")
 
     @property
     def adaptive(self) -> bool:
@@ -79,3 +97,8 @@ class TimeResolution:
             return int(n_max)
         want = 4 * math.ceil(self.points_per_quality * sound_quality(phi, eps, q_max, chi) / 4)
         return int(min(n_max, max(self.min_points_per_block, want)))
+
+    def grid(self, grid, phi: float) -> statics.Grid:
+        """The wavenumber grid of one solve at ``phi``: ``grid`` refined twice from :attr:`fine_grid_phi` on."""
+        g = statics.grid_from_name(grid)
+        return refined(g) if self.fine_grid_phi is not None and phi >= self.fine_grid_phi else g

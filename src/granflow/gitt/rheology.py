@@ -26,7 +26,7 @@ from ..mct.timedoubling import SolverSettings, shared_times
 from ..parallel import map_points
 from ..variables import Variable
 from .correlators import solve_sheared
-from .resolution import TimeResolution
+from .resolution import Resolution
 from .stress import bare_pressure, kernel_integrals, tau_enskog
 from .switches import EFFECTS, Switches
 
@@ -50,8 +50,8 @@ def _default_solver() -> SolverSettings:
     return SolverSettings(**presets.solver_knobs(presets.resolve()))
 
 
-def _default_resolution() -> TimeResolution:
-    return TimeResolution(**presets.resolution_knobs(presets.resolve()))
+def _default_resolution() -> Resolution:
+    return Resolution(**presets.resolution_knobs(presets.resolve()))
 
 
 _GRID_KNOBS = ("grid_m", "grid_dq")
@@ -70,13 +70,19 @@ class Accuracy:
     grid: object = field(default_factory=_default_grid)
     solver: SolverSettings = field(default_factory=_default_solver)
     preset: str = presets.DEFAULT_PRESET
-    resolution: TimeResolution = field(default_factory=_default_resolution)
+    resolution: Resolution = field(default_factory=_default_resolution)
+
+    def grid_at(self, phi: float):
+        """The wavenumber grid of one solve at phi: :attr:`grid`, refined from ``fine_grid_phi`` on (:mod:`.resolution`)."""
+        if self.resolution.fine_grid_phi is None:
+            return self.grid
+        return self.resolution.grid(self.grid, phi)
 
     def solver_at(self, phi: float, eps: float, chi: str = "clisby_mccoy") -> SolverSettings:
         """The solver settings of one solve at (phi, eps): N from :attr:`resolution` (:mod:`.resolution`)."""
         if not self.resolution.adaptive:
             return self.solver
-        g = grid_from_name(self.grid)
+        g = grid_from_name(self.grid_at(phi))
         n = self.resolution.points(self.solver.points_per_block, phi, eps, float(g.q[-1]), chi)
         return self.solver if n == self.solver.points_per_block else replace(self.solver, points_per_block=n)
 
@@ -102,7 +108,7 @@ class Accuracy:
             knobs = {**presets.resolve(name, {k: v for k, v in given.items() if k in presets.KNOBS}),
                      **{k: v for k, v in given.items() if k not in presets.KNOBS}}
         solver = {k: knobs[k] for k in SolverSettings.__dataclass_fields__ if k in knobs}
-        resolution = TimeResolution(**{k: knobs[k] for k in presets.RESOLUTION_KNOBS if k in knobs})
+        resolution = Resolution(**{k: knobs[k] for k in presets.RESOLUTION_KNOBS if k in knobs})
         rest = {k: v for k, v in options.items() if k not in names and k not in ("grid", "preset")}
         grid = (int(knobs["grid_m"]), float(knobs["grid_dq"]))
         return cls(grid=grid, solver=SolverSettings(**solver), preset=name, resolution=resolution), rest
@@ -133,7 +139,7 @@ def to_accuracy(resolved, preset: str | None = None) -> tuple[Accuracy, float]:
     points_per_block not a multiple of 4).
     """
     solver = SolverSettings(**presets.solver_knobs(resolved))
-    resolution = TimeResolution(**presets.resolution_knobs(resolved))
+    resolution = Resolution(**presets.resolution_knobs(resolved))
     grid = (int(resolved["grid_m"]), float(resolved["grid_dq"]))
     return (Accuracy(grid=grid, solver=solver, preset=preset or presets.DEFAULT_PRESET, resolution=resolution),
             float(resolved["pe_max_rtol"]))
@@ -160,17 +166,17 @@ def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Swi
     t_e = float(tau_enskog(phi, pe))
     out = {"tau_enskog": t_e, "pressure_0": p0, "tau_kernel": 0.0, "pressure_kernel": 0.0,
            "status": "closed_form", "converged": True, "phi_end": 0.0, "blocks": 0, "iterations": 0,
-           "max_iterations": 0, "points_per_block": 0}
+           "max_iterations": 0, "points_per_block": 0, "grid_m": 0}
     if effect != "enskog":
         settings = accuracy.solver_at(phi, eps, switches.chi)
-        run = solve_sheared(phi, eps, pe, switches, accuracy.grid, settings)
+        run = solve_sheared(phi, eps, pe, switches, accuracy.grid_at(phi), settings)
         rep = run.solution.report
         k = kernel_integrals(run, eps, switches)
         phi_end = float(np.max(np.abs(run.solution.phi[-1])))
         out.update(tau_kernel=k["tau_kernel"], pressure_kernel=k["pressure_kernel_1"] + k["pressure_kernel_2"],
                    status=rep.status, converged=bool(rep.converged and phi_end < DECAYED_BELOW), phi_end=phi_end,
                    blocks=rep.blocks, iterations=int(rep.iterations.sum()), max_iterations=rep.max_iterations,
-                   omega_c=run.omega_c, points_per_block=settings.points_per_block)
+                   omega_c=run.omega_c, points_per_block=settings.points_per_block, grid_m=run.kernel.q.size)
         if keep_correlators:
             out.update(t=run.solution.t, phi_q=run.solution.phi, q=run.kernel.q)
         if not out["converged"]:
@@ -207,8 +213,19 @@ _META = {
     "points_per_block": Variable("points per time-doubling block N", "1",
                                  "N of the solve (adaptive: granflow.gitt.resolution, docs/numerics.md §4.1; 0: closed form)",
                                  dtype="int64"),
+    "grid_m": Variable("wavenumbers M of the solve", "1",
+                       "M of the solve's grid at the cutoff M dq = 40 (refined from fine_grid_phi on: granflow.gitt.resolution; "
+                       "0: closed form)", dtype="int64"),
     "wall_time": Variable("wall time", "s", "wall-clock seconds for this point"),
 }
+
+
+def on_grid(phi_q: np.ndarray, q_from: np.ndarray, q_to: np.ndarray) -> np.ndarray:
+    """Correlators ``phi_q (T, M)`` on wavenumbers ``q_from`` moved to ``q_to``, linearly in q (the same
+    array if the grids agree).  From the refined midpoint grid to its parent this is the mean of each pair."""
+    if q_from.shape == q_to.shape and np.allclose(q_from, q_to):
+        return phi_q
+    return np.stack([np.interp(q_to, q_from, row) for row in phi_q]) if len(phi_q) else np.empty((0, q_to.size))
 
 
 def _grid_points(phi, eps, pe):
@@ -267,13 +284,14 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
     coords = {}
     if keep_correlators and effect != "enskog":
         longest = shared_times(r["t"] for r in results)
-        q = results[0]["q"]
+        q = grid_from_name(accuracy.grid).q
         phi_q = np.full(shape + (longest.size, q.size), np.nan)
         for it, res in zip(items, results):
-            phi_q[it[:3] + (slice(0, res["t"].size),)] = res["phi_q"]
+            phi_q[it[:3] + (slice(0, res["t"].size),)] = on_grid(res["phi_q"], res["q"], q)
         data["phi_q"] = (dims + ("t", "q"), phi_q, Variable(
             "normalised density correlator Phi_q(t)", "1",
-            "sheared granular MCT correlator (eqMCT with the ISHSM kernel, docs/physics.md §4.3); NaN after the solve stopped").attrs())
+            "sheared granular MCT correlator (eqMCT with the ISHSM kernel, docs/physics.md §4.3), on the preset's grid "
+            "(solves on the refined grid interpolated linearly in q); NaN after the solve stopped").attrs())
         coords = {"t": ("t", longest, {"units": "sigma sqrt(m/T)", "long_name": "time"}),
                   "q": ("q", q, {"units": "1/sigma", "long_name": "wavenumber"})}
     n_bad = int(np.sum(~data["converged"][1]))

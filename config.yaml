@@ -58,9 +58,9 @@ gitt:
 # The accuracy study (granflow.accuracy; not in `all`: `snakemake -j2 accuracy`): from `reference`, one
 # knob at a time at the hard points (the dilutest phi of the scenes, 0.01, and 0.05; the densest phi of
 # every scene, 0.3, 0.4, 0.55, 0.58) x eps = 0.85, 0.99, in the Bagnold state and at Pe = low_pe; `parts`
-# split the knobs over jobs; `presets_compared` are measured against the reference, with the presets
-# before their shortcuts (fixed N, the former decay threshold) in the same run; `gas` is the n_scan study
-# of the gas-model transitions.
+# split the knobs over jobs; `presets_compared` are measured against the reference, with each preset
+# shortcut (adaptive N, refined grid in the dense liquid, earlier stop; docs/numerics.md §4.1) undone in the
+# same run; `gas` is the n_scan study of the gas-model transitions.
 accuracy:
   phi: [0.01, 0.05, 0.30, 0.40, 0.55, 0.58]
   eps: [0.85, 0.99]
@@ -74,16 +74,21 @@ accuracy:
     h0: [1.0e-6, 1.0e-5]
     rtol: [1.0e-6]
     decay_threshold: [1.0e-5, 1.0e-3]
-    points_per_quality: [10, 100]
   parts:
     time_grid: [points_per_block, grid_m, q_cutoff, pe_max_rtol]
-    tolerances: [h0, rtol, decay_threshold, points_per_quality]
+    tolerances: [h0, rtol, decay_threshold]
   presets_compared:
     - draft
     - standard
     - precise
-    - standard_fixed_n: {preset: standard, points_per_quality: null, decay_threshold: 1.0e-4}
-    - precise_fixed_n: {preset: precise, points_per_quality: null, decay_threshold: 1.0e-6}
+    # each shortcut undone alone, then all of them (the preset as it was before the shortcuts)
+    - standard_fixed_n: {preset: standard, points_per_quality: null}
+    - standard_one_grid: {preset: standard, fine_grid_phi: null}
+    - standard_late_stop: {preset: standard, decay_threshold: 1.0e-4}
+    - standard_before: {preset: standard, points_per_quality: null, fine_grid_phi: null, decay_threshold: 1.0e-4}
+    - precise_fixed_n: {preset: precise, points_per_quality: null}
+    - precise_late_stop: {preset: precise, decay_threshold: 1.0e-6}
+    - precise_before: {preset: precise, points_per_quality: null, decay_threshold: 1.0e-6}
   gas: {}
 
 # The DEM ground truth (LAMMPS; granflow.dem, docs/dem.md). Not in `all`: `snakemake -j2 dem`.

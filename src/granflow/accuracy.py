@@ -85,7 +85,6 @@ STUDY: dict = {
         "rtol": [1e-6],
         "decay_threshold": [1e-3, 1e-5],
         "pe_max_rtol": [1e-2, 1e-4],
-        "points_per_quality": [10.0, 100.0],
     },
 }
 

@@ -90,3 +90,14 @@ def test_correlators_of_a_refined_solve_come_back_on_the_preset_grid():
     assert ds.grid_m.values.ravel().tolist() == [100, 200]
     assert ds.q.size == 100 and np.isfinite(ds.phi_q.isel(t=0)).all()
     np.testing.assert_allclose(ds.phi_q.isel(t=0), 1.0, atol=1e-6)   # Phi_q(0) = 1 on any grid
+
+
+def test_stored_correlators_share_one_time_grid():
+    import granflow
+
+    ds = granflow.evaluate("gitt", [0.05, 0.5], 0.85, 1e-2, preset="draft", points_per_block=128,
+                           points_per_quality=10.0, min_points_per_block=64, keep_correlators=True)
+    assert ds.points_per_block.values.ravel().tolist() == [128, 128]
+    plain = granflow.evaluate("gitt", [0.05, 0.5], 0.85, 1e-2, preset="draft", points_per_block=128,
+                              points_per_quality=10.0, min_points_per_block=64)
+    assert plain.points_per_block.values.ravel().tolist() == [128, 64]

@@ -245,7 +245,8 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
         Peclet numbers (required).
     effect : {"full", "kernel", "enskog"}
     keep_correlators : bool
-        Also return ``phi_q(eps, phi, pe, t, q)`` (NaN after an early stop).
+        Also return ``phi_q(eps, phi, pe, t, q)`` (NaN after an early stop) on one shared time grid: every
+        solve then keeps the preset's points per block (no adaptive N).
     scheduler, num_workers
         How the points are spread (:func:`granflow.parallel.map_points`).
     convention
@@ -260,6 +261,9 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
     accuracy, rest = Accuracy.from_options(rest)
     if rest:
         raise TypeError(f"unknown GITT options: {sorted(rest)}")
+    if keep_correlators and accuracy.resolution.adaptive:
+        # stored correlators share one time grid t_i = i h0 2^b, so every solve keeps the preset's N
+        accuracy = replace(accuracy, resolution=replace(accuracy.resolution, points_per_quality=None))
     phi = np.atleast_1d(np.asarray(phi, dtype=float))
     eps = 1.0 - np.atleast_1d(np.asarray(d, dtype=float))
     pe = np.atleast_1d(np.asarray(pe, dtype=float))

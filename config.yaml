@@ -59,8 +59,8 @@ gitt:
 # knob at a time at the hard points (the dilutest phi of the scenes, 0.01, and 0.05; the densest phi of
 # every scene, 0.3, 0.4, 0.55, 0.58) x eps = 0.85, 0.99, in the Bagnold state and at Pe = low_pe; `parts`
 # split the knobs over jobs; `presets_compared` are measured against the reference, with each preset
-# shortcut (adaptive N, refined grid in the dense liquid, earlier stop; docs/numerics.md §4.1) undone in the
-# same run; `gas` is the n_scan study of the gas-model transitions.
+# shortcut (adaptive N, refined grid in the dense liquid, earlier stop, larger first step; docs/numerics.md
+# §4.1) undone in the same run; `gas` is the n_scan study of the gas-model transitions.
 accuracy:
   phi: [0.01, 0.05, 0.30, 0.40, 0.55, 0.58]
   eps: [0.85, 0.99]
@@ -71,7 +71,7 @@ accuracy:
     grid_m: [50, 100]
     q_cutoff: [48]
     pe_max_rtol: [1.0e-4, 1.0e-2]
-    h0: [1.0e-6, 1.0e-5]
+    h0: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]
     rtol: [1.0e-6]
     decay_threshold: [1.0e-5, 1.0e-3]
   parts:
@@ -85,7 +85,9 @@ accuracy:
     - standard_fixed_n: {preset: standard, points_per_quality: null}
     - standard_one_grid: {preset: standard, fine_grid_phi: null}
     - standard_late_stop: {preset: standard, decay_threshold: 1.0e-4}
-    - standard_before: {preset: standard, points_per_quality: null, fine_grid_phi: null, decay_threshold: 1.0e-4}
+    - standard_small_h0: {preset: standard, h0: 1.0e-5, first_step_fraction: null}
+    - standard_before: {preset: standard, points_per_quality: null, fine_grid_phi: null, decay_threshold: 1.0e-4,
+                        h0: 1.0e-5, first_step_fraction: null}
     - precise_fixed_n: {preset: precise, points_per_quality: null}
     - precise_late_stop: {preset: precise, decay_threshold: 1.0e-6}
     - precise_before: {preset: precise, points_per_quality: null, decay_threshold: 1.0e-6}

@@ -81,7 +81,7 @@ STUDY: dict = {
         "points_per_block": [64, 128, 256],
         "grid_m": [50, 100],
         "q_cutoff": [48.0],
-        "h0": [1e-5, 1e-6],
+        "h0": [1e-3, 1e-4, 1e-5, 1e-6],
         "rtol": [1e-6],
         "decay_threshold": [1e-3, 1e-5],
         "pe_max_rtol": [1e-2, 1e-4],

@@ -49,7 +49,7 @@ def test_no_rule_keeps_the_preset_n_and_bad_knobs_are_refused():
 def test_accuracy_gives_each_solve_its_n_and_the_point_reports_it():
     acc, _ = Accuracy.from_options({"preset": "standard"})
     assert acc.resolution.adaptive
-    fixed, _ = Accuracy.from_options({"preset": "standard", "points_per_quality": None})
+    fixed, _ = Accuracy.from_options({"preset": "standard", "points_per_quality": None, "first_step_fraction": None})
     assert fixed.solver_at(0.5, 0.85) is fixed.solver
     liquid = acc.solver_at(0.5, 0.85)
     assert liquid.points_per_block == acc.resolution.min_points_per_block < acc.solver.points_per_block
@@ -101,3 +101,27 @@ def test_stored_correlators_share_one_time_grid():
     plain = granflow.evaluate("gitt", [0.05, 0.5], 0.85, 1e-2, preset="draft", points_per_block=128,
                               points_per_quality=10.0, min_points_per_block=64)
     assert plain.points_per_block.values.ravel().tolist() == [128, 64]
+
+
+def test_the_first_step_resolves_the_fastest_rate():
+    from granflow.gitt.resolution import fastest_rate
+
+    q = grid_from_name((100, 0.4)).q
+    rule = Resolution(first_step_fraction=0.04)
+    # the gas: the cutoff sound mode Omega ~ q_max sets the rate; the dense liquid: the collisional damping
+    assert fastest_rate(0.05, 0.85, q) == pytest.approx(q[-1], rel=0.02)
+    omega_c = 24 * 0.6 * chi(0.6, "clisby_mccoy") / math.sqrt(math.pi)
+    assert fastest_rate(0.6, 0.85, q) > (1 + 0.85) / 3 * omega_c > q[-1]
+    assert rule.first_step(1e-3, 0.05, 0.85, q) == 1e-3          # h0 r = 0.04 already
+    dense = rule.first_step(1e-3, 0.6, 0.85, q)
+    assert dense * fastest_rate(0.6, 0.85, q) == pytest.approx(0.04) and dense < 1e-3
+    assert Resolution().first_step(1e-3, 0.6, 0.85, q) == 1e-3
+
+
+def test_correlator_datasets_share_the_smallest_first_step():
+    import granflow
+
+    ds = granflow.evaluate("gitt", [0.3, 0.6], 0.85, 1e-2, preset="draft", h0=1e-3, first_step_fraction=0.04,
+                           keep_correlators=True)
+    acc, _ = Accuracy.from_options({"preset": "draft", "h0": 1e-3, "first_step_fraction": 0.04})
+    np.testing.assert_allclose(float(ds.t.values[ds.t.values > 0][0]), acc.solver_at(0.6, 0.85).h0, rtol=1e-12)

@@ -23,6 +23,11 @@ structural relaxation, not sound, sets the error) and ``N_max`` = ``points_per_b
 gas, where the error saturates as phi -> 0 and the preset's N is kept).  ``points_per_quality =
 None`` keeps ``N = points_per_block`` everywhere.
 
+**First step.**  The first block must resolve the fastest rate of the equation, ``r = max_q max(Omega_q,
+nu_q)`` (the cutoff sound mode, ~40; in the dense liquid the collisional damping, 81 at phi = 0.58):
+``h0 <= first_step_fraction / r``.  With the fraction 0.04 a first step of 1e-3 holds up to phi ~ 0.5
+and is cut to 5e-4 at 0.58, 3e-4 at 0.63.  ``first_step_fraction = None`` keeps the preset's ``h0``.
+
 **Wavenumber grid.**  The grid error of mu is ~1e-4 in the gas and grows steeply through the dense
 liquid into the sheared glass (Delta q = 0.4 against 0.2: ~1e-3 at phi = 0.4, 0.8 % at 0.55, 3.6 % at
 0.58): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
@@ -40,7 +45,7 @@ import numpy as np
 from ..mct import statics
 from ..mct.dynamics import enskog_damping, sound_frequency_squared
 
-__all__ = ["Resolution", "sound_quality", "refined"]
+__all__ = ["Resolution", "sound_quality", "fastest_rate", "refined"]
 
 
 def sound_quality(phi: float, eps: float, q: float, chi: str = "clisby_mccoy") -> float:
@@ -53,6 +58,13 @@ def sound_quality(phi: float, eps: float, q: float, chi: str = "clisby_mccoy") -
     s = statics.structure_factor(qq, phi)
     omega = np.sqrt(sound_frequency_squared(qq, s, eps))
     return float(omega[0] / enskog_damping(qq, phi, eps, chi)[0])
+
+
+def fastest_rate(phi: float, eps: float, q: np.ndarray, chi: str = "clisby_mccoy") -> float:
+    """``max_q max(Omega_q, nu_q)`` over the wavenumbers ``q``, units ``sqrt(T/m)/sigma`` (eqMCT, docs/physics.md §4.1)."""
+    q = np.asarray(q, dtype=float)
+    omega = np.sqrt(sound_frequency_squared(q, statics.structure_factor(q, phi), eps))
+    return float(max(omega.max(), enskog_damping(q, phi, eps, chi).max()))
 
 
 def refined(grid: statics.Grid) -> statics.Grid:
@@ -72,14 +84,20 @@ class Resolution:
         ``N_min`` (a multiple of 4, at least 16).
     fine_grid_phi : float or None
         Packing fraction from which the grid is refined twice; None: the preset's grid everywhere.
+    first_step_fraction : float or None
+        Largest ``h0 r`` (``r``: :func:`fastest_rate`); None: the preset's h0 everywhere.
     """
 
     points_per_quality: float | None = None
     min_points_per_block: int = 64
     fine_grid_phi: float | None = None
+    first_step_fraction: float | None = None
 
     def __post_init__(self):
         k, n, f = self.points_per_quality, self.min_points_per_block, self.fine_grid_phi
+        h = self.first_step_fraction
+        if h is not None and not (math.isfinite(h) and h > 0):
+            raise ValueError(f"first_step_fraction must be positive or None, got {h!r}")
         if k is not None and not (math.isfinite(k) and k > 0):
             raise ValueError(f"points_per_quality must be positive or None, got {k!r}")
         if n < 16 or n % 4:
@@ -97,6 +115,12 @@ class Resolution:
             return int(n_max)
         want = 4 * math.ceil(self.points_per_quality * sound_quality(phi, eps, q_max, chi) / 4)
         return int(min(n_max, max(self.min_points_per_block, want)))
+
+    def first_step(self, h0: float, phi: float, eps: float, q: np.ndarray, chi: str = "clisby_mccoy") -> float:
+        """The first time step of one solve: ``min(h0, first_step_fraction / r)`` on wavenumbers ``q``."""
+        if self.first_step_fraction is None:
+            return float(h0)
+        return float(min(h0, self.first_step_fraction / fastest_rate(phi, eps, q, chi)))
 
     def grid(self, grid, phi: float) -> statics.Grid:
         """The wavenumber grid of one solve at ``phi``: ``grid`` refined twice from :attr:`fine_grid_phi` on."""

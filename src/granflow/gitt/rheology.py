@@ -74,17 +74,19 @@ class Accuracy:
 
     def grid_at(self, phi: float):
         """The wavenumber grid of one solve at phi: :attr:`grid`, refined from ``fine_grid_phi`` on (:mod:`.resolution`)."""
-        if self.resolution.fine_grid_phi is None:
-            return self.grid
         return self.resolution.grid(self.grid, phi)
 
     def solver_at(self, phi: float, eps: float, chi: str = "clisby_mccoy") -> SolverSettings:
-        """The solver settings of one solve at (phi, eps): N from :attr:`resolution` (:mod:`.resolution`)."""
-        if not self.resolution.adaptive:
+        """The solver settings of one solve at (phi, eps): N and h0 from :attr:`resolution` (:mod:`.resolution`)."""
+        res = self.resolution
+        if not res.adaptive and res.first_step_fraction is None:
             return self.solver
-        g = grid_from_name(self.grid_at(phi))
-        n = self.resolution.points(self.solver.points_per_block, phi, eps, float(g.q[-1]), chi)
-        return self.solver if n == self.solver.points_per_block else replace(self.solver, points_per_block=n)
+        q = grid_from_name(self.grid_at(phi)).q
+        n = res.points(self.solver.points_per_block, phi, eps, float(q[-1]), chi)
+        h0 = res.first_step(self.solver.h0, phi, eps, q, chi)
+        if (n, h0) == (self.solver.points_per_block, self.solver.h0):
+            return self.solver
+        return replace(self.solver, points_per_block=n, h0=h0)
 
     @classmethod
     def from_options(cls, options: dict) -> tuple["Accuracy", dict]:
@@ -246,7 +248,7 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
     effect : {"full", "kernel", "enskog"}
     keep_correlators : bool
         Also return ``phi_q(eps, phi, pe, t, q)`` (NaN after an early stop) on one shared time grid: every
-        solve then keeps the preset's points per block (no adaptive N).
+        solve then keeps the preset's points per block and takes the smallest first step of the points.
     scheduler, num_workers
         How the points are spread (:func:`granflow.parallel.map_points`).
     convention
@@ -261,11 +263,14 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
     accuracy, rest = Accuracy.from_options(rest)
     if rest:
         raise TypeError(f"unknown GITT options: {sorted(rest)}")
-    if keep_correlators and accuracy.resolution.adaptive:
-        # stored correlators share one time grid t_i = i h0 2^b, so every solve keeps the preset's N
-        accuracy = replace(accuracy, resolution=replace(accuracy.resolution, points_per_quality=None))
     phi = np.atleast_1d(np.asarray(phi, dtype=float))
     eps = 1.0 - np.atleast_1d(np.asarray(d, dtype=float))
+    if keep_correlators:
+        # stored correlators share one time grid t_i = i h0 2^b: every solve keeps the preset's N and takes
+        # the smallest first step of the points
+        h0 = min(accuracy.solver_at(float(p), float(e), switches.chi).h0 for p in phi for e in eps)
+        accuracy = replace(accuracy, solver=replace(accuracy.solver, h0=h0),
+                           resolution=replace(accuracy.resolution, points_per_quality=None, first_step_fraction=None))
     pe = np.atleast_1d(np.asarray(pe, dtype=float))
     if np.any(pe <= 0):
         raise ValueError("Pe must be positive")

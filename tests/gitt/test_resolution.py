@@ -118,10 +118,13 @@ def test_the_first_step_resolves_the_fastest_rate():
     assert Resolution().first_step(1e-3, 0.6, 0.85, q) == 1e-3
 
 
-def test_correlator_datasets_share_the_smallest_first_step():
+def test_correlator_datasets_share_one_first_step_whatever_their_points():
     import granflow
 
-    ds = granflow.evaluate("gitt", [0.3, 0.6], 0.85, 1e-2, preset="draft", h0=1e-3, first_step_fraction=0.04,
-                           keep_correlators=True)
+    opts = {"preset": "draft", "h0": 1e-3, "first_step_fraction": 0.04, "keep_correlators": True}
+    a = granflow.evaluate("gitt", [0.3, 0.6], 0.85, 1e-2, **opts)
+    b = granflow.evaluate("gitt", [0.1], 0.85, 1e-2, **opts)     # another slab of the same dataset
+    first = [float(ds.t.values[ds.t.values > 0][0]) for ds in (a, b)]
     acc, _ = Accuracy.from_options({"preset": "draft", "h0": 1e-3, "first_step_fraction": 0.04})
-    np.testing.assert_allclose(float(ds.t.values[ds.t.values > 0][0]), acc.solver_at(0.6, 0.85).h0, rtol=1e-12)
+    assert first[0] == first[1] < acc.solver_at(0.6, 0.85).h0 < 1e-3   # the densest state of the domain sets it
+    assert np.isfinite(first[0])

@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from .. import presets
+from ..domain import PHI_RCP
 from ..mct.dynamics import collision_frequency
 from ..mct.statics import grid_from_name
 from ..mct.timedoubling import SolverSettings, shared_times
@@ -248,7 +249,8 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
     effect : {"full", "kernel", "enskog"}
     keep_correlators : bool
         Also return ``phi_q(eps, phi, pe, t, q)`` (NaN after an early stop) on one shared time grid: every
-        solve then keeps the preset's points per block and takes the smallest first step of the points.
+        solve then keeps the preset's points per block, and the first step is the one that resolves the
+        densest state of the domain (phi = 0.64, eps = 1; :mod:`.resolution`), whatever the points.
     scheduler, num_workers
         How the points are spread (:func:`granflow.parallel.map_points`).
     convention
@@ -266,9 +268,10 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
     phi = np.atleast_1d(np.asarray(phi, dtype=float))
     eps = 1.0 - np.atleast_1d(np.asarray(d, dtype=float))
     if keep_correlators:
-        # stored correlators share one time grid t_i = i h0 2^b: every solve keeps the preset's N and takes
-        # the smallest first step of the points
-        h0 = min(accuracy.solver_at(float(p), float(e), switches.chi).h0 for p in phi for e in eps)
+        # stored correlators share one time grid t_i = i h0 2^b (also across the slabs of a dataset): every
+        # solve keeps the preset's N and takes the first step that resolves every state of the domain
+        h0 = accuracy.resolution.first_step(accuracy.solver.h0, PHI_RCP, 1.0, grid_from_name(accuracy.grid_at(PHI_RCP)).q,
+                                            switches.chi)
         accuracy = replace(accuracy, solver=replace(accuracy.solver, h0=h0),
                            resolution=replace(accuracy.resolution, points_per_quality=None, first_step_fraction=None))
     pe = np.atleast_1d(np.asarray(pe, dtype=float))

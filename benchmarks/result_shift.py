@@ -52,6 +52,8 @@ def main() -> None:
     worst, flagged = 0.0, []
     for path in sorted((args.old / "gitt").rglob("*.nc")):
         rel = path.relative_to(args.old)
+        if "slabs" in rel.parts:   # intermediate files, removed once assembled
+            continue
         other = args.new / rel
         if not other.exists():
             print(f"{rel}: missing in {args.new}")

@@ -142,3 +142,24 @@ def test_failed_bagnold_points_are_skipped_and_named(tmp_path):
                          claims=[c for c in GITT_CLAIMS if c.key == "gitt_mu_max_085"])
     assert list(table.result.values) == ["PASS"] and float(table.value[0]) == pytest.approx(0.42)
     assert "skipped failed Bagnold points bagnold_full_085: phi=0.58 (not_bracketed)" in str(table.detail.values[0])
+
+
+def test_mu_increasing_resolves_only_what_the_preset_resolves(tmp_path):
+    phi = np.array([0.1, 0.3, 0.55])
+    flow = _flow(phi, lambda p: 0.02)
+    path = {"master_curve_085": tmp_path / "m85.nc"}
+    claim = [c for c in ANALYSIS_CLAIMS if c.key == "mu_increasing_085"]
+    mu = flow.mu.values.copy()
+    mu[2, 1] = mu[2, 0] * (1 - 3e-3)               # a fall of 3e-3 at the lowest steps of phi = 0.55
+
+    def verdict(preset):
+        out = flow.assign(mu=(flow.mu.dims, mu))
+        out.attrs["accuracy_preset"] = preset
+        out.to_netcdf(path["master_curve_085"])
+        row = claims_table(path, claims=claim)
+        return str(row.result.values[0]), str(row.detail.values[0])
+
+    assert verdict("standard")[0] == "PASS"          # below the 1 % the standard preset resolves
+    result, detail = verdict("precise")               # beyond the 0.1 % of precise: a real fall
+    assert result == "FAIL" and "phi = 0.55" in detail and "3.0e-03" in detail
+    assert verdict("standard+overrides")[0] == "FAIL"  # unknown resolution: every fall counts

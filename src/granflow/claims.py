@@ -368,14 +368,26 @@ def _collapse_gas_099(data, c):
 
 
 def _mu_increasing(key):
+    """mu(Pe/Pe_max) rises along every flow curve: no step falls by more than the numerical resolution
+    (the relative error the dataset's preset promises, :func:`granflow.presets.stated_error`; the
+    lowest steps rise by ~1e-5, below any preset's error), and each curve rises overall by more than it."""
     def check(data, c):
+        from .presets import stated_error
+
         mc = data[key]
+        tol = stated_error(mc.attrs.get("accuracy_preset", ""))
         mu = mc.mu.where(np.isfinite(mc.mu))
-        rising = (mu.diff(mu.dims[1]) > 0) | mu.diff(mu.dims[1]).isnull()
-        per_curve = rising.all(mu.dims[1])
+        step = mu.diff(mu.dims[1]) / mu.isel({mu.dims[1]: slice(None, -1)}).values
+        rising = (step > -tol) | step.isnull()
+        overall = (mu.max(mu.dims[1]) - mu.min(mu.dims[1])) / mu.min(mu.dims[1]) > tol
+        per_curve = rising.all(mu.dims[1]) & overall
         frac = float(per_curve.mean())
         bad = [f"{float(p):.2f}" for p in mc.phi[~per_curve.values]]
-        return frac, frac == 1.0, ("fraction of phi whose mu(Pe/Pe_max) increases at every step"
+        worst = float(-step.min()) if bool(step.notnull().any()) else float("nan")
+        resolution = f"steps falling by less than {tol:g} (the {mc.attrs.get('accuracy_preset')} preset's error) count as flat; " \
+            if tol > 0 else ""
+        return frac, frac == 1.0, ("fraction of phi whose mu(Pe/Pe_max) rises at every step (" + resolution
+                                   + f"largest relative fall {max(worst, 0.0):.1e})"
                                    + (f" (not: phi = {', '.join(bad)})" if bad else ""))
     return check
 

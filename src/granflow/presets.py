@@ -38,48 +38,51 @@ Knobs
 ``n_scan``
     Points of the linear phi scan of :func:`granflow.transitions.gas_transitions` (a *count*).
 
-The presets and why (measured by :mod:`granflow.accuracy`, ``snakemake -j2 accuracy``;
-errors are the largest relative error over the six hard points phi = 0.05, 0.40, 0.55 x eps = 0.85,
-0.99, in the Bagnold state and at Pe = 1e-5, against ``reference``; time for those six Bagnold
-searches plus six low-Pe points in one run; tables in ``benchmarks/README.md`` and README
-"Accuracy presets")
--------------------------------------------------------------------------------------------------
-=============  =======================  ======================  ======  ==================
-preset         error mu / P / Pe_max    time (12 evaluations)   N       grid (M, dq)
-=============  =======================  ======================  ======  ==================
-``draft``      5.1e-2 / 7.8e-3 / 2.5e-2  3.5 s                   64      (100, 0.4)
-``standard``   7.5e-3 / 2.0e-3 / 5.4e-3  17 s                    384     (100, 0.4)
-``precise``    9.9e-5 / 7.0e-5 / 6.5e-5  73 s                    512     (200, 0.2)
-``reference``  0 (by definition)         88 s                    512     (200, 0.2)
-=============  =======================  ======================  ======  ==================
+The presets and why (measured by :mod:`granflow.accuracy`, ``snakemake -j2 accuracy``; errors are the
+largest relative error over the twelve hard points phi = 0.01, 0.05 (the dilute gas), 0.30, 0.40,
+0.55, 0.58 (the densest phi of every scene) x eps = 0.85, 0.99, in the Bagnold state and at Pe = 1e-5,
+against ``reference``; time for those twelve Bagnold searches plus twelve low-Pe points in one run;
+tables in ``benchmarks/README.md``, README "Accuracy presets" and docs/numerics.md §4)
+---------------------------------------------------------------------------------------------------------
+=============  =======================  ========================  ==================  ======================
+preset         error mu / P / Pe_max    time (24 evaluations)     N                   grid (M, dq)
+=============  =======================  ========================  ==================  ======================
+``draft``      5.1e-2 / 4.1e-2 / 2.4e-2  5.2 s                     64                  (100, 0.4)
+``standard``   4.2e-3 / 3.3e-3 / 3.0e-3  8.2 s                     10 Q in [128, 384]  (100, 0.4); (200, 0.2)
+                                                                                       from phi = 0.5
+``precise``    5.1e-4 / 5.1e-4 / 3.9e-5  31 s                      100 Q in [256, 512] (200, 0.2)
+``reference``  0 (by definition)         73 s                      512                 (200, 0.2)
+=============  =======================  ========================  ==================  ======================
 
-Two knobs matter; the others do not at the hard points:
+What matters, one knob at a time from the reference:
 
-* points per block N, in the gas: at phi = 0.05 the weakly damped sound modes ``Omega_q ~ q`` (up
-  to q = 40, period ~0.16) outlive many doublings of the time step ``h = 2 t / N``; mu at low Pe is
-  5 % off at N = 64, 3 % at 128, 1.2 % at 256, 0.4 % at 384 (roughly ~1/N).  In the liquid N = 128
-  is already within 0.05 %.
-* the wavenumber spacing at fixed cutoff, in the liquid: the standard grid (M = 100, dq = 0.4) is
-  0.7 % off the dq = 0.2 grid at phi = 0.55 (M = 50: 7 %).
-* h0 = 1e-5 ... 1e-7, rtol 1e-6 ... 1e-9 and decay_threshold 1e-3 ... 1e-8 change mu by < 1e-4.
-* the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu by up to 9 %, Pe_max by 4 %): it is part of the
+* points per block N, in the gas: the weakly damped sound modes ``Omega_q ~ q`` (up to q = 40, period
+  ~0.16) outlive many doublings of the time step ``h = 2 t / N``; mu at low Pe is 5.2 % off at N = 64,
+  3.1 % at 128, 1.3 % at 256 (roughly ~1/N).  The need falls with the quality factor Q of the cutoff
+  sound mode, ~1/(phi chi): hence the adaptive N (docs/numerics.md §4.1).
+* the wavenumber spacing at fixed cutoff, in the dense liquid and the glass: dq = 0.4 is 0.5-0.7 % off
+  dq = 0.2 at phi = 0.55 and 3.0-3.6 % at 0.58 (M = 50: 20 %): hence the refined grid from phi = 0.5.
+* h0 = 1e-7 ... 1e-3 (uncapped), rtol 1e-6 ... 1e-9 and decay_threshold 1e-3 ... 1e-8 change mu by
+  < 4.4e-4.
+* the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu by up to 9 %, Pe_max by 5 %): it is part of the
   model (the standard Franosch et al. cutoff, docs/physics.md §5), not a numerical knob, and every
   preset keeps ``M dq = 40``.
 
 Presets:
 
-* ``reference``: grid (200, 0.2), N = 512, h0 = 1e-7, decay_threshold = 1e-8, pe_max_rtol = 1e-7
-  (rtol 1e-9 as everywhere: tighter changes nothing).  The finest the study affords (N = 1024 at
-  M = 200 costs ~12 s a solve).  Its own error, from N = 1024 at phi = 0.05 (the only points where
-  N still matters): 0.63 % in mu at low Pe, 0.01-0.22 % in the Bagnold mu, 0.04-0.24 % in Pe_max.
-* ``precise`` (~0.1 %): grid (200, 0.2) ("fine"), N = 512, h0 = 1e-5, decay_threshold = 1e-6,
-  pe_max_rtol = 1e-4: within 0.1 % of the reference (measured ~1e-4), ~20 x the cost of ``draft``.
-  N = 512 fixes the gas, dq = 0.2 the liquid.
-* ``standard`` (~1 %, the default): standard grid (100, 0.4), N = 384, h0 = 1e-5,
-  decay_threshold = 1e-4, pe_max_rtol = 1e-3: within 1 % of the reference (~0.75 % in mu, ~0.5 % in
-  Pe_max), ~5 x the cost of ``draft``.  N = 256 would miss 1 % in the gas.
+* ``reference``: grid (200, 0.2), N = 512, h0 = 1e-7, decay_threshold = 1e-8, pe_max_rtol = 1e-7, no
+  shortcut (rtol 1e-9 as everywhere: tighter changes nothing).  Its own error is in the dilute gas,
+  where the time grid is not converged at any affordable N: against N = 3072, N = 384 is 1.2-2 % off
+  at low Pe for phi <= 0.05 and N = 768 0.7-1.1 %, so N = 512 is ~1 % off there (docs/numerics.md §4.1).
+* ``precise`` (~0.1 %): grid (200, 0.2) ("fine"), N = 100 Q within [256, 512], h0 = 1e-5,
+  decay_threshold = 1e-3, pe_max_rtol = 1e-4: within 5.1e-4 of the reference (N_min = 256 in the glass
+  sets it; 9.7e-5 with a fixed N = 512, at 1.4 x the time).
+* ``standard`` (~1 %, the default): the standard grid (100, 0.4) refined to (200, 0.2) from phi = 0.5,
+  N = 10 Q within [128, 384], h0 = 1e-3 capped at 0.04 over the fastest rate, decay_threshold = 1e-3,
+  pe_max_rtol = 1e-3: within 0.42 % of the reference at every hard point.  The standard grid alone
+  was 3.6 % off at phi = 0.58.
 * ``draft`` (~5 %): the settings granflow used before the presets (N = 64, h0 = 1e-6): a quick look
-  only (5 % off in the dilute gas at low Pe, within 0.1 % in the liquid).
+  only (5 % off in the dilute gas at low Pe, 4 % in the glass).
 
 Scene grid densities are not accuracy-tested (their cost is linear in the number of points,
 ``benchmarks/scaling.py``): ``standard`` halves the config.yaml grids, ``reference`` doubles them.  The
@@ -97,7 +100,8 @@ from .mct.statics import grid_from_name
 
 __all__ = ["KNOBS", "PRESETS", "PRESET_NAMES", "DEFAULT_PRESET", "MCT_QUIESCENT", "SOLVER_KNOBS", "resolve",
            "solver_knobs", "gitt_options", "config_accuracy", "bagnold_options", "overrides_of", "record",
-           "scale_grid", "q_cutoff", "CLOSED_FORM", "inherited", "RESOLUTION_KNOBS", "resolution_knobs"]
+           "scale_grid", "q_cutoff", "CLOSED_FORM", "inherited", "RESOLUTION_KNOBS", "resolution_knobs",
+           "STATED_ERROR", "stated_error"]
 
 #: knob -> (type, units, long name, description)
 KNOBS: dict[str, tuple[type, str, str, str]] = {
@@ -159,6 +163,17 @@ PRESETS: dict[str, dict] = {
 }
 
 PRESET_NAMES = tuple(PRESETS)
+
+#: the relative error each preset promises (docs/numerics.md §4: measured 5.1e-2, 4.2e-3, 5.1e-4 at the
+#: hard points): a difference below it is not resolved by that preset's numerics (e.g. a claim that mu
+#: rises at every step of a flow curve, granflow.claims).
+STATED_ERROR: dict[str, float] = {"draft": 5e-2, "standard": 1e-2, "precise": 1e-3, "reference": 0.0}
+
+
+def stated_error(preset: str) -> float:
+    """:data:`STATED_ERROR` of a recorded ``accuracy_preset``; 0 (resolve everything) for a preset with
+    overrides, an extra preset or a closed-form result."""
+    return STATED_ERROR.get(str(preset), 0.0)
 
 #: the record (:func:`record`) of a closed-form result: no numerical knob at all (the gas-model datasets).
 CLOSED_FORM = {"accuracy_preset": "none", "accuracy_knobs": "{}", "accuracy_overrides": "{}"}

@@ -1,8 +1,8 @@
-"""Benchmark: what the preset shortcuts (adaptive N, earlier stop) buy on a figure grid, and what they move.
+"""Benchmark: what the preset shortcuts (docs/numerics.md §4.1) buy on a figure grid, and what they move.
 
 For each preset, the Bagnold chain of a scene's phi grid (``granflow.bagnold``, one chain as in a job
-with continuation) is run with the preset and with each shortcut undone (``points_per_quality: None``:
-fixed N; the former decay threshold), alternating, ``--repeats`` times.  Prints the median wall time, its
+with continuation) is run with the preset, with each shortcut undone alone (fixed N, one grid, the
+former decay threshold, h0 = 1e-5) and with all of them undone, alternating, ``--repeats`` times.  Prints the median wall time, its
 ratio to the preset without shortcuts measured in the same run, the largest relative change of mu and
 Pe_max over the grid, and the N of each point.
 Run: ``python benchmarks/shortcuts.py [--presets standard precise] [--scene figMu85] [--repeats 3]``.
@@ -23,17 +23,18 @@ GRIDS = {  # (eps, phi grid) of the GITT Bagnold scenes of config.yaml
     "figMu99": (0.99, [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.34, 0.38, 0.42, 0.46, 0.5, 0.54, 0.58]),
 }
 #: the shortcuts undone: the presets' values before the adaptive N and the earlier stop.
-UNDONE = {"standard": {"points_per_quality": None, "decay_threshold": 1e-4},
-          "precise": {"points_per_quality": None, "decay_threshold": 1e-6}}
+UNDONE = {
+    "standard": {"adaptive N": {"points_per_quality": None}, "refined grid": {"fine_grid_phi": None},
+                 "earlier stop": {"decay_threshold": 1e-4}, "larger first step": {"h0": 1e-5, "first_step_fraction": None}},
+    "precise": {"adaptive N": {"points_per_quality": None}, "earlier stop": {"decay_threshold": 1e-6}},
+}
 
 
 def variants(preset: str) -> dict:
+    """``{label: overrides}``: the preset, each shortcut undone alone, and all undone (the baseline)."""
     undone = UNDONE.get(preset, {})
-    out = {"no shortcut": undone, "preset": {}}
-    if "points_per_quality" in undone:
-        out["adaptive N only"] = {k: v for k, v in undone.items() if k != "points_per_quality"}
-    if "decay_threshold" in undone:
-        out["earlier stop only"] = {k: v for k, v in undone.items() if k != "decay_threshold"}
+    out = {"no shortcut": {k: v for over in undone.values() for k, v in over.items()}, "preset": {}}
+    out.update({f"without {name}": over for name, over in undone.items()})
     return out
 
 
@@ -57,12 +58,12 @@ def main() -> None:
         base = results["no shortcut"]
         t0 = statistics.median(walls["no shortcut"])
         print(f"{args.scene} eps={eps} preset={preset} ({len(phis)} phi, median of {args.repeats})")
-        print(f"{'variant':>18} {'wall s':>7} {'ratio':>6} {'max dmu':>8} {'max dPe':>8}  N per phi")
+        print(f"{'variant':>26} {'wall s':>7} {'ratio':>6} {'max dmu':>8} {'max dPe':>8}  N per phi")
         for name, ds in results.items():
             dmu = float(np.nanmax(np.abs(ds.mu.values / base.mu.values - 1)))
             dpe = float(np.nanmax(np.abs(ds.pe_max.values / base.pe_max.values - 1)))
             t = statistics.median(walls[name])
-            print(f"{name:>18} {t:7.2f} {t0 / t:6.2f} {dmu:8.1e} {dpe:8.1e}  {ds.points_per_block.values.ravel().tolist()}")
+            print(f"{name:>26} {t:7.2f} {t0 / t:6.2f} {dmu:8.1e} {dpe:8.1e}  {ds.points_per_block.values.ravel().tolist()}")
 
 
 if __name__ == "__main__":

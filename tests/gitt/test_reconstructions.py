@@ -78,6 +78,6 @@ def test_two_time_runs_with_its_own_points_per_block():
     assert reconstruction_accuracy("two_time", COARSE).solver.points_per_block == 64
     assert reconstruction_accuracy("printed", COARSE) is COARSE
     std = Accuracy.from_options({"preset": "standard"})[0]
-    assert std.grid_at(0.58) != std.grid_at(0.3)                     # the preset refines the dense liquid
     two = reconstruction_accuracy("two_time", std)
-    assert two.grid_at(0.58) == std.grid_at(0.3) and two.preset == "standard"   # the two-time kernel does not
+    assert two.grid_at(0.58) == std.grid_at(0.58) != std.grid_at(0.3)   # the preset's refined grid
+    assert two.preset == "standard" and two.resolution == std.resolution

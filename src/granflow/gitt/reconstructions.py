@@ -47,15 +47,12 @@ class Reconstruction:
     solver : dict
         :class:`~granflow.mct.timedoubling.SolverSettings` overrides for this reconstruction only (the
         two-time kernel costs ~N/2 one-time solves: it runs with fewer points per block).
-    resolution : dict
-        :class:`~granflow.gitt.resolution.Resolution` overrides for this reconstruction only.
     """
 
     switches: dict = field(default_factory=dict)
     basis: str = ""
     supported: bool = True
     solver: dict = field(default_factory=dict)
-    resolution: dict = field(default_factory=dict)
 
 
 #: the reconstructions of the study (docs/liquid_gas.md §2), printed-as-is first.
@@ -91,9 +88,8 @@ RECONSTRUCTIONS: dict[str, Reconstruction] = {
         {"memory_kernel": "two_time"},
         "the paper's eqmMCT as printed: two-time kernel m_q(t, tau) with advected statics, vertices at t and tau, "
         "Phi_{k(tau)}(t - tau), A_{q(t)} S(q(t)) (granflow.gitt.two_time); the two-time structure of ITT under "
-        "time-dependent flow (Brader et al. 2007, 2009); N = 64 points per block on the preset's grid everywhere "
-        "(its cost grows as M^2 N^2: its time-grid error at N = 64 is the larger one)",
-        solver={"points_per_block": 64}, resolution={"fine_grid_phi": None}),
+        "time-dependent flow (Brader et al. 2007, 2009); N = 64 points per block",
+        solver={"points_per_block": 64}),
 }
 
 
@@ -118,14 +114,9 @@ _META = {
 
 
 def reconstruction_accuracy(name: str, accuracy: Accuracy) -> Accuracy:
-    """``accuracy`` with the solver and resolution overrides of reconstruction ``name``
-    (:attr:`Reconstruction.solver`, :attr:`Reconstruction.resolution`)."""
-    rec = RECONSTRUCTIONS[name]
-    if rec.solver:
-        accuracy = replace(accuracy, solver=replace(accuracy.solver, **rec.solver))
-    if rec.resolution:
-        accuracy = replace(accuracy, resolution=replace(accuracy.resolution, **rec.resolution))
-    return accuracy
+    """``accuracy`` with the solver overrides of reconstruction ``name`` (:attr:`Reconstruction.solver`)."""
+    own = RECONSTRUCTIONS[name].solver
+    return replace(accuracy, solver=replace(accuracy.solver, **own)) if own else accuracy
 
 
 def _bagnold_chain(item):

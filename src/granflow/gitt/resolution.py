@@ -1,5 +1,5 @@
-"""Resolution of a GITT solve per (phi, eps): points per block from the sound modes it must resolve, and the
-wavenumber spacing the dense liquid needs (docs/numerics.md §4.1).
+"""Resolution of a GITT solve per (phi, eps): points per block from the sound modes it must resolve, the
+first step from the fastest rate, and the wavenumber spacing the dense liquid needs (docs/numerics.md §4.1).
 
 **Points per block.**
 The time-doubling solver (:mod:`granflow.mct.timedoubling`) doubles its step ``h`` every block, so a
@@ -18,8 +18,9 @@ docs/numerics.md §4.1), so a solve needs ``N`` proportional to ``Q``:
 
     N = min(N_max, max(N_min, 4 ceil(k Q / 4))),
 
-with ``k`` = ``points_per_quality``, ``N_min`` = ``min_points_per_block`` (the liquid, where the
-structural relaxation, not sound, sets the error) and ``N_max`` = ``points_per_block`` (the dilute
+with ``k`` = ``points_per_quality``, ``N_min`` = ``min_points_per_block`` (the liquid and the sheared glass,
+where the decay of the correlators, not sound, sets the error: in the glass they fall from their plateau
+within a strain of order one) and ``N_max`` = ``points_per_block`` (the dilute
 gas, where the error saturates as phi -> 0 and the preset's N is kept).  ``points_per_quality =
 None`` keeps ``N = points_per_block`` everywhere.
 
@@ -28,7 +29,7 @@ nu_q)`` (the cutoff sound mode, ~40; in the dense liquid the collisional damping
 ``h0 <= first_step_fraction / r``.  With the fraction 0.04 a first step of 1e-3 holds up to phi ~ 0.5
 and is cut to 5e-4 at 0.58, 3e-4 at 0.63.  ``first_step_fraction = None`` keeps the preset's ``h0``.
 
-**Wavenumber grid.**  The grid error of mu is ~1e-4 in the gas and grows steeply through the dense
+**Wavenumber grid.**  The grid error of mu is ~1e-4 at phi = 0.3 (1.5e-3 in the dilute gas) and grows steeply through the dense
 liquid into the sheared glass (Delta q = 0.4 against 0.2: ~1e-3 at phi = 0.4, 0.8 % at 0.55, 3.6 % at
 0.58): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
 correlators depend on the distance to it.  From ``fine_grid_phi`` on, a solve uses the grid refined

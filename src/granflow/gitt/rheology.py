@@ -60,8 +60,8 @@ _GRID_KNOBS = ("grid_m", "grid_dq")
 
 @dataclass(frozen=True)
 class Accuracy:
-    """Numerical knobs of one GITT evaluation: the wavenumber grid, the solver settings, the adaptive
-    points per block (``resolution``) and their preset.
+    """Numerical knobs of one GITT evaluation: the wavenumber grid, the solver settings, the resolution
+    rules per (phi, eps) (``resolution``: adaptive N, refined grid, first step) and their preset.
 
     The default is :data:`granflow.presets.DEFAULT_PRESET`.  ``preset`` names the preset the knobs
     started from; knobs that differ from it are recorded as overrides (:meth:`as_attrs`).

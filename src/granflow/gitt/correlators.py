@@ -22,6 +22,7 @@ from ..mct.dynamics import collision_frequency, enskog_damping, sound_frequency_
 from ..mct.timedoubling import MemoryEquation, Solution, SolverSettings, solve
 from ..errors import InputError
 from .kernel import GAMMA_C_ISOTROPIC, ShearedGranularKernel, advection_factor
+from .resolution import Resolution
 from .switches import Switches
 from .two_time import TwoTimeHistory, TwoTimeKernel
 
@@ -74,15 +75,19 @@ def solve_sheared(phi: float, eps: float, pe: float, switches: Switches | None =
         ``coefficients``, ``c_advected``, ``chi``, ``memory_kernel`` and ``gamma_c_kernel`` (one-time kernel
         only) are used here.
     grid : str, Grid or (M, dq)
-        Default: the grid of :data:`granflow.presets.DEFAULT_PRESET`.
+        Default: the grid of :data:`granflow.presets.DEFAULT_PRESET` at this phi (its resolution rules,
+        :mod:`.resolution`).
     settings : SolverSettings
-        Default: the solver knobs of :data:`granflow.presets.DEFAULT_PRESET`; ``t_max`` is raised to the strain
-        :data:`STRAIN_HORIZON` if shorter.
+        Default: the solver knobs of :data:`granflow.presets.DEFAULT_PRESET` at this (phi, eps); ``t_max``
+        is raised to the strain :data:`STRAIN_HORIZON` if shorter.
     """
     switches = switches or Switches()
     default = presets.resolve()
-    grid = (default["grid_m"], default["grid_dq"]) if grid is None else grid
-    settings = settings or SolverSettings(**presets.solver_knobs(default))
+    rules = Resolution(**presets.resolution_knobs(default))
+    own_grid, own_settings = rules.apply((default["grid_m"], default["grid_dq"]),
+                                         SolverSettings(**presets.solver_knobs(default)), phi, eps, switches.chi)
+    grid = own_grid if grid is None else grid
+    settings = settings or own_settings
     omega_c = collision_frequency(phi, switches.chi)
     gammadot = float(pe) * omega_c
     if gammadot > 0 and settings.t_max * gammadot < STRAIN_HORIZON:

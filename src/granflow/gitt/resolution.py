@@ -39,7 +39,7 @@ twice at the same cutoff, ``(2M, Delta q / 2)``; ``fine_grid_phi = None`` keeps 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -122,6 +122,18 @@ class Resolution:
         if self.first_step_fraction is None:
             return float(h0)
         return float(min(h0, self.first_step_fraction / fastest_rate(phi, eps, q, chi)))
+
+    def apply(self, grid, settings, phi: float, eps: float, chi: str = "clisby_mccoy"):
+        """``(grid, settings)`` of one solve at (phi, eps): the rules applied to a preset's grid and
+        :class:`~granflow.mct.timedoubling.SolverSettings` (``settings`` itself when nothing changes)."""
+        g = self.grid(grid, phi)
+        if not self.adaptive and self.first_step_fraction is None:
+            return g, settings
+        n = self.points(settings.points_per_block, phi, eps, float(g.q[-1]), chi)
+        h0 = self.first_step(settings.h0, phi, eps, g.q, chi)
+        if (n, h0) == (settings.points_per_block, settings.h0):
+            return g, settings
+        return g, replace(settings, points_per_block=n, h0=h0)
 
     def grid(self, grid, phi: float) -> statics.Grid:
         """The wavenumber grid of one solve at ``phi``: ``grid`` refined twice from :attr:`fine_grid_phi` on."""

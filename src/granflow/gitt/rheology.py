@@ -79,15 +79,7 @@ class Accuracy:
 
     def solver_at(self, phi: float, eps: float, chi: str = "clisby_mccoy") -> SolverSettings:
         """The solver settings of one solve at (phi, eps): N and h0 from :attr:`resolution` (:mod:`.resolution`)."""
-        res = self.resolution
-        if not res.adaptive and res.first_step_fraction is None:
-            return self.solver
-        q = grid_from_name(self.grid_at(phi)).q
-        n = res.points(self.solver.points_per_block, phi, eps, float(q[-1]), chi)
-        h0 = res.first_step(self.solver.h0, phi, eps, q, chi)
-        if (n, h0) == (self.solver.points_per_block, self.solver.h0):
-            return self.solver
-        return replace(self.solver, points_per_block=n, h0=h0)
+        return self.resolution.apply(self.grid, self.solver, phi, eps, chi)[1]
 
     @classmethod
     def from_options(cls, options: dict) -> tuple["Accuracy", dict]:

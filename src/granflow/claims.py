@@ -19,6 +19,7 @@ import xarray as xr
 
 from .analysis.liquid_gas import INTERIOR, transition_of
 from .gitt.bagnold import pe_max_enskog
+from .presets import stated_error
 
 __all__ = ["Claim", "GAS_CLAIMS", "GITT_CLAIMS", "ANALYSIS_CLAIMS", "setting_claims", "reconstruction_claims",
            "claims_table", "write_claims_csv", "MissingInput"]
@@ -372,8 +373,6 @@ def _mu_increasing(key):
     (the relative error the dataset's preset promises, :func:`granflow.presets.stated_error`; the
     lowest steps rise by ~1e-5, below any preset's error), and each curve rises overall by more than it."""
     def check(data, c):
-        from .presets import stated_error
-
         mc = data[key]
         tol = stated_error(mc.attrs.get("accuracy_preset", ""))
         mu = mc.mu.where(np.isfinite(mc.mu))

@@ -4,7 +4,8 @@ For each preset, the Bagnold chain of a scene's phi grid (``granflow.bagnold``, 
 with continuation) is run with the preset, with each shortcut undone alone (fixed N, one grid, the
 former decay threshold, h0 = 1e-5) and with all of them undone, alternating, ``--repeats`` times.  Prints the median wall time, its
 ratio to the preset without shortcuts measured in the same run, the largest relative change of mu and
-Pe_max over the grid, and the N of each point.
+Pe_max over the grid against that baseline, and of mu against the preset itself (what undoing one
+shortcut moves), and the N of each point.
 Run: ``python benchmarks/shortcuts.py [--presets standard precise] [--scene figMu85] [--repeats 3]``.
 """
 
@@ -58,12 +59,13 @@ def main() -> None:
         base = results["no shortcut"]
         t0 = statistics.median(walls["no shortcut"])
         print(f"{args.scene} eps={eps} preset={preset} ({len(phis)} phi, median of {args.repeats})")
-        print(f"{'variant':>26} {'wall s':>7} {'ratio':>6} {'max dmu':>8} {'max dPe':>8}  N per phi")
+        print(f"{'variant':>26} {'wall s':>7} {'ratio':>6} {'max dmu':>8} {'max dPe':>8} {'dmu vs preset':>13}  N per phi")
         for name, ds in results.items():
-            dmu = float(np.nanmax(np.abs(ds.mu.values / base.mu.values - 1)))
-            dpe = float(np.nanmax(np.abs(ds.pe_max.values / base.pe_max.values - 1)))
+            dmu, dpe, own = (float(np.nanmax(np.abs(ds[v].values / ref[v].values - 1)))
+                             for v, ref in (("mu", base), ("pe_max", base), ("mu", results["preset"])))
             t = statistics.median(walls[name])
-            print(f"{name:>26} {t:7.2f} {t0 / t:6.2f} {dmu:8.1e} {dpe:8.1e}  {ds.points_per_block.values.ravel().tolist()}")
+            print(f"{name:>26} {t:7.2f} {t0 / t:6.2f} {dmu:8.1e} {dpe:8.1e} {own:13.1e}  "
+                  f"{ds.points_per_block.values.ravel().tolist()}")
 
 
 if __name__ == "__main__":

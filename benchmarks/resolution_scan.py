@@ -1,0 +1,100 @@
+"""Benchmark: the measurements behind the adaptive resolution of GITT solves (docs/numerics.md §4.1).
+
+Each mode prints relative changes of one-solve results (``granflow.gitt.rheology.point``) against the
+finest setting of the same run, so nothing depends on the machine's speed:
+
+* ``n`` -- mu against the points per block N at fixed Pe (Pe = 1e-5 and the standard Bagnold Pe_max),
+  phi = 0.05 ... 0.55, against the largest N (the table of §4.1; default N up to 768, grid (100, 0.4));
+* ``glass`` -- the same at the Bagnold Pe_max for phi = 0.46 ... 0.58, against N = 1024
+  (``--grid 200 0.2`` for the fine grid);
+* ``dilute`` -- phi = 0.01, 0.02: mu against N up to 3072 (full effect), and the kernel stress of the
+  kernel-only Bagnold point at phi = 0.01, eps = 0.99 against N up to 2048;
+* ``grid`` -- the Bagnold mu and Pe_max on (100, 0.4) against (200, 0.2), phi = 0.3 ... 0.58, N fixed;
+* ``first-step`` -- mu at Pe = 1e-3 with h0 = 1e-3 against 1e-5, at the standard preset without its
+  first-step cap, phi = 0.2, 0.6, 0.63.
+
+Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,grid,first-step} [--eps 0.85 0.99]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+import granflow
+from granflow.gitt.bagnold import bagnold_point
+from granflow.gitt.rheology import Accuracy, point
+
+#: the standard preset with its adaptive rules off, at the first step and decay threshold of the scans
+#: quoted in docs/numerics.md §4.1 (made before those two shortcuts)
+FIXED = {"points_per_quality": None, "first_step_fraction": None, "fine_grid_phi": None, "h0": 1e-5,
+         "decay_threshold": 1e-4}
+
+
+def accuracy(**knobs) -> Accuracy:
+    """:data:`FIXED` with ``knobs`` set (e.g. points_per_block, grid)."""
+    return Accuracy.from_options({"preset": "standard", **FIXED, **knobs})[0]
+
+
+def n_scan(phis, eps_list, ns, grid, low_pe: bool, effect: str = "full") -> None:
+    """Relative change of mu (and P) against the largest N, at Pe = 1e-5 and/or the Bagnold Pe_max."""
+    for eps in eps_list:
+        for phi in phis:
+            pes = ([1e-5] if low_pe else []) + [bagnold_point(phi, eps, effect, None, accuracy(grid=grid))["pe_max"]]
+            for pe in pes:
+                rows = [point(phi, eps, pe, effect, None, accuracy(grid=grid, points_per_block=n)) for n in ns]
+                ref = rows[-1]
+                cells = " ".join(f"N{n}:{r['mu'] / ref['mu'] - 1:+.1e}/{r['pressure'] / ref['pressure'] - 1:+.1e}"
+                                 for n, r in zip(ns[:-1], rows))
+                print(f"eps={eps} phi={phi} Pe={pe:.3g} ({effect}; mu/P against N={ns[-1]}) {cells}", flush=True)
+
+
+def dilute(eps_list) -> None:
+    n_scan([0.01, 0.02], eps_list, [384, 768, 1536, 3072], (100, 0.4), low_pe=True)
+    pe = bagnold_point(0.01, 0.99, "kernel", None, accuracy())["pe_max"]
+    taus = {n: point(0.01, 0.99, pe, "kernel", None, accuracy(points_per_block=n))["tau_kernel"] for n in (384, 512, 1024, 2048)}
+    print(f"kernel-only Bagnold point phi=0.01 eps=0.99 Pe={pe:.3g}: tau^K " + ", ".join(f"N={n}: {t:.5f}" for n, t in taus.items()))
+
+
+def grid_scan(eps_list) -> None:
+    phis = [0.3, 0.4, 0.45, 0.48, 0.5, 0.52, 0.54, 0.56, 0.58]
+    for eps in eps_list:
+        coarse, fine = (granflow.bagnold("gitt", phis, [eps], preset="standard", grid=list(g), **FIXED)
+                        for g in ((100, 0.4), (200, 0.2)))
+        for name in ("mu", "pe_max"):
+            rel = (coarse[name].values / fine[name].values - 1).ravel()
+            print(f"eps={eps} {name} on (100, 0.4) against (200, 0.2): "
+                  + " ".join(f"{p}:{x:+.1e}" for p, x in zip(phis, rel)), flush=True)
+
+
+def first_step() -> None:
+    """The standard preset as it is (adaptive N: 128 at these phi but 0.2), with the first-step cap removed."""
+    for phi in (0.2, 0.6, 0.63):
+        mu = {h0: point(phi, 0.85, 1e-3, "full", None, Accuracy.from_options(
+            {"preset": "standard", "first_step_fraction": None, "h0": h0})[0])["mu"] for h0 in (1e-5, 1e-3)}
+        print(f"phi={phi} eps=0.85 Pe=1e-3: mu(h0=1e-3)/mu(h0=1e-5) - 1 = {mu[1e-3] / mu[1e-5] - 1:+.1e}", flush=True)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("mode", choices=["n", "glass", "dilute", "grid", "first-step"])
+    parser.add_argument("--eps", type=float, nargs="+", default=[0.85, 0.99])
+    parser.add_argument("--grid", type=float, nargs=2, default=[100, 0.4], metavar=("M", "DQ"))
+    args = parser.parse_args()
+    grid = (int(args.grid[0]), float(args.grid[1]))
+    if args.mode == "n":
+        n_scan([0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.55], args.eps, [64, 128, 192, 256, 384, 768], grid, low_pe=True)
+    elif args.mode == "glass":
+        n_scan([0.46, 0.5, 0.54, 0.58], args.eps, [64, 128, 192, 256, 384, 512, 1024], grid, low_pe=False)
+    elif args.mode == "dilute":
+        dilute(args.eps)
+    elif args.mode == "grid":
+        grid_scan(args.eps)
+    else:
+        first_step()
+
+
+if __name__ == "__main__":
+    np.seterr(all="ignore")
+    main()

@@ -47,3 +47,27 @@ def test_closure_switch():
         chi(0.4, "percus_yevick")
     with pytest.raises(ValueError):
         chi_cm(0.4, order=(5, 5))
+
+
+@pytest.mark.parametrize("m,n", [(4, 4), (3, 5), (5, 3), (8, 0), (2, 1)])
+def test_pade_coefficients_agree_with_scipy(m, n):
+    from scipy.interpolate import pade
+
+    from granflow.contact import pade_coefficients
+
+    c = chi_series_coefficients()
+    p, q = pade_coefficients(c, m, n)
+    p_ref, q_ref = pade(c[: m + n + 1], n, m)
+    np.testing.assert_allclose(p[::-1], p_ref.coeffs, rtol=1e-10)
+    np.testing.assert_allclose(q[::-1], q_ref.coeffs, rtol=1e-10)
+
+
+def test_pade_coefficients_of_the_exponential_series():
+    # Pade[1/1] of exp(x) is (1 + x/2)/(1 - x/2), independent of the library
+    from math import factorial
+
+    from granflow.contact import pade_coefficients
+
+    p, q = pade_coefficients([1.0 / factorial(j) for j in range(3)], 1, 1)
+    np.testing.assert_allclose(p, [1.0, 0.5])
+    np.testing.assert_allclose(q, [1.0, -0.5])

@@ -15,7 +15,6 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.interpolate import pade
 
 __all__ = ["chi_cs", "chi_cm", "chi", "CLOSURES", "REDUCED_VIRIAL_COEFFICIENTS"]
 
@@ -56,10 +55,27 @@ def chi_series_coefficients() -> np.ndarray:
     return np.asarray(b) / 4.0
 
 
+def pade_coefficients(c, m: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Ascending coefficients ``(p, q)`` of the Pade[m/n] approximant ``p/q`` of ``sum_j c_j x**j``, ``q_0 = 1``.
+
+    The n conditions ``sum_{j=0}^{n} q_j c_{k-j} = 0`` for ``k = m+1..m+n`` (``c_j = 0`` for j < 0) fix q;
+    then ``p_k = sum_{j=0}^{min(k, n)} q_j c_{k-j}``, k = 0..m, so that ``p - q c = O(x**(m+n+1))``
+    (Baker & Graves-Morris, *Pade Approximants*, 2nd ed., eq. 1.1.5).  The same linear algebra as
+    ``scipy.interpolate.pade`` (tested against it), kept here because importing ``scipy.interpolate`` costs
+    about 0.5 s in every job that needs a contact value.
+    """
+    c = np.asarray(c, dtype=float)[: m + n + 1]
+    coeff = lambda k: c[k] if k >= 0 else 0.0  # noqa: E731
+    a = np.array([[coeff(k - j) for j in range(1, n + 1)] for k in range(m + 1, m + n + 1)])
+    q = np.concatenate([[1.0], np.linalg.solve(a, -c[m + 1: m + n + 1])]) if n else np.ones(1)
+    p = np.array([sum(q[j] * c[k - j] for j in range(min(k, n) + 1)) for k in range(m + 1)])
+    return p, q
+
+
 @lru_cache(maxsize=None)
 def _pade(m: int, n: int):
-    p, q = pade(chi_series_coefficients()[: m + n + 1], n, m)
-    return p, q
+    p, q = pade_coefficients(chi_series_coefficients(), m, n)
+    return np.polynomial.Polynomial(p), np.polynomial.Polynomial(q)
 
 
 def chi_cm(phi, order: tuple[int, int] = (4, 4)):

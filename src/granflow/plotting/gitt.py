@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import colormaps
 
-from ..gitt.bagnold import enskog_bagnold
 from .base import (EFFECT_LABELS, PHI_LABEL, PHI_TOL, VARIABLE_LABELS, SceneData, bagnold_points, eps_text,
                    legend_outside, mark_failed, near, new_figure, wrap)
 
@@ -28,6 +27,8 @@ def _enskog_curve(data: SceneData, eps: float):
     ds0 = data.gitt(solved[0], eps) if solved else None
     kappa = _switch(ds0, "kappa", 1.0) if ds0 is not None else float(scene.gitt.switches.get("kappa", 1.0))
     chi = _switch(ds0, "chi", "clisby_mccoy") if ds0 is not None else scene.gitt.switches.get("chi", "clisby_mccoy")
+    from ..gitt.bagnold import enskog_bagnold  # here, not at the top: it loads the GITT solver (numba), ~0.4 s per figure job
+
     return enskog_bagnold(data.datasets["sheared_enskog"], eps, convention=scene.conventions[0], kappa=kappa, chi=chi)
 
 

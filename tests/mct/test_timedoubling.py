@@ -119,3 +119,16 @@ def test_shared_times_is_the_longest_grid_and_refuses_other_settings():
     np.testing.assert_array_equal(shared_times([t[:4], t, t[:7]]), t)
     with pytest.raises(ValueError, match="time grids differ"):
         shared_times([t, 2 * t[:5]])
+
+
+def test_early_stop_reads_only_the_selected_components():
+    # no memory: Phi_q = exp(-W_q t / B); the slow component (rate 0.01) outlives the fast one (rate 1)
+    eq_all = MemoryEquation(A=0.0, B=1.0, W=np.array([1.0, 0.01]), kernel=lambda phi, t: 0.0 * phi)
+    eq_fast = MemoryEquation(A=0.0, B=1.0, W=np.array([1.0, 0.01]), kernel=lambda phi, t: 0.0 * phi,
+                             decay_components=lambda t: np.array([True, False]))
+    full = solve(eq_all, points_per_block=32, h0=1e-6, t_max=1e10, decay_threshold=1e-8)
+    fast = solve(eq_fast, points_per_block=32, h0=1e-6, t_max=1e10, decay_threshold=1e-8)
+    assert fast.report.status == full.report.status == "decayed"
+    assert 10 < fast.t[-1] < 4 * np.log(1e8) and full.t[-1] > 100 * np.log(1e8)
+    assert abs(fast.phi[-1, 0]) < 1e-8 < abs(fast.phi[-1, 1])
+    np.testing.assert_array_equal(fast.phi, full.phi[: fast.t.size])  # the same solve, stopped earlier

@@ -26,7 +26,7 @@ from .resolution import Resolution
 from .switches import Switches
 from .two_time import TwoTimeHistory, TwoTimeKernel
 
-__all__ = ["ShearedSolve", "solve_sheared"]
+__all__ = ["ShearedSolve", "solve_sheared", "read_by_stress"]
 
 #: strain the solve may run to when ``t_max`` is shorter: a sheared glass decorrelates only after a
 #: strain of ~100 (~150 for |Phi| < 1e-4 at phi = 0.55), so at gammadot ~ 1e-9 (near-elastic Bagnold
@@ -45,6 +45,8 @@ class ShearedSolve:
     solution : Solution
         Stored ``t`` and ``phi`` (T, M), with the solver report.
     gammadot, omega_c, pe : float
+    switches : Switches
+        Those of the solve (they decide which correlators the stress integrals read, :func:`read_by_stress`).
     """
 
     kernel: ShearedGranularKernel
@@ -52,6 +54,30 @@ class ShearedSolve:
     gammadot: float
     omega_c: float
     pe: float
+    switches: Switches = Switches()
+
+    def phi_end(self) -> float:
+        """Largest ``|Phi_q|`` at the last solved time among the correlators the stress integrals read then (1)."""
+        t = float(self.solution.t[-1])
+        read = read_by_stress(self.kernel.q, self.kernel.grid.dq, self.gammadot, t, self.switches)
+        return float(np.max(np.abs(self.solution.phi[-1][read])))
+
+
+def read_by_stress(q: np.ndarray, dq: float, gammadot: float, t: float, switches: Switches) -> np.ndarray:
+    """Mask of the grid correlators the stress and pressure integrands read at time ``t`` (docs/numerics.md §4.1).
+
+    With ``stress_correlator = advected`` (isotropic angles) the integrands of :mod:`.stress` take
+    ``Phi_{k a(t)}(t)`` for grid wavenumbers ``k >= q_0``, ``a(t) = sqrt(1 + (gammadot t/gamma_c)^2)``
+    (``gamma_c = gamma_c_stress``), linear between midpoints: they read the grid points from the one
+    below ``q_0 a(t)`` up.  Under shear the small wavenumbers drop out as the strain grows, so the solve
+    may stop once the read ones have decayed (the long-lived small-q sound modes no longer enter).
+    Unadvected correlators, the exact angular integral (``a`` < 1 in some directions) and gammadot = 0: all.
+    """
+    q = np.asarray(q, dtype=float)
+    if gammadot <= 0 or switches.stress_correlator != "advected" or switches.stress_angles != "isotropic":
+        return np.ones(q.size, dtype=bool)
+    a = float(advection_factor(gammadot, np.array([t]), switches.gamma_c_stress)[0])
+    return q >= q[0] * a - dq
 
 
 def _coefficients_at(q, phi, eps, chi):
@@ -105,9 +131,10 @@ def solve_sheared(phi: float, eps: float, pe: float, switches: Switches | None =
     if switches.coefficients == "advected" and gammadot > 0:
         moving = lambda t: _coefficients_at(kern.q * advection_factor(gammadot, t, switches.gamma_c_kernel), phi, eps,
                                             switches.chi)
+    read = lambda t: read_by_stress(kern.q, kern.grid.dq, gammadot, t, switches)  # noqa: E731
     if two_time:   # eqmMCT as printed: the memory sums of .two_time, the unadvected kernel for the start
-        sol = solve(MemoryEquation(a, b, w, kern.reference, coefficients=moving), settings,
+        sol = solve(MemoryEquation(a, b, w, kern.reference, coefficients=moving, decay_components=read), settings,
                     history=TwoTimeHistory(kern))
     else:
-        sol = solve(MemoryEquation(a, b, w, kern, coefficients=moving), settings)
-    return ShearedSolve(kernel=kern, solution=sol, gammadot=gammadot, omega_c=omega_c, pe=float(pe))
+        sol = solve(MemoryEquation(a, b, w, kern, coefficients=moving, decay_components=read), settings)
+    return ShearedSolve(kernel=kern, solution=sol, gammadot=gammadot, omega_c=omega_c, pe=float(pe), switches=switches)

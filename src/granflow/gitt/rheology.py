@@ -167,7 +167,7 @@ def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Swi
         run = solve_sheared(phi, eps, pe, switches, accuracy.grid_at(phi), settings)
         rep = run.solution.report
         k = kernel_integrals(run, eps, switches)
-        phi_end = float(np.max(np.abs(run.solution.phi[-1])))
+        phi_end = run.phi_end()
         out.update(tau_kernel=k["tau_kernel"], pressure_kernel=k["pressure_kernel_1"] + k["pressure_kernel_2"],
                    status=rep.status, converged=bool(rep.converged and phi_end < DECAYED_BELOW), phi_end=phi_end,
                    blocks=rep.blocks, iterations=int(rep.iterations.sum()), max_iterations=rep.max_iterations,
@@ -198,7 +198,7 @@ _META = {
     "pressure_0": Variable("bare pressure P0/(nT)", "1", "1 + 4 phi chi (docs/physics.md item 16, chi per switch)"),
     "pressure_kernel": Variable("kernel pressure (P - P0)/(nT)", "1", "sum of the 1/(36 pi^2) and +-1/(12 pi^2) integrals (docs/physics.md §4.5)"),
     "omega_c": Variable("Enskog collision frequency", "sqrt(T/m)/sigma", "omega_c = 24 phi chi/sqrt(pi) (docs/physics.md §2)"),
-    "phi_end": Variable("largest |Phi_q| at the last solved time", "1", "max_q |Phi_q(t_end)|; the stress integrals are complete when small"),
+    "phi_end": Variable("largest |Phi_q| at the last solved time", "1", "max |Phi_q(t_end)| over the q the stress integrals read at t_end (granflow.gitt.correlators.read_by_stress); the stress integrals are complete when small"),
     "converged": Variable("point converged", "1", f"solver converged or decayed and max|Phi(t_end)| < {DECAYED_BELOW} (or closed form)",
                           dtype="bool"),
     "blocks": Variable("time-doubling blocks", "1", "number of completed blocks of the solve (0: closed form)", dtype="int64"),

@@ -78,6 +78,11 @@ class MemoryEquation:
     coefficients : callable, optional
         ``coefficients(t) -> (A, B, W)`` for time-dependent coefficients; overrides A, B, W at t > 0
         (A, B, W still give the t = 0 values for the short-time start).
+    decay_components : callable, optional
+        ``decay_components(t) -> bool mask`` of the components whose decay below
+        ``SolverSettings.decay_threshold`` at a block end (time t) stops the solve early; default: all.
+        For a caller that reads only some components after time t (the sheared stress integrals read the
+        correlators at advected wavenumbers, :func:`granflow.gitt.correlators.read_by_stress`).
     """
 
     A: np.ndarray
@@ -86,6 +91,12 @@ class MemoryEquation:
     kernel: Kernel
     phi0: np.ndarray | float = 1.0
     coefficients: Coefficients | None = None
+    decay_components: Callable[[float], np.ndarray] | None = None
+
+    def decayed(self, phi: np.ndarray, t: float, threshold: float) -> bool:
+        """Whether every component of ``phi`` (at time t) that :attr:`decay_components` selects is below ``threshold``."""
+        mask = slice(None) if self.decay_components is None else self.decay_components(t)
+        return bool(np.all(np.abs(phi[mask]) < threshold))
 
     def __post_init__(self):
         a, b, w, p0 = np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, dtype=float))
@@ -123,7 +134,8 @@ class SolverSettings:
     max_iterations : int
         Iterations allowed per time point; beyond it the solve stops with status ``max_iterations``.
     decay_threshold : float or None
-        Stop early (status ``decayed``) once ``|Phi_q| < decay_threshold`` for all q at the end of a block.
+        Stop early (status ``decayed``) once ``|Phi_q| < decay_threshold`` for all q (those of
+        ``MemoryEquation.decay_components``) at the end of a block.
     start_points : int
         Points of the first block filled from the short-time Taylor expansion (at least 4).
     anderson_depth : int
@@ -533,7 +545,7 @@ def solve(eq: MemoryEquation, settings: SolverSettings | None = None, history: M
                       blocks, h, (n - 1) * h, max(iters[-(n - first):]), time.perf_counter() - start)
             if (n - 1) * h >= settings.t_max:
                 break
-            if settings.decay_threshold is not None and np.all(np.abs(block.phi[n - 1]) < settings.decay_threshold):
+            if settings.decay_threshold is not None and eq.decayed(block.phi[n - 1], (n - 1) * h, settings.decay_threshold):
                 status, message = "decayed", f"all |Phi| < {settings.decay_threshold:g} at t = {(n - 1) * h:.6g}"
                 break
             block.decimate()

@@ -1,0 +1,41 @@
+"""Sheared correlator solves: which correlators the stress integrals read, and the early stop on them."""
+
+from dataclasses import replace
+
+import numpy as np
+
+from granflow.gitt import correlators
+from granflow.gitt.correlators import read_by_stress, solve_sheared
+from granflow.gitt.rheology import Accuracy
+from granflow.gitt.stress import kernel_integrals
+from granflow.gitt.switches import Switches
+
+Q = (np.arange(100) + 0.5) * 0.4
+
+
+def test_read_by_stress_at_rest_unadvected_and_exact_angles_reads_everything():
+    assert read_by_stress(Q, 0.4, 0.0, 1e6, Switches()).all()
+    assert read_by_stress(Q, 0.4, 1.0, 1e3, Switches(stress_correlator="unadvected")).all()
+    assert read_by_stress(Q, 0.4, 1.0, 1e3, Switches(stress_angles="exact")).all()
+
+
+def test_read_by_stress_drops_the_wavenumbers_below_the_advected_first_point():
+    # a(t) = sqrt(1 + strain^2/3) = 20 at strain sqrt(3 * 399): the integrands read Phi at k >= 20 q_0 = 4
+    read = read_by_stress(Q, 0.4, 1.0, np.sqrt(3 * 399.0), Switches())
+    np.testing.assert_array_equal(read, Q >= 4.0 - 0.4)
+    assert read_by_stress(Q, 0.4, 1.0, 1e-9, Switches()).all()  # no strain: all
+
+
+def test_stopping_on_the_read_correlators_keeps_the_stress_integrals(monkeypatch):
+    # dilute gas at the Bagnold shear rate: the small-q sound modes outlive the stress integrand
+    acc = Accuracy.from_options({"preset": "standard"})[0]
+    phi, eps, pe = 0.02, 0.99, 0.33
+    settings = replace(acc.solver_at(phi, eps), decay_threshold=1e-3)
+    short = solve_sheared(phi, eps, pe, Switches(), acc.grid_at(phi), settings)
+    assert short.phi_end() < 1e-3 < np.max(np.abs(short.solution.phi[-1]))
+    monkeypatch.setattr(correlators, "read_by_stress", lambda q, *args: np.ones(np.size(q), dtype=bool))
+    full = solve_sheared(phi, eps, pe, Switches(), acc.grid_at(phi), settings)
+    assert short.solution.t.size < 0.9 * full.solution.t.size
+    a, b = kernel_integrals(short, eps), kernel_integrals(full, eps)
+    for name in a:
+        np.testing.assert_allclose(a[name], b[name], rtol=1e-9)

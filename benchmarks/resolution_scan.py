@@ -9,11 +9,14 @@ finest setting of the same run, so nothing depends on the machine's speed:
   (``--grid 200 0.2`` for the fine grid);
 * ``dilute`` -- phi = 0.01, 0.02: mu against N up to 3072 (full effect), and the kernel stress of the
   kernel-only Bagnold point at phi = 0.01, eps = 0.99 against N up to 2048;
+* ``gas`` -- the figMuSto gas points (eps = 0.99, phi = 0.01 ... 0.1, kernel-only and full): mu of one solve
+  at the preset's Bagnold Pe_max, with the preset's N and with N fixed at ``--n-ref`` (8192), for
+  ``--presets`` (default standard, precise, reference: the N each preset takes there against a resolved one);
 * ``grid`` -- the Bagnold mu and Pe_max on (100, 0.4) against (200, 0.2), phi = 0.3 ... 0.58, N fixed;
 * ``first-step`` -- mu at Pe = 1e-3 with h0 = 1e-3 against 1e-5, at the standard preset without its
   first-step cap, phi = 0.2, 0.6, 0.63.
 
-Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,grid,first-step} [--eps 0.85 0.99]``.
+Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,gas,grid,first-step} [--eps 0.85 0.99]``.
 """
 
 from __future__ import annotations
@@ -57,6 +60,21 @@ def dilute(eps_list) -> None:
     print(f"kernel-only Bagnold point phi=0.01 eps=0.99 Pe={pe:.3g}: tau^K " + ", ".join(f"N={n}: {t:.5f}" for n, t in taus.items()))
 
 
+def gas(presets, n_ref: int) -> None:
+    """mu at the preset's own N against N = n_ref, one solve at the preset's Bagnold Pe_max (figMuSto's dilute phi)."""
+    for preset in presets:
+        acc = Accuracy.from_options({"preset": preset})[0]
+        for effect in ("kernel", "full"):
+            cells = []
+            for phi in (0.01, 0.02, 0.04, 0.06, 0.08, 0.1):
+                pe = bagnold_point(phi, 0.99, effect, None, acc)["pe_max"]
+                own = point(phi, 0.99, pe, effect, None, acc)
+                fine = point(phi, 0.99, pe, effect, None, Accuracy.from_options(
+                    {"preset": preset, "points_per_quality": None, "points_per_block": n_ref})[0])
+                cells.append(f"{phi}:N{own['points_per_block']}:{own['mu'] / fine['mu'] - 1:+.1e}")
+            print(f"{preset} {effect} eps=0.99, mu(own N)/mu(N={n_ref}) - 1 at the Bagnold Pe: " + " ".join(cells), flush=True)
+
+
 def grid_scan(eps_list) -> None:
     phis = [0.3, 0.4, 0.45, 0.48, 0.5, 0.52, 0.54, 0.56, 0.58]
     for eps in eps_list:
@@ -78,7 +96,9 @@ def first_step() -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("mode", choices=["n", "glass", "dilute", "grid", "first-step"])
+    parser.add_argument("mode", choices=["n", "glass", "dilute", "gas", "grid", "first-step"])
+    parser.add_argument("--presets", nargs="+", default=["standard", "precise", "reference"])
+    parser.add_argument("--n-ref", type=int, default=8192)
     parser.add_argument("--eps", type=float, nargs="+", default=[0.85, 0.99])
     parser.add_argument("--grid", type=float, nargs=2, default=[100, 0.4], metavar=("M", "DQ"))
     args = parser.parse_args()
@@ -89,6 +109,8 @@ def main() -> None:
         n_scan([0.46, 0.5, 0.54, 0.58], args.eps, [64, 128, 192, 256, 384, 512, 1024], grid, low_pe=False)
     elif args.mode == "dilute":
         dilute(args.eps)
+    elif args.mode == "gas":
+        gas(args.presets, args.n_ref)
     elif args.mode == "grid":
         grid_scan(args.eps)
     else:

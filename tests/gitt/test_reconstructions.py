@@ -80,4 +80,6 @@ def test_two_time_runs_with_its_own_points_per_block():
     std = Accuracy.from_options({"preset": "standard"})[0]
     two = reconstruction_accuracy("two_time", std)
     assert two.grid_at(0.58) == std.grid_at(0.58) != std.grid_at(0.3)   # the preset's refined grid
-    assert two.preset == "standard" and two.resolution == std.resolution
+    assert two.preset == "standard" and two.resolution.first_step_fraction == std.resolution.first_step_fraction
+    # N = 64 at every phi, also where the preset's adaptive rule would go beyond it (the gas)
+    assert [two.solver_at(p, 0.99).points_per_block for p in (0.01, 0.05, 0.3, 0.58)] == [64] * 4

@@ -39,9 +39,22 @@ def test_the_rule_lies_between_its_bounds_in_multiples_of_four_and_falls_with_ph
     assert mid == 4 * math.ceil(10 * sound_quality(0.2, 0.85, Q_MAX) / 4)
 
 
+def test_the_bound_on_n_is_its_own_knob_and_leaves_the_liquid_alone():
+    bounded = Resolution(points_per_quality=10.0, min_points_per_block=128, max_points_per_block=4096)
+    # phi = 0.01: k Q ~ 4400 (Q ~ 445) is cut to 4096, not to the preset's fixed N
+    assert bounded.points(384, 0.01, 0.99, Q_MAX) == 4096 > 10 * sound_quality(0.02, 0.99, Q_MAX)
+    gas = bounded.points(384, 0.05, 0.99, Q_MAX)
+    assert gas == 4 * math.ceil(10 * sound_quality(0.05, 0.99, Q_MAX) / 4) > 384
+    rule = Resolution(points_per_quality=10.0, min_points_per_block=128)
+    for phi in (0.2, 0.4, 0.58):
+        assert bounded.points(384, phi, 0.99, Q_MAX) == rule.points(384, phi, 0.99, Q_MAX)
+    assert Resolution(max_points_per_block=4096).points(384, 0.01, 0.99, Q_MAX) == 384  # fixed N: the bound is unused
+
+
 def test_no_rule_keeps_the_preset_n_and_bad_knobs_are_refused():
     assert Resolution().points(384, 0.5, 0.85, Q_MAX) == 384
-    for bad in ({"points_per_quality": 0.0}, {"points_per_quality": math.inf}, {"min_points_per_block": 30}):
+    for bad in ({"points_per_quality": 0.0}, {"points_per_quality": math.inf}, {"min_points_per_block": 30},
+                {"min_points_per_block": 128, "max_points_per_block": 64}, {"max_points_per_block": 1002}):
         with pytest.raises(ValueError):
             Resolution(**bad)
 

@@ -114,9 +114,15 @@ _META = {
 
 
 def reconstruction_accuracy(name: str, accuracy: Accuracy) -> Accuracy:
-    """``accuracy`` with the solver overrides of reconstruction ``name`` (:attr:`Reconstruction.solver`)."""
+    """``accuracy`` with the solver overrides of reconstruction ``name`` (:attr:`Reconstruction.solver`); an
+    overridden ``points_per_block`` is a fixed N (the adaptive rule of :mod:`.resolution` off, its first step kept)."""
     own = RECONSTRUCTIONS[name].solver
-    return replace(accuracy, solver=replace(accuracy.solver, **own)) if own else accuracy
+    if not own:
+        return accuracy
+    out = replace(accuracy, solver=replace(accuracy.solver, **own))
+    if "points_per_block" in own:
+        out = replace(out, resolution=replace(out.resolution, points_per_quality=None))
+    return out
 
 
 def _bagnold_chain(item):

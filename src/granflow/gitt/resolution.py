@@ -20,9 +20,12 @@ docs/numerics.md §4.1), so a solve needs ``N`` proportional to ``Q``:
 
 with ``k`` = ``points_per_quality``, ``N_min`` = ``min_points_per_block`` (the liquid and the sheared glass,
 where the decay of the correlators, not sound, sets the error: in the glass they fall from their plateau
-within a strain of order one) and ``N_max`` = ``points_per_block`` (the dilute
-gas, where the error saturates as phi -> 0 and the preset's N is kept).  ``points_per_quality =
-None`` keeps ``N = points_per_block`` everywhere.
+within a strain of order one) and ``N_max`` = ``max_points_per_block`` (``points_per_block`` when None),
+a bound on the cost in the dilute gas.  There the rule holds too: the kernel stress is carried by the
+cutoff modes (its weight ``k^4 S'(k)^2`` grows with k), and at phi = 0.01 (Q = 445) its error is about
+``0.1 Q/N`` (12 % at N = 384, 1.9 % at 2048, 0.2 % at 4096, against 6144; docs/numerics.md §4.1), so a
+bound below ``k Q`` leaves the dilute gas unresolved.  ``points_per_quality = None`` keeps
+``N = points_per_block`` everywhere.
 
 **First step.**  The first block must resolve the fastest rate of the equation, ``r = max_q max(Omega_q,
 nu_q)`` (the cutoff sound mode, ~40; in the dense liquid the collisional damping, 81 at phi = 0.58):
@@ -83,6 +86,8 @@ class Resolution:
         ``k``: points per block per unit quality factor of the cutoff sound mode; None: fixed N.
     min_points_per_block : int
         ``N_min`` (a multiple of 4, at least 16).
+    max_points_per_block : int or None
+        ``N_max`` (a multiple of 4, at least ``N_min``); None: the preset's ``points_per_block``.
     fine_grid_phi : float or None
         Packing fraction from which the grid is refined twice; None: the preset's grid everywhere.
     first_step_fraction : float or None
@@ -91,6 +96,7 @@ class Resolution:
 
     points_per_quality: float | None = None
     min_points_per_block: int = 64
+    max_points_per_block: int | None = None
     fine_grid_phi: float | None = None
     first_step_fraction: float | None = None
 
@@ -103,6 +109,9 @@ class Resolution:
             raise ValueError(f"points_per_quality must be positive or None, got {k!r}")
         if n < 16 or n % 4:
             raise ValueError(f"min_points_per_block must be a multiple of 4 and at least 16, got {n!r}")
+        m = self.max_points_per_block
+        if m is not None and (m < n or m % 4):
+            raise ValueError(f"max_points_per_block must be a multiple of 4 and at least min_points_per_block, got {m!r}")
         if f is not None and not (math.isfinite(f) and f > 0):
             raise ValueError(f"fine_grid_phi must be positive or None, got {f!r}")
 
@@ -110,10 +119,13 @@ class Resolution:
     def adaptive(self) -> bool:
         return self.points_per_quality is not None
 
-    def points(self, n_max: int, phi: float, eps: float, q_max: float, chi: str = "clisby_mccoy") -> int:
-        """Points per block for one solve at (phi, eps) on a grid with largest wavenumber ``q_max``; at most ``n_max``."""
+    def points(self, n_fixed: int, phi: float, eps: float, q_max: float, chi: str = "clisby_mccoy") -> int:
+        """Points per block for one solve at (phi, eps) on a grid with largest wavenumber ``q_max``: ``n_fixed``
+        (the preset's ``points_per_block``) when not adaptive, else at most :attr:`max_points_per_block`
+        (``n_fixed`` when None)."""
         if not self.adaptive:
-            return int(n_max)
+            return int(n_fixed)
+        n_max = n_fixed if self.max_points_per_block is None else self.max_points_per_block
         want = 4 * math.ceil(self.points_per_quality * sound_quality(phi, eps, q_max, chi) / 4)
         return int(min(n_max, max(self.min_points_per_block, want)))
 

@@ -199,7 +199,7 @@ _META = {
     "pressure_kernel": Variable("kernel pressure (P - P0)/(nT)", "1", "sum of the 1/(36 pi^2) and +-1/(12 pi^2) integrals (docs/physics.md §4.5)"),
     "omega_c": Variable("Enskog collision frequency", "sqrt(T/m)/sigma", "omega_c = 24 phi chi/sqrt(pi) (docs/physics.md §2)"),
     "phi_end": Variable("largest |Phi_q| at the last solved time", "1", "max |Phi_q(t_end)| over the q the stress integrals read at t_end (granflow.gitt.correlators.read_by_stress); the stress integrals are complete when small"),
-    "converged": Variable("point converged", "1", f"solver converged or decayed and max|Phi(t_end)| < {DECAYED_BELOW} (or closed form)",
+    "converged": Variable("point converged", "1", f"solver converged or decayed and phi_end < {DECAYED_BELOW} (or closed form)",
                           dtype="bool"),
     "blocks": Variable("time-doubling blocks", "1", "number of completed blocks of the solve (0: closed form)", dtype="int64"),
     "iterations": Variable("fixed-point iterations", "1", "total implicit-step iterations of the solve (one kernel call each)",

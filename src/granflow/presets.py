@@ -23,11 +23,14 @@ Knobs
     (``standard``, ``coarse``, ``fine``) or ``(M, dq)``.
 ``points_per_block`` (N), ``h0``, ``t_max``, ``rtol``, ``atol``, ``max_iterations``, ``decay_threshold``
     :class:`~granflow.mct.timedoubling.SolverSettings` of the correlator solves.
-``points_per_quality`` (k), ``min_points_per_block`` (N_min)
+``points_per_quality`` (k), ``min_points_per_block`` (N_min), ``max_points_per_block`` (N_max)
     The adaptive N of :mod:`granflow.gitt.resolution` (docs/numerics.md §4.1): each GITT solve takes
-    ``N = min(points_per_block, max(N_min, k Q))`` with Q the quality factor of the cutoff sound mode
-    (89 at phi = 0.05, 3.4 at 0.4, 0.9 at 0.58); ``points_per_block`` is then the largest N (the dilute
-    gas).  ``points_per_quality = None``: N = points_per_block everywhere.
+    ``N = min(N_max, max(N_min, k Q))`` with Q the quality factor of the cutoff sound mode
+    (445 at phi = 0.01, 89 at 0.05, 3.4 at 0.4, 0.9 at 0.58); N_max (``points_per_block`` when None) is a
+    bound on the cost in the dilute gas, where it leaves the time grid unresolved: at ``standard``
+    (N <= 384) the figMuSto kernel-only mu is 11 % off at phi = 0.01 and the full mu 1.4 %, against
+    N = 8192; ``max_points_per_block = 4096`` resolves it at twice the reproduction time.
+    ``points_per_quality = None``: N = points_per_block everywhere.
 ``pe_max_rtol``
     Relative tolerance on the Bagnold ``Pe_max`` (Brent's ``xtol`` in log Pe).
 ``phi_density``, ``pe_density``, ``eps_density``
@@ -72,8 +75,8 @@ Presets:
 
 * ``reference``: grid (200, 0.2), N = 512, h0 = 1e-7, decay_threshold = 1e-8, pe_max_rtol = 1e-7, no
   shortcut (rtol 1e-9 as everywhere: tighter changes nothing).  Its own error is in the dilute gas,
-  where the time grid is not converged at any affordable N: against N = 3072, N = 384 is 1.2-2 % off
-  at low Pe for phi <= 0.05 and N = 768 0.7-1.1 %, so N = 512 is ~1 % off there (docs/numerics.md §4.1).
+  where N = 512 leaves the time grid unresolved (phi <= 0.05: ~1 % in the full mu at low Pe, 7-8 % in the
+  kernel-only stress at phi = 0.01; docs/numerics.md §4.1).
 * ``precise`` (~0.1 %): grid (200, 0.2) ("fine"), N = 100 Q within [256, 512], h0 = 1e-5,
   decay_threshold = 1e-3, pe_max_rtol = 1e-4: within 5.1e-4 of the reference (N_min = 256 in the glass
   sets it; 9.7e-5 with a fixed N = 512, at 1.4 x the time).

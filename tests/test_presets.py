@@ -49,12 +49,10 @@ def test_presets_are_ordered_by_resolution():
     assert draft["grid_dq"] == std["grid_dq"] > precise["grid_dq"] == ref["grid_dq"]
     assert std["pe_max_rtol"] > precise["pe_max_rtol"] > ref["pe_max_rtol"]
     assert {k for k in presets.KNOBS if precise[k] != ref[k]} == {"h0", "decay_threshold", "pe_max_rtol", "phi_density",
-                                                                   "pe_density", "eps_density", "n_scan",
-                                                                   "points_per_quality", "min_points_per_block"}
-    # the adaptive N asks more of the finer preset: more points per quality factor, a larger N_min
-    assert ref["points_per_quality"] is None and draft["points_per_quality"] is None
-    assert std["points_per_quality"] < precise["points_per_quality"]
-    assert std["min_points_per_block"] < precise["min_points_per_block"] <= precise["points_per_block"]
+                                                                   "pe_density", "eps_density", "n_scan"}
+    # only standard adapts N: precise needs its N = 512 in the sheared glass and is clipped at it in the gas
+    assert [r["points_per_quality"] for r in (draft, precise, ref)] == [None] * 3 and std["points_per_quality"] > 0
+    assert std["min_points_per_block"] < std["points_per_block"] < precise["points_per_block"]
 
 
 def test_the_quiescent_mct_settings_are_the_solver_defaults():

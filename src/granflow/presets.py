@@ -121,6 +121,8 @@ KNOBS: dict[str, tuple[type, str, str, str]] = {
                            "k of N = min(max_points_per_block, max(min_points_per_block, k Q)), Q = Omega/nu at q_max "
                            "(granflow.gitt.resolution); none: N = points_per_block everywhere"),
     "min_points_per_block": (int, "1", "fewest points per block of the adaptive N", "N_min of the adaptive N (the liquid)"),
+    "dense_min_points_per_block": (int, "1", "fewest points per block of the adaptive N in the dense liquid",
+                                   "N_min from fine_grid_phi on (the sheared glass); none: min_points_per_block"),
     "max_points_per_block": (int, "1", "most points per block of the adaptive N", "N_max of the adaptive N (the dilute "
                              "gas); none: points_per_block"),
     "first_step_fraction": (float, "1", "largest first step times the fastest rate", "h0 of a GITT solve is "
@@ -137,34 +139,38 @@ KNOBS: dict[str, tuple[type, str, str, str]] = {
 #: the knobs that are :class:`~granflow.mct.timedoubling.SolverSettings` fields.
 SOLVER_KNOBS = ("points_per_block", "h0", "t_max", "rtol", "atol", "max_iterations", "decay_threshold")
 #: the knobs of the adaptive resolution (:class:`granflow.gitt.resolution.Resolution` fields).
-RESOLUTION_KNOBS = ("points_per_quality", "min_points_per_block", "max_points_per_block", "fine_grid_phi",
-                    "first_step_fraction")
+RESOLUTION_KNOBS = ("points_per_quality", "min_points_per_block", "dense_min_points_per_block", "max_points_per_block",
+                    "fine_grid_phi", "first_step_fraction")
 
 #: the table (see the module docstring for the measurements behind it), cheapest first.
 PRESETS: dict[str, dict] = {
     "draft": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4,
-        "points_per_quality": None, "min_points_per_block": 64, "max_points_per_block": None, "fine_grid_phi": None,
-        "first_step_fraction": None, "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
+        "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
+        "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
+        "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "standard": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 384, "h0": 1e-3, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-3,
-        "points_per_quality": 10.0, "min_points_per_block": 128, "max_points_per_block": None, "fine_grid_phi": 0.5,
-        "first_step_fraction": 0.04, "phi_density": 0.5, "pe_density": 0.5, "eps_density": 0.5, "n_scan": 300,
+        "points_per_quality": 10.0, "min_points_per_block": 128, "dense_min_points_per_block": 256,
+        "max_points_per_block": None, "fine_grid_phi": 0.5, "first_step_fraction": 0.04,
+        "phi_density": 0.5, "pe_density": 0.5, "eps_density": 0.5, "n_scan": 300,
     },
     "precise": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-4,
-        "points_per_quality": 100.0, "min_points_per_block": 256, "max_points_per_block": None, "fine_grid_phi": None,
-        "first_step_fraction": None, "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
+        "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
+        "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
+        "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "reference": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-7, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7,
-        "points_per_quality": None, "min_points_per_block": 64, "max_points_per_block": None, "fine_grid_phi": None,
-        "first_step_fraction": None, "phi_density": 2.0, "pe_density": 2.0, "eps_density": 2.0, "n_scan": 4800,
+        "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
+        "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
+        "phi_density": 2.0, "pe_density": 2.0, "eps_density": 2.0, "n_scan": 4800,
     },
 }
 
@@ -203,7 +209,8 @@ def _unknown(name: str, known, what: str) -> ValueError:
 
 
 #: knobs for which None means "off" (no early stop; fixed N; no separate N_max).
-_NONE_ALLOWED = ("decay_threshold", "points_per_quality", "fine_grid_phi", "first_step_fraction", "max_points_per_block")
+_NONE_ALLOWED = ("decay_threshold", "points_per_quality", "fine_grid_phi", "first_step_fraction", "max_points_per_block",
+                 "dense_min_points_per_block")
 
 
 def _coerce(knob: str, value):

@@ -51,10 +51,19 @@ def test_the_bound_on_n_is_its_own_knob_and_leaves_the_liquid_alone():
     assert Resolution(max_points_per_block=4096).points(384, 0.01, 0.99, Q_MAX) == 384  # fixed N: the bound is unused
 
 
+def test_the_dense_floor_acts_only_from_the_refined_grid_on():
+    rule = Resolution(points_per_quality=10.0, min_points_per_block=128, dense_min_points_per_block=256, fine_grid_phi=0.5)
+    assert [rule.points(384, p, 0.85, Q_MAX) for p in (0.45, 0.49, 0.5, 0.58)] == [128, 128, 256, 256]
+    # without a refined grid there is no dense liquid to speak of: the floor is N_min everywhere
+    flat = Resolution(points_per_quality=10.0, min_points_per_block=128, dense_min_points_per_block=256)
+    assert flat.points(384, 0.58, 0.85, Q_MAX) == 128
+
+
 def test_no_rule_keeps_the_preset_n_and_bad_knobs_are_refused():
     assert Resolution().points(384, 0.5, 0.85, Q_MAX) == 384
     for bad in ({"points_per_quality": 0.0}, {"points_per_quality": math.inf}, {"min_points_per_block": 30},
-                {"min_points_per_block": 128, "max_points_per_block": 64}, {"max_points_per_block": 1002}):
+                {"min_points_per_block": 128, "max_points_per_block": 64}, {"max_points_per_block": 1002},
+                {"dense_min_points_per_block": 8}, {"dense_min_points_per_block": 130}):
         with pytest.raises(ValueError):
             Resolution(**bad)
 
@@ -64,10 +73,13 @@ def test_accuracy_gives_each_solve_its_n_and_the_point_reports_it():
     assert acc.resolution.adaptive
     fixed, _ = Accuracy.from_options({"preset": "standard", "points_per_quality": None, "first_step_fraction": None})
     assert fixed.solver_at(0.5, 0.85) is fixed.solver
-    liquid = acc.solver_at(0.5, 0.85)
+    liquid = acc.solver_at(0.45, 0.85)
     assert liquid.points_per_block == acc.resolution.min_points_per_block < acc.solver.points_per_block
-    r = point(0.5, 0.85, 1e-2, accuracy=acc)
+    r = point(0.45, 0.85, 1e-2, accuracy=acc)
     assert r["points_per_block"] == liquid.points_per_block and r["converged"]
+    # from fine_grid_phi on (the dense liquid and the sheared glass) N_min is the dense one
+    dense = acc.solver_at(0.58, 0.85)
+    assert dense.points_per_block == acc.resolution.dense_min_points_per_block > acc.resolution.min_points_per_block
 
 
 def test_the_liquid_needs_few_points_per_block():

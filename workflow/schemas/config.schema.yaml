@@ -60,6 +60,7 @@ $defs:
       points_per_block: {type: integer, minimum: 16, multipleOf: 4}
       points_per_quality: {type: [number, "null"], exclusiveMinimum: 0, description: "adaptive N per unit sound-mode quality factor (null: fixed N)"}
       min_points_per_block: {type: integer, minimum: 16, multipleOf: 4}
+      dense_min_points_per_block: {type: [integer, "null"], minimum: 16, multipleOf: 4, description: "N_min from fine_grid_phi on (null: min_points_per_block)"}
       max_points_per_block: {type: [integer, "null"], minimum: 16, multipleOf: 4, description: "largest adaptive N (null: points_per_block)"}
       fine_grid_phi: {type: [number, "null"], exclusiveMinimum: 0, description: "phi from which GITT solves use (2M, dq/2) (null: never)"}
       first_step_fraction: {type: [number, "null"], exclusiveMinimum: 0, description: "largest h0 times the fastest rate (null: h0 as given)"}

@@ -20,7 +20,8 @@ docs/numerics.md §4.1), so a solve needs ``N`` proportional to ``Q``:
 
 with ``k`` = ``points_per_quality``, ``N_min`` = ``min_points_per_block`` (the liquid and the sheared glass,
 where the decay of the correlators, not sound, sets the error: in the glass they fall from their plateau
-within a strain of order one) and ``N_max`` = ``max_points_per_block`` (``points_per_block`` when None),
+within a strain of order one, so the error goes as N^-2; from ``fine_grid_phi`` on ``N_min`` is
+``dense_min_points_per_block`` if given) and ``N_max`` = ``max_points_per_block`` (``points_per_block`` when None),
 a bound on the cost in the dilute gas.  There the rule holds too: the kernel stress is carried by the
 cutoff modes (its weight ``k^4 S'(k)^2`` grows with k), and at phi = 0.01 (Q = 445) its error is about
 ``0.1 Q/N`` (12 % at N = 384, 1.9 % at 2048, 0.2 % at 4096, against 6144; docs/numerics.md §4.1), so a
@@ -88,6 +89,8 @@ class Resolution:
         ``N_min`` (a multiple of 4, at least 16).
     max_points_per_block : int or None
         ``N_max`` (a multiple of 4, at least ``N_min``); None: the preset's ``points_per_block``.
+    dense_min_points_per_block : int or None
+        ``N_min`` from :attr:`fine_grid_phi` on (the dense liquid and the sheared glass); None: ``N_min``.
     fine_grid_phi : float or None
         Packing fraction from which the grid is refined twice; None: the preset's grid everywhere.
     first_step_fraction : float or None
@@ -97,6 +100,7 @@ class Resolution:
     points_per_quality: float | None = None
     min_points_per_block: int = 64
     max_points_per_block: int | None = None
+    dense_min_points_per_block: int | None = None
     fine_grid_phi: float | None = None
     first_step_fraction: float | None = None
 
@@ -109,6 +113,9 @@ class Resolution:
             raise ValueError(f"points_per_quality must be positive or None, got {k!r}")
         if n < 16 or n % 4:
             raise ValueError(f"min_points_per_block must be a multiple of 4 and at least 16, got {n!r}")
+        d = self.dense_min_points_per_block
+        if d is not None and (d < 16 or d % 4):
+            raise ValueError(f"dense_min_points_per_block must be a multiple of 4 and at least 16, got {d!r}")
         m = self.max_points_per_block
         if m is not None and (m < n or m % 4):
             raise ValueError(f"max_points_per_block must be a multiple of 4 and at least min_points_per_block, got {m!r}")
@@ -126,8 +133,11 @@ class Resolution:
         if not self.adaptive:
             return int(n_fixed)
         n_max = n_fixed if self.max_points_per_block is None else self.max_points_per_block
+        n_min = self.min_points_per_block
+        if self.dense_min_points_per_block is not None and self.fine_grid_phi is not None and phi >= self.fine_grid_phi:
+            n_min = self.dense_min_points_per_block
         want = 4 * math.ceil(self.points_per_quality * sound_quality(phi, eps, q_max, chi) / 4)
-        return int(min(n_max, max(self.min_points_per_block, want)))
+        return int(min(n_max, max(n_min, want)))
 
     def first_step(self, h0: float, phi: float, eps: float, q: np.ndarray, chi: str = "clisby_mccoy") -> float:
         """The first time step of one solve: ``min(h0, first_step_fraction / r)`` on wavenumbers ``q``."""

@@ -91,9 +91,7 @@ accuracy:
     - standard_small_h0: {preset: standard, h0: 1.0e-5, first_step_fraction: null}
     - standard_before: {preset: standard, points_per_quality: null, fine_grid_phi: null, decay_threshold: 1.0e-4,
                         h0: 1.0e-5, first_step_fraction: null}
-    - precise_fixed_n: {preset: precise, points_per_quality: null}
     - precise_late_stop: {preset: precise, decay_threshold: 1.0e-6}
-    - precise_before: {preset: precise, points_per_quality: null, decay_threshold: 1.0e-6}
   gas: {}
 
 # The DEM ground truth (LAMMPS; granflow.dem, docs/dem.md). Not in `all`: `snakemake -j2 dem`.

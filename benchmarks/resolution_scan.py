@@ -12,11 +12,14 @@ finest setting of the same run, so nothing depends on the machine's speed:
 * ``gas`` -- the figMuSto gas points (eps = 0.99, phi = 0.01 ... 0.1, kernel-only and full): mu of one solve
   at the preset's Bagnold Pe_max, with the preset's N and with N fixed at ``--n-ref`` (8192), for
   ``--presets`` (default standard, precise, reference: the N each preset takes there against a resolved one);
+* ``pressure-trace`` -- the Bagnold mu of the ``pressure_trace`` reconstruction at phi = 0.58 against the
+  reference, for ``standard`` and ``precise`` with N in the glass changed (and h0, decay threshold, Pe_max
+  tolerance for ``precise``);
 * ``grid`` -- the Bagnold mu and Pe_max on (100, 0.4) against (200, 0.2), phi = 0.3 ... 0.58, N fixed;
 * ``first-step`` -- mu at Pe = 1e-3 with h0 = 1e-3 against 1e-5, at the standard preset without its
   first-step cap, phi = 0.2, 0.6, 0.63.
 
-Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,gas,grid,first-step} [--eps 0.85 0.99]``.
+Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,gas,pressure-trace,grid,first-step} [--eps 0.85 0.99]``.
 """
 
 from __future__ import annotations
@@ -75,6 +78,27 @@ def gas(presets, n_ref: int) -> None:
             print(f"{preset} {effect} eps=0.99, mu(own N)/mu(N={n_ref}) - 1 at the Bagnold Pe: " + " ".join(cells), flush=True)
 
 
+def pressure_trace(eps_list) -> None:
+    """The N^-2 error of the sheared glass, amplified by the small pressure of the pressure_trace reconstruction."""
+    from granflow.gitt.switches import Switches
+
+    sw = Switches(pressure_trace="stress_vertex")
+    variants = [("standard", {}), ("standard, N = 384 from phi = 0.5", {"dense_min_points_per_block": 384}),
+                ("standard, N_min = 128 everywhere", {"dense_min_points_per_block": None}),
+                ("precise", {"preset": "precise"}),
+                ("precise, adaptive N (100 Q in [256, 512])", {"preset": "precise", "points_per_quality": 100.0,
+                                                                "min_points_per_block": 256}),
+                ("precise, h0 = 1e-7", {"preset": "precise", "h0": 1e-7}),
+                ("precise, decay threshold 1e-8", {"preset": "precise", "decay_threshold": 1e-8}),
+                ("precise, Pe_max rtol 1e-7", {"preset": "precise", "pe_max_rtol": 1e-7})]
+    for eps in eps_list:
+        ref = bagnold_point(0.58, eps, "full", sw, Accuracy.from_options({"preset": "reference"})[0])
+        for label, over in variants:
+            acc, rest = Accuracy.from_options({"preset": "standard", **over})
+            r = bagnold_point(0.58, eps, "full", sw, acc, rtol=rest.get("pe_max_rtol"))
+            print(f"eps={eps} pressure_trace phi=0.58 {label}: mu/mu_ref - 1 = {r['mu'] / ref['mu'] - 1:+.1e}", flush=True)
+
+
 def grid_scan(eps_list) -> None:
     phis = [0.3, 0.4, 0.45, 0.48, 0.5, 0.52, 0.54, 0.56, 0.58]
     for eps in eps_list:
@@ -96,7 +120,7 @@ def first_step() -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("mode", choices=["n", "glass", "dilute", "gas", "grid", "first-step"])
+    parser.add_argument("mode", choices=["n", "glass", "dilute", "gas", "pressure-trace", "grid", "first-step"])
     parser.add_argument("--presets", nargs="+", default=["standard", "precise", "reference"])
     parser.add_argument("--n-ref", type=int, default=8192)
     parser.add_argument("--eps", type=float, nargs="+", default=[0.85, 0.99])
@@ -111,6 +135,8 @@ def main() -> None:
         dilute(args.eps)
     elif args.mode == "gas":
         gas(args.presets, args.n_ref)
+    elif args.mode == "pressure-trace":
+        pressure_trace(args.eps)
     elif args.mode == "grid":
         grid_scan(args.eps)
     else:

@@ -34,7 +34,7 @@ UNDONE = {
     "standard": {"adaptive N": {"points_per_quality": None}, "refined grid": {"fine_grid_phi": None},
                  "earlier stop": {"decay_threshold": 1e-4}, "larger first step": {"h0": 1e-5, "first_step_fraction": None},
                  "stop on the read correlators": {ALL_CORRELATORS: True}},
-    "precise": {"adaptive N": {"points_per_quality": None}, "earlier stop": {"decay_threshold": 1e-6},
+    "precise": {"earlier stop": {"decay_threshold": 1e-6},
                 "stop on the read correlators": {ALL_CORRELATORS: True}},
 }
 

@@ -47,12 +47,16 @@ class Reconstruction:
     solver : dict
         :class:`~granflow.mct.timedoubling.SolverSettings` overrides for this reconstruction only (the
         two-time kernel costs ~N/2 one-time solves: it runs with fewer points per block).
+    resolution : dict
+        :class:`~granflow.gitt.resolution.Resolution` overrides for this reconstruction only (a fixed N:
+        ``points_per_quality = None``).
     """
 
     switches: dict = field(default_factory=dict)
     basis: str = ""
     supported: bool = True
     solver: dict = field(default_factory=dict)
+    resolution: dict = field(default_factory=dict)
 
 
 #: the reconstructions of the study (docs/liquid_gas.md §2), printed-as-is first.
@@ -89,7 +93,7 @@ RECONSTRUCTIONS: dict[str, Reconstruction] = {
         "the paper's eqmMCT as printed: two-time kernel m_q(t, tau) with advected statics, vertices at t and tau, "
         "Phi_{k(tau)}(t - tau), A_{q(t)} S(q(t)) (granflow.gitt.two_time); the two-time structure of ITT under "
         "time-dependent flow (Brader et al. 2007, 2009); N = 64 points per block",
-        solver={"points_per_block": 64}),
+        solver={"points_per_block": 64}, resolution={"points_per_quality": None}),
 }
 
 
@@ -114,15 +118,14 @@ _META = {
 
 
 def reconstruction_accuracy(name: str, accuracy: Accuracy) -> Accuracy:
-    """``accuracy`` with the solver overrides of reconstruction ``name`` (:attr:`Reconstruction.solver`); an
-    overridden ``points_per_block`` is a fixed N (the adaptive rule of :mod:`.resolution` off, its first step kept)."""
-    own = RECONSTRUCTIONS[name].solver
-    if not own:
-        return accuracy
-    out = replace(accuracy, solver=replace(accuracy.solver, **own))
-    if "points_per_block" in own:
-        out = replace(out, resolution=replace(out.resolution, points_per_quality=None))
-    return out
+    """``accuracy`` with the solver and resolution overrides of reconstruction ``name``
+    (:attr:`Reconstruction.solver`, :attr:`Reconstruction.resolution`)."""
+    rec = RECONSTRUCTIONS[name]
+    if rec.solver:
+        accuracy = replace(accuracy, solver=replace(accuracy.solver, **rec.solver))
+    if rec.resolution:
+        accuracy = replace(accuracy, resolution=replace(accuracy.resolution, **rec.resolution))
+    return accuracy
 
 
 def _bagnold_chain(item):

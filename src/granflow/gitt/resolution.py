@@ -134,7 +134,7 @@ class Resolution:
             return int(n_fixed)
         n_max = n_fixed if self.max_points_per_block is None else self.max_points_per_block
         n_min = self.min_points_per_block
-        if self.dense_min_points_per_block is not None and self.fine_grid_phi is not None and phi >= self.fine_grid_phi:
+        if self.dense_min_points_per_block is not None and self.dense(phi):
             n_min = self.dense_min_points_per_block
         want = 4 * math.ceil(self.points_per_quality * sound_quality(phi, eps, q_max, chi) / 4)
         return int(min(n_max, max(n_min, want)))
@@ -157,7 +157,11 @@ class Resolution:
             return g, settings
         return g, replace(settings, points_per_block=n, h0=h0)
 
+    def dense(self, phi: float) -> bool:
+        """Whether ``phi`` is in the dense liquid of these rules: at or above :attr:`fine_grid_phi` (never when None)."""
+        return self.fine_grid_phi is not None and phi >= self.fine_grid_phi
+
     def grid(self, grid, phi: float) -> statics.Grid:
         """The wavenumber grid of one solve at ``phi``: ``grid`` refined twice from :attr:`fine_grid_phi` on."""
         g = statics.grid_from_name(grid)
-        return refined(g) if self.fine_grid_phi is not None and phi >= self.fine_grid_phi else g
+        return refined(g) if self.dense(phi) else g

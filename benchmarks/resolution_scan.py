@@ -9,6 +9,8 @@ finest setting of the same run, so nothing depends on the machine's speed:
   (``--grid 200 0.2`` for the fine grid);
 * ``dilute`` -- phi = 0.01, 0.02: mu against N up to 3072 (full effect), and the kernel stress of the
   kernel-only Bagnold point at phi = 0.01, eps = 0.99 against N up to 2048;
+* ``dilute-kernel`` -- the kernel stress of one solve at phi = 0.01, eps = 0.99, Pe = 0.544 against N up to
+  6144, each also integrated from the finest solution on its own stored times (the quadrature alone);
 * ``gas`` -- the figMuSto gas points (eps = 0.99, phi = 0.01 ... 0.1, kernel-only and full): mu of one solve
   at the preset's Bagnold Pe_max, with the preset's N and with N fixed at ``--n-ref`` (8192), for
   ``--presets`` (default standard, precise, reference: the N each preset takes there against a resolved one);
@@ -19,7 +21,7 @@ finest setting of the same run, so nothing depends on the machine's speed:
 * ``first-step`` -- mu at Pe = 1e-3 with h0 = 1e-3 against 1e-5, at the standard preset without its
   first-step cap, phi = 0.2, 0.6, 0.63.
 
-Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,gas,pressure-trace,grid,first-step} [--eps 0.85 0.99]``.
+Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,dilute-kernel,gas,pressure-trace,grid,first-step} [--eps 0.85 0.99]``.
 """
 
 from __future__ import annotations
@@ -61,6 +63,27 @@ def dilute(eps_list) -> None:
     pe = bagnold_point(0.01, 0.99, "kernel", None, accuracy())["pe_max"]
     taus = {n: point(0.01, 0.99, pe, "kernel", None, accuracy(points_per_block=n))["tau_kernel"] for n in (384, 512, 1024, 2048)}
     print(f"kernel-only Bagnold point phi=0.01 eps=0.99 Pe={pe:.3g}: tau^K " + ", ".join(f"N={n}: {t:.5f}" for n, t in taus.items()))
+
+
+def dilute_kernel() -> None:
+    """tau^K against N at the dilute point, and whether the error is in the solve or in the time quadrature."""
+    from dataclasses import replace
+
+    from granflow.gitt.correlators import solve_sheared
+    from granflow.gitt.stress import kernel_integrands
+
+    acc = accuracy()
+    ns = (384, 768, 1536, 2048, 3072, 4096, 6144)
+    runs = {n: kernel_integrands(solve_sheared(0.01, 0.99, 0.544, None, acc.grid_at(0.01),
+                                               replace(acc.solver_at(0.01, 0.99), points_per_block=n)), 0.99)
+            for n in ns}
+    fine = runs[ns[-1]]
+    for n, k in runs.items():
+        on_fine = np.searchsorted(fine["t"], k["t"])
+        assert np.allclose(fine["t"][on_fine], k["t"], rtol=1e-12, atol=0)   # the coarse times are fine ones
+        quad = np.trapezoid(fine["tau_kernel"][on_fine], fine["t"][on_fine])
+        print(f"phi=0.01 eps=0.99 Pe=0.544 N={n}: tau^K = {np.trapezoid(k['tau_kernel'], k['t']):.5f}; the N={ns[-1]} "
+              f"solution on these {k['t'].size} times: {quad:.5f}", flush=True)
 
 
 def gas(presets, n_ref: int) -> None:
@@ -120,7 +143,7 @@ def first_step() -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("mode", choices=["n", "glass", "dilute", "gas", "pressure-trace", "grid", "first-step"])
+    parser.add_argument("mode", choices=["n", "glass", "dilute", "dilute-kernel", "gas", "pressure-trace", "grid", "first-step"])
     parser.add_argument("--presets", nargs="+", default=["standard", "precise", "reference"])
     parser.add_argument("--n-ref", type=int, default=8192)
     parser.add_argument("--eps", type=float, nargs="+", default=[0.85, 0.99])
@@ -133,6 +156,8 @@ def main() -> None:
         n_scan([0.46, 0.5, 0.54, 0.58], args.eps, [64, 128, 192, 256, 384, 512, 1024], grid, low_pe=False)
     elif args.mode == "dilute":
         dilute(args.eps)
+    elif args.mode == "dilute-kernel":
+        dilute_kernel()
     elif args.mode == "gas":
         gas(args.presets, args.n_ref)
     elif args.mode == "pressure-trace":

@@ -24,7 +24,8 @@ within a strain of order one, so the error goes as N^-2; from ``fine_grid_phi`` 
 ``dense_min_points_per_block`` if given) and ``N_max`` = ``max_points_per_block`` (``points_per_block`` when None),
 a bound on the cost in the dilute gas.  There the rule holds too: the kernel stress is carried by the
 cutoff modes (its weight ``k^4 S'(k)^2`` grows with k), and at phi = 0.01 (Q = 445) its error is about
-``0.1 Q/N`` (12 % at N = 384, 1.9 % at 2048, 0.2 % at 4096, against 6144; docs/numerics.md §4.1), so a
+``0.1 Q/N`` (13 % at N = 384, 1.8 % at 2048, 0.2 % at 4096, against 6144: ``benchmarks/resolution_scan.py
+dilute-kernel``, docs/numerics.md §4.1), so a
 bound below ``k Q`` leaves the dilute gas unresolved.  ``points_per_quality = None`` keeps
 ``N = points_per_block`` everywhere.
 

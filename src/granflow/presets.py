@@ -119,6 +119,9 @@ KNOBS: dict[str, tuple[type, str, str, str]] = {
     "atol": (float, "1", "absolute iteration tolerance", "point converged when |dPhi| <= atol + rtol |Phi| for all q"),
     "max_iterations": (int, "1", "iterations allowed per time point", "beyond it the solve stops (status max_iterations)"),
     "decay_threshold": (float, "1", "decay threshold of the early stop", "stop once every |Phi_q| < threshold at a block end"),
+    "sound_fit_step": (float, "1", "largest sound frequency times step of the fitted stencil",
+                       "below it an underdamped component's stencil is exact on its free sound (granflow.mct.stencils); "
+                       "none: the backward stencils of Fuchs et al. everywhere"),
     "points_per_quality": (float, "1", "points per block per unit sound-mode quality factor",
                            "k of N = min(max_points_per_block, max(min_points_per_block, k Q)), Q = Omega/nu at q_max "
                            "(granflow.gitt.resolution); none: N = points_per_block everywhere"),
@@ -139,7 +142,7 @@ KNOBS: dict[str, tuple[type, str, str, str]] = {
 }
 
 #: the knobs that are :class:`~granflow.mct.timedoubling.SolverSettings` fields.
-SOLVER_KNOBS = ("points_per_block", "h0", "t_max", "rtol", "atol", "max_iterations", "decay_threshold")
+SOLVER_KNOBS = ("points_per_block", "h0", "t_max", "rtol", "atol", "max_iterations", "decay_threshold", "sound_fit_step")
 #: the knobs of the adaptive resolution (:class:`granflow.gitt.resolution.Resolution` fields).
 RESOLUTION_KNOBS = ("points_per_quality", "min_points_per_block", "dense_min_points_per_block", "max_points_per_block",
                     "fine_grid_phi", "first_step_fraction")
@@ -148,28 +151,28 @@ RESOLUTION_KNOBS = ("points_per_quality", "min_points_per_block", "dense_min_poi
 PRESETS: dict[str, dict] = {
     "draft": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4, "sound_fit_step": None,
         "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
         "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "standard": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 384, "h0": 1e-3, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-3,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-3, "sound_fit_step": None,
         "points_per_quality": 10.0, "min_points_per_block": 128, "dense_min_points_per_block": 256,
         "max_points_per_block": None, "fine_grid_phi": 0.5, "first_step_fraction": 0.04,
         "phi_density": 0.5, "pe_density": 0.5, "eps_density": 0.5, "n_scan": 300,
     },
     "precise": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-4,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-4, "sound_fit_step": None,
         "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
         "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "reference": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-7, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7, "sound_fit_step": None,
         "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
         "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 2.0, "pe_density": 2.0, "eps_density": 2.0, "n_scan": 4800,
@@ -201,7 +204,8 @@ DEFAULT_PRESET = "standard"
 #: accuracy-study preset: the study measures sheared GITT; ``granflow.evaluate("mct", ..., preset=...)``
 #: takes one of :data:`PRESETS` instead.
 MCT_QUIESCENT: dict = {"grid_m": 100, "grid_dq": 0.4, "points_per_block": 64, "h0": 1e-9, "t_max": 1e10,
-                       "rtol": 1e-9, "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": None}
+                       "rtol": 1e-9, "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": None,
+                       "sound_fit_step": None}
 
 
 def _unknown(name: str, known, what: str) -> ValueError:
@@ -211,7 +215,7 @@ def _unknown(name: str, known, what: str) -> ValueError:
 
 
 #: knobs for which None means "off" (no early stop; fixed N; no separate N_max).
-_NONE_ALLOWED = ("decay_threshold", "points_per_quality", "fine_grid_phi", "first_step_fraction", "max_points_per_block",
+_NONE_ALLOWED = ("decay_threshold", "sound_fit_step", "points_per_quality", "fine_grid_phi", "first_step_fraction", "max_points_per_block",
                  "dense_min_points_per_block")
 
 

@@ -7,6 +7,7 @@ from granflow.mct import timedoubling as td
 from granflow.mct.dynamics import solver_coefficients
 from granflow.mct.kernels import F2Kernel, GranularMCTKernel
 from granflow.mct.statics import Grid, direct_correlation
+from granflow.mct.stencils import backward_stencil
 from granflow.mct.timedoubling import MemoryEquation, solve
 
 
@@ -38,8 +39,9 @@ def test_prepare_and_update_loops_equal_numpy():
     phi, m, dphi, dm = (rng.uniform(0, 1, (n, size)) for _ in range(4))
     a, b, w = rng.uniform(0, 1, size), rng.uniform(0.1, 1, size), np.ones(size)
     for i in (3, 4, 5, 16, 17, 31):
-        fast = td._prepare_loop(phi, m, dphi, dm, i, 0.01, a, b, w)
-        slow = td._prepare_numpy(phi, m, dphi, dm, i, 0.01, a, b, w)
+        c = backward_stencil(a, b, 0.01)
+        fast = td._prepare_loop(phi, m, dphi, dm, i, c, w)
+        slow = td._prepare_numpy(phi, m, dphi, dm, i, c, w)
         for x, y in zip(fast, slow):
             np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-12)
     rhs, den, cm, x = slow

@@ -67,6 +67,7 @@ $defs:
       h0: {type: number, exclusiveMinimum: 0}
       t_max: {type: number, exclusiveMinimum: 0}
       decay_threshold: {type: [number, "null"]}
+      sound_fit_step: {type: [number, "null"], exclusiveMinimum: 0, exclusiveMaximum: 3.14159, description: "largest sound frequency times step of the fitted stencil (null: backward stencils)"}
       rtol: {type: number, exclusiveMinimum: 0}
       atol: {type: number, minimum: 0}
       max_iterations: {type: integer, minimum: 1}
@@ -283,6 +284,7 @@ properties:
           h0: {type: number, exclusiveMinimum: 0}
           t_max: {type: number, exclusiveMinimum: 0}
           decay_threshold: {type: [number, "null"]}
+          sound_fit_step: {type: [number, "null"], exclusiveMinimum: 0, exclusiveMaximum: 3.14159}
           rtol: {type: number, exclusiveMinimum: 0}
           atol: {type: number, minimum: 0}
           max_iterations: {type: integer, minimum: 1}

@@ -308,16 +308,15 @@ class TwoTimeHistory:
             if i:
                 self._cell(block, i)
 
-    def prepare(self, block, i: int, t: float, h: float, a, b, w):
+    def prepare(self, block, i: int, t: float, c, w):
         tab = self.tab
         r, dm1 = _history_sums(i, block.phi, block.dphi, block.dm, self.delta, self.k0dphi, self.k0delta,
                                tab["c"], tab["s"], tab["pre"], tab["idx"], tab["frac"],
                                self.kernel._kq, self.kernel._q2c)
         phi = block.phi
-        den = 2 * a / h ** 2 + 1.5 * b / h + w + dm1
+        den = c[:, 0] + w + dm1
         cm = phi[0] - block.dphi[1]
-        rhs = (a * (5 * phi[i - 1] - 4 * phi[i - 2] + phi[i - 3]) / h ** 2
-               + b * (4 * phi[i - 1] - phi[i - 2]) / (2 * h) - r)
+        rhs = -(c[:, 1] * phi[i - 1] + c[:, 2] * phi[i - 2] + c[:, 3] * phi[i - 3]) - r
         g0 = self.g0
         x = (cm * (3 * g0[i - 1] - 3 * g0[i - 2] + g0[i - 3]) + rhs) / den
         return rhs, den, cm, x, self._implicit(i)

@@ -14,12 +14,14 @@ Algorithm (Fuchs, Goetze, Hofacker, Latz, J. Phys.: Condens. Matter 3, 5047 (199
   the grid (decimation), doubling ``h``;
 * memory integral split at ``floor(i/2)``: integration by parts on ``[0, t_ibar]`` and cell moments
   ``dPhi_k = (1/h) int_{t_(k-1)}^{t_k} Phi``, ``dM_k`` likewise (docs/physics.md §6 step 2);
-* second-order backward stencils for ``Phi'`` and ``Phi''`` (step 3);
+* second-order backward stencils for ``Phi'`` and ``Phi''`` (step 3), or, with
+  ``SolverSettings.sound_fit_step``, rows fitted to the free sound of underdamped components
+  (:mod:`.stencils`, docs/numerics.md §1.1);
 * the implicit equation for ``Phi_i`` (step 4) solved by fixed-point iteration with Anderson
   acceleration (Newton after :data:`NEWTON_AFTER` iterations), starting from one fixed-point step on
   the quadratic extrapolation of the memory kernel;
 * decimation moves the moments exactly: ``dPhi_j <- (dPhi_(2j-1) + dPhi_(2j)) / 2`` (step 6);
-* the first points come from the short-time Taylor expansion (step 5).
+* the first points come from the short-time solution (step 5; exact for the free equation).
 
 The error of the scheme decreases as ``N^-2`` at fixed ``h0``.
 """
@@ -34,6 +36,7 @@ from typing import Callable, Protocol
 import numpy as np
 
 from ..presets import MCT_QUIESCENT
+from .stencils import Stencils
 
 try:  # numba is optional: the numpy functions below compute the same per-point sums (both are tested)
     from numba import njit
@@ -142,6 +145,10 @@ class SolverSettings:
         History length of the Anderson acceleration (0: plain fixed-point iteration).
     plain_iterations : int
         Plain fixed-point iterations before Anderson acceleration starts (most points converge in 2-3).
+    sound_fit_step : float or None
+        Largest ``w_d h`` (damped sound frequency times step) at which a component's stencil is fitted to
+        its free sound (:mod:`.stencils`, docs/numerics.md §1.1); None: the backward stencils of Fuchs
+        et al. everywhere.  Below pi (the Nyquist limit).
     """
 
     points_per_block: int = MCT_QUIESCENT["points_per_block"]
@@ -154,6 +161,7 @@ class SolverSettings:
     start_points: int = 8
     anderson_depth: int = 4
     plain_iterations: int = 2
+    sound_fit_step: float | None = MCT_QUIESCENT["sound_fit_step"]
 
     def __post_init__(self):
         n = self.points_per_block
@@ -165,6 +173,9 @@ class SolverSettings:
             raise ValueError("need 0 < h0 < t_max")
         if self.max_iterations < 1 or self.rtol < 0 or self.atol < 0 or self.rtol + self.atol <= 0:
             raise ValueError("need max_iterations >= 1 and positive tolerances")
+        f = self.sound_fit_step
+        if f is not None and not 0 < f < np.pi:
+            raise ValueError(f"sound_fit_step must lie in (0, pi) or be None, got {f!r}")
 
     def as_attrs(self) -> dict:
         """JSON/netCDF-friendly dict (None becomes 'none')."""
@@ -222,9 +233,13 @@ class Solution:
 
 
 def _short_time(eq: MemoryEquation, t: np.ndarray, m0: np.ndarray) -> np.ndarray:
-    """Taylor expansion of Phi at small t (docs/physics.md §6 step 5).
+    """Phi at small t (docs/physics.md §6 step 5; docs/numerics.md §1.1).
 
-    Second order (A > 0): ``Phi = phi0 [1 - W t^2/(2A) + B W t^3/(6A^2)]``.
+    Second order (A > 0): the free solution ``Phi = phi0 exp(-nu t/2) [cosh(k t) + (nu/2) sinh(k t)/k]``,
+    ``nu = B/A``, ``k^2 = nu^2/4 - W/A`` (imaginary for sound).  Its Taylor series is the expansion of
+    §6, ``phi0 [1 - W t^2/(2A) + B W t^3/(6A^2)]``, to the t^3 term where the memory first enters (t^4);
+    unlike the truncated series it has no error in the free sound (at the GITT first step, Omega t = 0.28
+    at the last start point, the series put 4e-3 into the amplitude of the cutoff modes).
     First order (A = 0): ``Phi = phi0 [1 - (W/B) t + (W + m0) W t^2 / (2 B^2)]``.
     """
     a, b, w, p0 = eq.A, eq.B, eq.W, eq.phi0
@@ -232,7 +247,12 @@ def _short_time(eq: MemoryEquation, t: np.ndarray, m0: np.ndarray) -> np.ndarray
     second = a > 0
     a_safe = np.where(second, a, 1.0)
     b_safe = np.where(b > 0, b, 1.0)
-    newton = 1.0 - w * t ** 2 / (2 * a_safe) + b * w * t ** 3 / (6 * a_safe ** 2)
+    nu = b / a_safe
+    kt = np.sqrt((0.25 * nu * nu - w / a_safe).astype(complex)) * t
+    small = np.abs(kt) < 1e-3
+    kt_safe = np.where(small, 1.0, kt)
+    sinhc = np.where(small, 1.0 + kt * kt / 6.0, np.sinh(kt_safe) / kt_safe)     # sinh(k t)/(k t)
+    newton = np.exp(-0.5 * nu * t) * (np.cosh(kt) + 0.5 * nu * t * sinhc).real
     brown = 1.0 - (w / b_safe) * t + (w + m0) * w * t ** 2 / (2 * b_safe ** 2)
     return p0 * np.where(second, newton, brown)
 
@@ -272,17 +292,17 @@ def _history_numpy(phi, m, dphi, dm, i):
     return r
 
 
-def _prepare_numpy(phi, m, dphi, dm, i, h, a, b, w):
+def _prepare_numpy(phi, m, dphi, dm, i, c, w):
     """Everything of the implicit step for Phi_i that does not depend on Phi_i (docs/physics.md §6 steps 3-4).
 
-    The equation reads ``Phi_i = (cm m[Phi_i] + rhs) / den``.  Returns ``(rhs, den, cm, x)`` with the first
-    iterate ``x = (cm m_pred + rhs) / den`` from the quadratic extrapolation ``m_pred`` of m (no kernel call:
-    it is as close as one fixed-point step from the extrapolated Phi, and saves that kernel call).
+    ``c`` (M, 4) holds the stencil rows of ``A Phi'' + B Phi'`` at ``t_i`` (:mod:`.stencils`).  The equation
+    reads ``Phi_i = (cm m[Phi_i] + rhs) / den``.  Returns ``(rhs, den, cm, x)`` with the first iterate
+    ``x = (cm m_pred + rhs) / den`` from the quadratic extrapolation ``m_pred`` of m (no kernel call: it is
+    as close as one fixed-point step from the extrapolated Phi, and saves that kernel call).
     """
-    den = 2 * a / h ** 2 + 1.5 * b / h + w + dm[1]
+    den = c[:, 0] + w + dm[1]
     cm = phi[0] - dphi[1]
-    rhs = (a * (5 * phi[i - 1] - 4 * phi[i - 2] + phi[i - 3]) / h ** 2
-           + b * (4 * phi[i - 1] - phi[i - 2]) / (2 * h) - _history_numpy(phi, m, dphi, dm, i))
+    rhs = -(c[:, 1] * phi[i - 1] + c[:, 2] * phi[i - 2] + c[:, 3] * phi[i - 3]) - _history_numpy(phi, m, dphi, dm, i)
     x = (cm * (3 * m[i - 1] - 3 * m[i - 2] + m[i - 3]) + rhs) / den
     return rhs, den, cm, x
 
@@ -294,7 +314,7 @@ def _update_numpy(cm, mx, rhs, den, x, atol, rtol):
     return gx, float(diff.max()), bool(np.all(diff <= atol + rtol * np.abs(gx)))
 
 
-def _prepare_loop(phi, m, dphi, dm, i, h, a, b, w):
+def _prepare_loop(phi, m, dphi, dm, i, c, w):
     """:func:`_prepare_numpy` as loops (compiled by numba).
 
     The history sums run over the stored rows k in the outer loop and over q in the inner one, so that
@@ -319,10 +339,9 @@ def _prepare_loop(phi, m, dphi, dm, i, h, a, b, w):
     cm = np.empty(size)
     x = np.empty(size)
     for q in range(size):
-        den[q] = 2 * a[q] / h ** 2 + 1.5 * b[q] / h + w[q] + dm[1, q]
+        den[q] = c[q, 0] + w[q] + dm[1, q]
         cm[q] = phi[0, q] - dphi[1, q]
-        rhs[q] = (a[q] * (5 * phi[i - 1, q] - 4 * phi[i - 2, q] + phi[i - 3, q]) / h ** 2
-                  + b[q] * (4 * phi[i - 1, q] - phi[i - 2, q]) / (2 * h) - r[q])
+        rhs[q] = -(c[q, 1] * phi[i - 1, q] + c[q, 2] * phi[i - 2, q] + c[q, 3] * phi[i - 3, q]) - r[q]
         x[q] = (cm[q] * (3 * m[i - 1, q] - 3 * m[i - 2, q] + m[i - 3, q]) + rhs[q]) / den[q]
     return rhs, den, cm, x
 
@@ -413,8 +432,10 @@ class _Anderson:
         return new
 
 
-def _solve_point(eq, block, i, t, h, settings, history=None):
+def _solve_point(eq, block, i, t, c, w, settings, history=None):
     """Solve the implicit equation for Phi_i (docs/physics.md §6 step 4). Returns (iterations, change, ok).
+
+    ``c`` (M, 4): the stencil rows of ``A Phi'' + B Phi'`` at t (:mod:`.stencils`), ``w``: W at t.
 
     With a ``history`` (:class:`MemoryHistory`) its ``prepare`` replaces the convolution sums and the
     frozen kernel; the iteration is the same.
@@ -423,13 +444,12 @@ def _solve_point(eq, block, i, t, h, settings, history=None):
     not converged after :data:`NEWTON_AFTER` iterations continues with Newton steps (Jacobian of the
     kernel by central differences, O(M) kernel calls and an O(M^3) solve per step, so only as a fallback).
     """
-    a, b, w = (np.ascontiguousarray(v, dtype=float) for v in eq.at(t))
     prepare, update = (_prepare_loop, _update_loop) if USE_NUMBA else (_prepare_numpy, _update_numpy)
     if history is None:
-        rhs, den, cm, x = prepare(block.phi, block.m, block.dphi, block.dm, i, float(h), a, b, w)
+        rhs, den, cm, x = prepare(block.phi, block.m, block.dphi, block.dm, i, c, w)
         kern = _frozen_kernel(eq.kernel, t)
     else:
-        rhs, den, cm, x, kern = history.prepare(block, i, t, float(h), a, b, w)
+        rhs, den, cm, x, kern = history.prepare(block, i, t, c, w)
     acc = _Anderson(settings.anderson_depth)
     atol, rtol = float(settings.atol), float(settings.rtol)
     change = np.inf
@@ -458,8 +478,9 @@ class MemoryHistory(Protocol):
     The solver keeps its grid, start-up, iteration and decimation; a history is told about each step:
 
     * ``start(block, h, n)`` after the ``n`` short-time points are filled (``block.m`` holds ``eq.kernel``);
-    * ``prepare(block, i, t, h, a, b, w) -> (rhs, den, cm, x, kern)``: the implicit equation
-      ``Phi_i = (cm kern(Phi_i) + rhs) / den``, a first iterate ``x`` and the frozen kernel;
+    * ``prepare(block, i, t, c, w) -> (rhs, den, cm, x, kern)``: the implicit equation
+      ``Phi_i = (cm kern(Phi_i) + rhs) / den``, a first iterate ``x`` and the frozen kernel, for the
+      stencil rows ``c`` (M, 4) of ``A Phi'' + B Phi'`` and W at t (:mod:`.stencils`);
     * ``accept(block, i)`` once ``Phi_i`` has converged (``block.m[i]`` holds ``kern(Phi_i)``); it must set
       the moments of cell i (the convolution solver calls ``block.set_moments(i)`` here);
     * ``decimate(block, h)`` after the grid was halved, with the new step h.
@@ -467,7 +488,7 @@ class MemoryHistory(Protocol):
 
     def start(self, block, h: float, n: int) -> None: ...
 
-    def prepare(self, block, i: int, t: float, h: float, a, b, w): ...
+    def prepare(self, block, i: int, t: float, c: np.ndarray, w: np.ndarray): ...
 
     def accept(self, block, i: int) -> None: ...
 
@@ -524,11 +545,17 @@ def solve(eq: MemoryEquation, settings: SolverSettings | None = None, history: M
     while status == "converged":
         if prepare_times is not None:
             prepare_times(np.arange(first, n) * h)
+        stencils = None if eq.coefficients is not None else Stencils(eq.A, eq.B, eq.W, h, settings.sound_fit_step)
         for i in range(first, n):
             t = i * h
             if t > settings.t_max:
                 break
-            it, change, ok = _solve_point(eq, block, i, t, h, settings, history)
+            if stencils is None:   # time-dependent coefficients: the rows at this t
+                a, b, w = eq.at(t)
+                c, w = Stencils(a, b, w, h, settings.sound_fit_step).at(t), np.ascontiguousarray(w, dtype=float)
+            else:
+                c, w = stencils.at(t), eq.W
+            it, change, ok = _solve_point(eq, block, i, t, c, w, settings, history)
             if history is None:
                 block.set_moments(i)
             else:

@@ -83,20 +83,16 @@ def mechanism(states, n: int) -> None:
     from scipy.integrate import cumulative_trapezoid
 
     from granflow.gitt.correlators import solve_sheared
-    from granflow.gitt.kernel import advection_factor
-    from granflow.gitt.stress import _correlator_at_advected
-    from granflow.mct import statics
+    from granflow.gitt.stress import kernel_integrands
 
     print(f"{'kernel':>13} {'phi':>5} {'Pe':>8} {'strain90 tauK':>13} {'strain90 PK':>11} {'Phi_peak<0.1 at':>15}")
     for phi, pe in states:
         for name in ("one_time", "two_time+adv"):
             run = solve_sheared(phi, 0.85, pe, KERNELS[name], "standard", accuracy(n).solver)
             k, sol = run.kernel, run.solution
-            f, strain = advection_factor(run.gammadot, sol.t), run.gammadot * sol.t
-            ds, ds_t = (statics.structure_factor_derivative(x, phi) for x in (k.q, k.q[None, :] * f[:, None]))
-            adv = _correlator_at_advected(k.q, k.grid.dq, sol.phi, f, True)
-            i1 = np.sum((k.q**4 * ds / k.s**2)[None, :] * ds_t * adv**2, axis=1) / f
-            tau, pk = (cumulative_trapezoid(w * i1, sol.t, initial=0) for w in (1.0, strain))
+            terms = kernel_integrands(run, 0.85, KERNELS[name])
+            strain = terms["strain"]
+            tau, pk = (cumulative_trapezoid(terms[key], sol.t, initial=0) for key in ("tau_kernel", "pressure_kernel_1"))
             s90 = [strain[np.searchsorted(c / c[-1], 0.9)] for c in (tau, pk)]
             peak = sol.phi[:, int(np.argmax(k.s))]
             print(f"{name:>13} {phi:5.2f} {pe:8.3g} {s90[0]:13.2f} {s90[1]:11.2f} {strain[np.argmax(peak < 0.1)]:15.2f}",

@@ -49,22 +49,32 @@ def bare_pressure(phi, chi: str = "clisby_mccoy"):
     return 1.0 + 4.0 * np.asarray(phi, dtype=float) * contact_value(phi, chi)
 
 
-def _correlator_at_advected(q, dq, phi_t, factor, advected: bool):
-    """``Phi_{k(t)}(t)`` on the midpoint grid: linear between midpoints, the cell rule at the end.
+def _squared_at_advected(q, dq, phi2_t, factor, advected: bool):
+    """``Phi^2_{k(t)}(t)`` on the midpoint grid from ``phi2_t = Phi^2`` on it: linear between midpoints, the
+    cell rule at the end (docs/numerics.md §4.1).
+
+    The square is interpolated, not Phi: in the gas the sound modes dephase along the grid,
+    ``Phi_k(t) ~ exp(-nu t/2) cos(c k t)``, and two neighbours differ by ``c dq t`` in phase (over a radian
+    at t > 2.5 on the standard grid, while the modes live to t ~ 2/nu ~ 20 at phi = 0.01).  The
+    interpolated Phi then loses amplitude between the nodes and its square falls below the mean
+    ``exp(-nu t)/2`` of the continuum; the interpolated square keeps that mean.  Where Phi is smooth in k
+    both are the same to O(dq^2).  Measured: the kernel-only Bagnold mu at phi = 0.01, eps = 0.99 is
+    18 % low on Delta q = 0.4 (3.9 % on 0.2, 0.6 % on 0.1, against 0.05) with Phi interpolated, 0.3 % off
+    with Phi^2 (``benchmarks/resolution_scan.py dilute-grid``).
 
     The midpoint grid ``q_i = (i + 1/2) dq`` covers ``[0, M dq]``: the last point stands for the last
-    cell, so ``Phi`` keeps its value ``Phi_{q_max}`` up to the cutoff ``M dq`` and is zero only once
+    cell, so ``Phi^2`` keeps its value at ``q_max`` up to the cutoff ``M dq`` and is zero only once
     ``k(t)`` leaves the grid (docs/physics.md §5).  A plain ``np.interp`` with
     ``right=0`` would drop the last point as soon as ``a(t) > 1``, at any strain however small, and
     bias tau-bar^K by ~1 % in the gas.
     """
     if not advected:
-        return phi_t
+        return phi2_t
     cutoff = q[-1] + 0.5 * dq
-    out = np.empty_like(phi_t)
-    for i in range(phi_t.shape[0]):
+    out = np.empty_like(phi2_t)
+    for i in range(phi2_t.shape[0]):
         kt = q * factor[i]
-        out[i] = np.where(kt <= cutoff, np.interp(kt, q, phi_t[i]), 0.0)
+        out[i] = np.where(kt <= cutoff, np.interp(kt, q, phi2_t[i]), 0.0)
     return out
 
 
@@ -105,8 +115,7 @@ def kernel_integrands(run: ShearedSolve, eps: float, switches: Switches | None =
         ds_t = statics.structure_factor_derivative(q[None, :] * factor[:, None], phi)   # S'(k(t)), (T, M)
     else:
         ds_t = np.broadcast_to(ds, (t.size, q.size))                                # S'(k): quiescent vertex
-    phi_adv = _correlator_at_advected(q, dq, sol.phi, factor, switches.stress_correlator == "advected")
-    phi2 = phi_adv * phi_adv
+    phi2 = _squared_at_advected(q, dq, sol.phi * sol.phi, factor, switches.stress_correlator == "advected")
     i1 = dq * np.sum((q**4 * ds / s**2)[None, :] * ds_t * phi2, axis=1)
     i2 = dq * np.sum((q**3 * (s * s - s) / s**2)[None, :] * ds_t * phi2, axis=1)
     g = 1.0 / factor
@@ -138,7 +147,7 @@ def _exact_angle_integrands(run: ShearedSolve, eps: float, switches: Switches) -
     """Integrands of :func:`kernel_integrands` with the exact angular integral (switch ``stress_angles``).
 
     With unit ``k = (x, y, z)``, ``a = |k(-t)|/k = sqrt(1 + 2 gamma x y + gamma^2 x^2)`` and
-    ``F = S'(k a) Phi^2_{k a}(t) / a`` (Phi on the grid at k a, the midpoint cell rule, zero beyond the cutoff):
+    ``F = S'(k a) Phi^2_{k a}(t) / a`` (Phi^2 interpolated on the grid at k a as in :func:`_squared_at_advected`):
     ``tau-bar^K`` takes ``15 <x^2 y (y + gamma x) F>`` and both pressure terms ``3 <x (y + gamma x) F>`` in
     place of the isotropic ``F(sqrt(1 + gamma^2/3))`` (for which these averages are exactly 1 and gamma).
     """
@@ -150,13 +159,13 @@ def _exact_angle_integrands(run: ShearedSolve, eps: float, switches: Switches) -
     ds = statics.structure_factor_derivative(q, phi)
     x, y, w = _directions()
     cutoff = q[-1] + 0.5 * dq
+    phi2 = sol.phi * sol.phi
     v_tau, v_p = np.empty((t.size, q.size)), np.empty((t.size, q.size))
     for i, g in enumerate(strain):
         a = np.sqrt(1.0 + 2.0 * g * x * y + (g * x) ** 2)
         ka = q[:, None] * a[None, :]
         f = statics.structure_factor_derivative(ka.ravel(), phi).reshape(ka.shape)
-        corr = np.where(ka <= cutoff, np.interp(ka.ravel(), q, sol.phi[i]).reshape(ka.shape), 0.0)
-        f *= corr * corr / a[None, :]
+        f *= np.where(ka <= cutoff, np.interp(ka.ravel(), q, phi2[i]).reshape(ka.shape), 0.0) / a[None, :]
         v_tau[i] = f @ (15.0 * w * x * x * y * (y + g * x))
         v_p[i] = f @ (3.0 * w * x * (y + g * x))
     i1 = dq * np.sum((q**4 * ds / s**2)[None, :] * v_tau, axis=1)

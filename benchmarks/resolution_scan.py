@@ -9,11 +9,15 @@ finest setting of the same run, so nothing depends on the machine's speed:
   (``--grid 200 0.2`` for the fine grid);
 * ``dilute`` -- phi = 0.01, 0.02: mu against N up to 3072 (full effect), and the kernel stress of the
   kernel-only Bagnold point at phi = 0.01, eps = 0.99 against N up to 2048;
+* ``dilute-grid`` -- the figMuSto gas points (eps = 0.99, kernel-only and full, the standard Bagnold Pe): mu
+  on Delta q = 0.4, 0.2, 0.1 against 0.05 (N = 512), with Phi^2 interpolated at the advected wavenumber
+  (as the stress does) and with Phi interpolated (as it did before);
 * ``dilute-kernel`` -- the kernel stress of one solve at phi = 0.01, eps = 0.99, Pe = 0.544 against N up to
   6144, each also integrated from the finest solution on its own stored times (the quadrature alone);
 * ``gas`` -- the figMuSto gas points (eps = 0.99, phi = 0.01 ... 0.1, kernel-only and full): mu of one solve
-  at the preset's Bagnold Pe_max, with the preset's N and with N fixed at ``--n-ref`` (8192), for
-  ``--presets`` (default standard, precise, reference: the N each preset takes there against a resolved one);
+  at the preset's Bagnold Pe_max, with the preset's N and stencil, and with that N on the backward stencil,
+  against the backward stencil at N = ``--n-ref`` (8192; independent of the fitted rows), for ``--presets``
+  (default standard, precise, reference);
 * ``pressure-trace`` -- the Bagnold mu of the ``pressure_trace`` reconstruction at phi = 0.58 against the
   reference, for ``standard`` and ``precise`` with N in the glass changed (and h0, decay threshold, Pe_max
   tolerance for ``precise``);
@@ -21,7 +25,9 @@ finest setting of the same run, so nothing depends on the machine's speed:
 * ``first-step`` -- mu at Pe = 1e-3 with h0 = 1e-3 against 1e-5, at the standard preset without its
   first-step cap, phi = 0.2, 0.6, 0.63.
 
-Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,dilute-kernel,gas,pressure-trace,grid,first-step} [--eps 0.85 0.99]``.
+Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,dilute-grid,dilute-kernel,gas,pressure-trace,grid,first-step}
+[--eps 0.85 0.99] [--stencil fitted|backward]``.  ``--stencil backward`` (``sound_fit_step = None``) gives the
+tables measured before the fitted stencil (docs/numerics.md §1.4, §4.1); the default is the presets' one.
 """
 
 from __future__ import annotations
@@ -87,7 +93,8 @@ def dilute_kernel() -> None:
 
 
 def gas(presets, n_ref: int) -> None:
-    """mu at the preset's own N against N = n_ref, one solve at the preset's Bagnold Pe_max (figMuSto's dilute phi)."""
+    """mu at the preset's own N (its stencil, then backward) against backward N = n_ref, one solve at the
+    preset's Bagnold Pe_max (figMuSto's dilute phi)."""
     for preset in presets:
         acc = Accuracy.from_options({"preset": preset})[0]
         for effect in ("kernel", "full"):
@@ -95,10 +102,40 @@ def gas(presets, n_ref: int) -> None:
             for phi in (0.01, 0.02, 0.04, 0.06, 0.08, 0.1):
                 pe = bagnold_point(phi, 0.99, effect, None, acc)["pe_max"]
                 own = point(phi, 0.99, pe, effect, None, acc)
+                back = point(phi, 0.99, pe, effect, None, Accuracy.from_options({"preset": preset, "sound_fit_step": None})[0])
                 fine = point(phi, 0.99, pe, effect, None, Accuracy.from_options(
-                    {"preset": preset, "points_per_quality": None, "points_per_block": n_ref})[0])
-                cells.append(f"{phi}:N{own['points_per_block']}:{own['mu'] / fine['mu'] - 1:+.1e}")
-            print(f"{preset} {effect} eps=0.99, mu(own N)/mu(N={n_ref}) - 1 at the Bagnold Pe: " + " ".join(cells), flush=True)
+                    {"preset": preset, "points_per_quality": None, "points_per_block": n_ref, "sound_fit_step": None})[0])
+                cells.append(f"{phi}:N{own['points_per_block']}:{own['mu'] / fine['mu'] - 1:+.1e}"
+                             f"(backward {back['mu'] / fine['mu'] - 1:+.1e})")
+            print(f"{preset} {effect} eps=0.99, mu(own N)/mu(backward N={n_ref}) - 1 at the Bagnold Pe: " + " ".join(cells),
+                  flush=True)
+
+
+def dilute_grid() -> None:
+    """The wavenumber-grid error of the dilute gas, with Phi^2 or Phi interpolated at the advected wavenumber."""
+    from functools import partial
+    from unittest import mock
+
+    from granflow.gitt import stress
+
+    interpolate_phi = mock.patch.object(stress, "_squared_at_advected", partial(stress._squared_at_advected, square_first=False))
+    grids = ((100, 0.4), (200, 0.2), (400, 0.1), (800, 0.05))
+    acc = Accuracy.from_options({"preset": "standard"})[0]
+    for effect in ("kernel", "full"):
+        for phi in (0.01, 0.02, 0.05, 0.1):
+            pe = bagnold_point(phi, 0.99, effect, None, acc)["pe_max"]
+            cells = []
+            for label, patch in (("Phi^2", None), ("Phi", interpolate_phi)):
+                mus = []
+                for g in grids:
+                    one = accuracy(points_per_block=512, grid=g)
+                    if patch is None:
+                        mus.append(point(phi, 0.99, pe, effect, None, one)["mu"])
+                    else:
+                        with patch:
+                            mus.append(point(phi, 0.99, pe, effect, None, one)["mu"])
+                cells.append(f"{label} interpolated: " + " ".join(f"dq={g[1]}:{m / mus[-1] - 1:+.1e}" for g, m in zip(grids, mus[:-1])))
+            print(f"{effect} eps=0.99 phi={phi} Pe={pe:.3g}, mu/mu(dq=0.05) - 1; " + "; ".join(cells), flush=True)
 
 
 def pressure_trace(eps_list) -> None:
@@ -143,19 +180,25 @@ def first_step() -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("mode", choices=["n", "glass", "dilute", "dilute-kernel", "gas", "pressure-trace", "grid", "first-step"])
+    parser.add_argument("mode", choices=["n", "glass", "dilute", "dilute-grid", "dilute-kernel", "gas", "pressure-trace", "grid",
+                                         "first-step"])
+    parser.add_argument("--stencil", choices=["fitted", "backward"], default="fitted")
     parser.add_argument("--presets", nargs="+", default=["standard", "precise", "reference"])
     parser.add_argument("--n-ref", type=int, default=8192)
     parser.add_argument("--eps", type=float, nargs="+", default=[0.85, 0.99])
     parser.add_argument("--grid", type=float, nargs=2, default=[100, 0.4], metavar=("M", "DQ"))
     args = parser.parse_args()
     grid = (int(args.grid[0]), float(args.grid[1]))
+    if args.stencil == "backward":
+        FIXED["sound_fit_step"] = None
     if args.mode == "n":
         n_scan([0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.55], args.eps, [64, 128, 192, 256, 384, 768], grid, low_pe=True)
     elif args.mode == "glass":
         n_scan([0.46, 0.5, 0.54, 0.58], args.eps, [64, 128, 192, 256, 384, 512, 1024], grid, low_pe=False)
     elif args.mode == "dilute":
         dilute(args.eps)
+    elif args.mode == "dilute-grid":
+        dilute_grid()
     elif args.mode == "dilute-kernel":
         dilute_kernel()
     elif args.mode == "gas":

@@ -151,28 +151,28 @@ RESOLUTION_KNOBS = ("points_per_quality", "min_points_per_block", "dense_min_poi
 PRESETS: dict[str, dict] = {
     "draft": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 64, "h0": 1e-6, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4, "sound_fit_step": None,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-6, "pe_max_rtol": 1e-4, "sound_fit_step": 2.5,
         "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
         "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "standard": {
         "grid_m": 100, "grid_dq": 0.4, "points_per_block": 384, "h0": 1e-3, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-3, "sound_fit_step": None,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-3, "sound_fit_step": 2.5,
         "points_per_quality": 10.0, "min_points_per_block": 128, "dense_min_points_per_block": 256,
         "max_points_per_block": None, "fine_grid_phi": 0.5, "first_step_fraction": 0.04,
         "phi_density": 0.5, "pe_density": 0.5, "eps_density": 0.5, "n_scan": 300,
     },
     "precise": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-4, "sound_fit_step": None,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-4, "sound_fit_step": 2.5,
         "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
         "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "reference": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-7, "t_max": 1e10, "rtol": 1e-9,
-        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7, "sound_fit_step": None,
+        "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7, "sound_fit_step": 2.5,
         "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
         "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 2.0, "pe_density": 2.0, "eps_density": 2.0, "n_scan": 4800,

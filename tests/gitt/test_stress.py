@@ -69,3 +69,25 @@ def test_advected_stress_equals_unadvected_at_vanishing_strain(phi):
     assert adv["tau_kernel"] == pytest.approx(bare["tau_kernel"], rel=1e-5)
     for key in ("pressure_kernel_1", "pressure_kernel_2"):
         assert adv[key] == pytest.approx(bare[key], rel=1e-4)
+
+
+def test_advected_square_keeps_the_mean_of_dephased_sound_and_agrees_where_phi_is_smooth():
+    """Phi^2 at k a(t) by interpolating Phi^2 (the stress rule) or Phi (the rule before), on Delta q = 0.4."""
+    from granflow.gitt.stress import _squared_at_advected
+
+    q = (np.arange(100) + 0.5) * 0.4
+    factor = np.array([1.0, 1.0137])                      # a(t): at rest, and a small strain
+    t = 20.0                                                # sound dephased: c dq t = 8 rad between neighbours
+    sound = np.cos(q * t)[None, :].repeat(2, axis=0)
+    square_first = _squared_at_advected(q, 0.4, sound, factor, True)
+    phi_first = _squared_at_advected(q, 0.4, sound, factor, True, square_first=False)
+    np.testing.assert_allclose(square_first[0], sound[0] ** 2, rtol=1e-12)   # on the nodes: exact, both ways
+    np.testing.assert_allclose(phi_first[0], sound[0] ** 2, rtol=1e-12)
+    inner = q * factor[1] < q[-1]
+    assert square_first[1][inner].mean() == pytest.approx(0.5, abs=0.05)      # the continuum mean of cos^2
+    assert phi_first[1][inner].mean() < 0.4                                    # Phi interpolated loses amplitude
+    smooth = np.exp(-0.05 * q)[None, :].repeat(2, axis=0)
+    exact = np.exp(-0.1 * q * factor[1])
+    for rule in (True, False):
+        got = _squared_at_advected(q, 0.4, smooth, factor, True, square_first=rule)[1][inner]
+        np.testing.assert_allclose(got, exact[inner], rtol=4e-4)   # O(dq^2): (0.1 dq)^2 / 8 = 2e-4

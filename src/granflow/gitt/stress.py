@@ -49,9 +49,10 @@ def bare_pressure(phi, chi: str = "clisby_mccoy"):
     return 1.0 + 4.0 * np.asarray(phi, dtype=float) * contact_value(phi, chi)
 
 
-def _squared_at_advected(q, dq, phi2_t, factor, advected: bool):
-    """``Phi^2_{k(t)}(t)`` on the midpoint grid from ``phi2_t = Phi^2`` on it: linear between midpoints, the
-    cell rule at the end (docs/numerics.md §4.1).
+def _squared_at_advected(q, dq, phi_t, factor, advected: bool, square_first: bool = True):
+    """``Phi^2_{k(t)}(t)`` on the midpoint grid from ``phi_t = Phi`` on it: ``Phi^2`` linear between midpoints,
+    the cell rule at the end (docs/numerics.md §4.1); ``square_first=False``: the square of Phi interpolated
+    (the rule before, kept for ``benchmarks/resolution_scan.py dilute-grid``).
 
     The square is interpolated, not Phi: in the gas the sound modes dephase along the grid,
     ``Phi_k(t) ~ exp(-nu t/2) cos(c k t)``, and two neighbours differ by ``c dq t`` in phase (over a radian
@@ -69,13 +70,14 @@ def _squared_at_advected(q, dq, phi2_t, factor, advected: bool):
     bias tau-bar^K by ~1 % in the gas.
     """
     if not advected:
-        return phi2_t
+        return phi_t * phi_t
+    values = phi_t * phi_t if square_first else phi_t
     cutoff = q[-1] + 0.5 * dq
-    out = np.empty_like(phi2_t)
-    for i in range(phi2_t.shape[0]):
+    out = np.empty_like(phi_t)
+    for i in range(phi_t.shape[0]):
         kt = q * factor[i]
-        out[i] = np.where(kt <= cutoff, np.interp(kt, q, phi2_t[i]), 0.0)
-    return out
+        out[i] = np.where(kt <= cutoff, np.interp(kt, q, values[i]), 0.0)
+    return out if square_first else out * out
 
 
 #: the kernel terms of :func:`kernel_integrands` / :func:`kernel_integrals`.
@@ -115,7 +117,7 @@ def kernel_integrands(run: ShearedSolve, eps: float, switches: Switches | None =
         ds_t = statics.structure_factor_derivative(q[None, :] * factor[:, None], phi)   # S'(k(t)), (T, M)
     else:
         ds_t = np.broadcast_to(ds, (t.size, q.size))                                # S'(k): quiescent vertex
-    phi2 = _squared_at_advected(q, dq, sol.phi * sol.phi, factor, switches.stress_correlator == "advected")
+    phi2 = _squared_at_advected(q, dq, sol.phi, factor, switches.stress_correlator == "advected")
     i1 = dq * np.sum((q**4 * ds / s**2)[None, :] * ds_t * phi2, axis=1)
     i2 = dq * np.sum((q**3 * (s * s - s) / s**2)[None, :] * ds_t * phi2, axis=1)
     g = 1.0 / factor

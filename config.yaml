@@ -47,7 +47,8 @@ gitt:
   scheduler: synchronous
   # Knob overrides of the pipeline `preset` (top of this file) for every GITT scene, e.g.
   # {points_per_block: 512}; a scene may override knobs or name another preset in its own `accuracy:`.
-  # {max_points_per_block: 4096} resolves the dilute gas (phi < 0.05; docs/numerics.md §4.1) at ~2x the time.
+  # {sound_fit_step: null} falls back to the backward stencils, which leave the dilute gas unresolved
+  # (phi < 0.05: kernel stress 21 % low at phi = 0.01; docs/numerics.md §1.5, §4.1).
   accuracy: {}
   switches:                  # the reproduction defaults (granflow.gitt.switches.CHOICES, default first)
     coefficients: fixed

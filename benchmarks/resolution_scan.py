@@ -13,7 +13,10 @@ finest setting of the same run, so nothing depends on the machine's speed:
   on Delta q = 0.4, 0.2, 0.1 against 0.05 (N = 512), with Phi^2 interpolated at the advected wavenumber
   (as the stress does) and with Phi interpolated (as it did before);
 * ``dilute-kernel`` -- the kernel stress of one solve at phi = 0.01, eps = 0.99, Pe = 0.544 against N up to
-  6144, each also integrated from the finest solution on its own stored times (the quadrature alone);
+  6144, each also integrated from the finest solution on its own stored times (the quadrature alone), and
+  the kernel-only mu at Pe = 1e-3 against N up to 3072;
+* ``sound-fit-step`` -- the kernel stress of that solve against N for bounds 1, 2, 2.5, 3 of the fitted stencil
+  and for the backward one;
 * ``gas`` -- the figMuSto gas points (eps = 0.99, phi = 0.01 ... 0.1, kernel-only and full): mu of one solve
   at the preset's Bagnold Pe_max, with the preset's N and stencil, and with that N on the backward stencil,
   against the backward stencil at N = ``--n-ref`` (8192; independent of the fitted rows), for ``--presets``
@@ -25,9 +28,10 @@ finest setting of the same run, so nothing depends on the machine's speed:
 * ``first-step`` -- mu at Pe = 1e-3 with h0 = 1e-3 against 1e-5, at the standard preset without its
   first-step cap, phi = 0.2, 0.6, 0.63.
 
-Run: ``python benchmarks/resolution_scan.py {n,glass,dilute,dilute-grid,dilute-kernel,gas,pressure-trace,grid,first-step}
-[--eps 0.85 0.99] [--stencil fitted|backward]``.  ``--stencil backward`` (``sound_fit_step = None``) gives the
-tables measured before the fitted stencil (docs/numerics.md §1.4, §4.1); the default is the presets' one.
+Run: ``python benchmarks/resolution_scan.py MODE [--eps 0.85 0.99] [--stencil fitted|backward]``, MODE one of
+n, glass, dilute, dilute-grid, dilute-kernel, sound-fit-step, gas, pressure-trace, grid, first-step.
+``--stencil backward`` (``sound_fit_step = None``) gives the tables measured before the fitted stencil
+(docs/numerics.md §1.5, §4.1); the default is the presets' one.
 """
 
 from __future__ import annotations
@@ -85,11 +89,30 @@ def dilute_kernel() -> None:
             for n in ns}
     fine = runs[ns[-1]]
     for n, k in runs.items():
-        on_fine = np.searchsorted(fine["t"], k["t"])
-        assert np.allclose(fine["t"][on_fine], k["t"], rtol=1e-12, atol=0)   # the coarse times are fine ones
+        inside = k["t"] <= fine["t"][-1]            # the solves stop at slightly different times
+        on_fine = np.searchsorted(fine["t"], k["t"][inside])
+        assert np.allclose(fine["t"][on_fine], k["t"][inside], rtol=1e-12, atol=0)   # the coarse times are fine ones
         quad = np.trapezoid(fine["tau_kernel"][on_fine], fine["t"][on_fine])
         print(f"phi=0.01 eps=0.99 Pe=0.544 N={n}: tau^K = {np.trapezoid(k['tau_kernel'], k['t']):.5f}; the N={ns[-1]} "
-              f"solution on these {k['t'].size} times: {quad:.5f}", flush=True)
+              f"solution on these {int(inside.sum())} times: {quad:.5f}", flush=True)
+    low = {n: point(0.01, 0.99, 1e-3, "kernel", None, accuracy(points_per_block=n))["mu"] for n in (256, 384, 768, 1536, 3072)}
+    print("phi=0.01 eps=0.99 Pe=1e-3 kernel-only mu: " + ", ".join(f"N={n}: {m:.4g}" for n, m in low.items()), flush=True)
+
+
+def sound_fit_step() -> None:
+    """tau^K of the dilute solve of ``dilute-kernel`` against N for bounds of the fitted stencil (None: backward)."""
+    from dataclasses import replace
+
+    from granflow.gitt.correlators import solve_sheared
+    from granflow.gitt.stress import kernel_integrals
+
+    acc = accuracy()
+    for bound in (None, 1.0, 2.0, 2.5, 3.0):
+        taus = [kernel_integrals(solve_sheared(0.01, 0.99, 0.544, None, acc.grid_at(0.01), replace(
+            acc.solver_at(0.01, 0.99), points_per_block=n, sound_fit_step=bound)), 0.99)["tau_kernel"]
+                for n in (256, 384, 512, 768, 2048)]
+        print(f"phi=0.01 eps=0.99 Pe=0.544 sound_fit_step={bound}: tau^K at N = 256, 384, 512, 768, 2048: "
+              + ", ".join(f"{x:.5f}" for x in taus), flush=True)
 
 
 def gas(presets, n_ref: int) -> None:
@@ -180,8 +203,8 @@ def first_step() -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("mode", choices=["n", "glass", "dilute", "dilute-grid", "dilute-kernel", "gas", "pressure-trace", "grid",
-                                         "first-step"])
+    parser.add_argument("mode", choices=["n", "glass", "dilute", "dilute-grid", "dilute-kernel", "sound-fit-step", "gas",
+                                         "pressure-trace", "grid", "first-step"])
     parser.add_argument("--stencil", choices=["fitted", "backward"], default="fitted")
     parser.add_argument("--presets", nargs="+", default=["standard", "precise", "reference"])
     parser.add_argument("--n-ref", type=int, default=8192)
@@ -197,6 +220,8 @@ def main() -> None:
         n_scan([0.46, 0.5, 0.54, 0.58], args.eps, [64, 128, 192, 256, 384, 512, 1024], grid, low_pe=False)
     elif args.mode == "dilute":
         dilute(args.eps)
+    elif args.mode == "sound-fit-step":
+        sound_fit_step()
     elif args.mode == "dilute-grid":
         dilute_grid()
     elif args.mode == "dilute-kernel":

@@ -21,16 +21,21 @@ Knobs
     Wavenumber grid: M midpoints ``q_i = (i + 1/2) dq``; the cutoff is ``M dq`` (40 for the standard
     grid, ``q_max = (M - 1/2) dq = 39.8``).  An override may also give ``grid`` as a name
     (``standard``, ``coarse``, ``fine``) or ``(M, dq)``.
-``points_per_block`` (N), ``h0``, ``t_max``, ``rtol``, ``atol``, ``max_iterations``, ``decay_threshold``
+``points_per_block`` (N), ``h0``, ``t_max``, ``rtol``, ``atol``, ``max_iterations``, ``decay_threshold``,
+``sound_fit_step``
     :class:`~granflow.mct.timedoubling.SolverSettings` of the correlator solves.
 ``points_per_quality`` (k), ``min_points_per_block`` (N_min), ``max_points_per_block`` (N_max)
     The adaptive N of :mod:`granflow.gitt.resolution` (docs/numerics.md §4.1): each GITT solve takes
     ``N = min(N_max, max(N_min, k Q))`` with Q the quality factor of the cutoff sound mode
     (445 at phi = 0.01, 89 at 0.05, 3.4 at 0.4, 0.9 at 0.58); N_max (``points_per_block`` when None) is a
-    bound on the cost in the dilute gas, where it leaves the time grid unresolved: at ``standard``
-    (N <= 384) the figMuSto kernel-only mu is 11 % off at phi = 0.01 and the full mu 1.4 %, against
-    N = 8192; ``max_points_per_block = 4096`` resolves it at twice the reproduction time.
-    ``points_per_quality = None``: N = points_per_block everywhere.
+    bound on the cost in the dilute gas.  ``points_per_quality = None``: N = points_per_block everywhere.
+``sound_fit_step``
+    Largest ``omega_d h`` up to which an underdamped component's stencil is fitted to its free sound
+    (:mod:`granflow.mct.stencils`, docs/numerics.md §1.5); None: the backward stencils of Fuchs et al.
+    The GITT presets take 2.5.  With the backward stencils the cutoff sound modes of the dilute gas died
+    numerically, and no preset resolved the gas at its N: at ``standard`` (N = 384) the figMuSto
+    kernel-only mu was 21 % off at phi = 0.01 and the full mu 1.7 %; fitted, 0.17 % and 0.14 %, against
+    the backward stencil at N = 8192 (docs/numerics.md §4.1).
 ``pe_max_rtol``
     Relative tolerance on the Bagnold ``Pe_max`` (Brent's ``xtol`` in log Pe).
 ``phi_density``, ``pe_density``, ``eps_density``

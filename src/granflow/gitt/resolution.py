@@ -22,19 +22,19 @@ with ``k`` = ``points_per_quality``, ``N_min`` = ``min_points_per_block`` (the l
 where the decay of the correlators, not sound, sets the error: in the glass they fall from their plateau
 within a strain of order one, so the error goes as N^-2; from ``fine_grid_phi`` on ``N_min`` is
 ``dense_min_points_per_block`` if given) and ``N_max`` = ``max_points_per_block`` (``points_per_block`` when None),
-a bound on the cost in the dilute gas.  There the rule holds too: the kernel stress is carried by the
-cutoff modes (its weight ``k^4 S'(k)^2`` grows with k), and at phi = 0.01 (Q = 445) its error is about
-``0.1 Q/N`` (13 % at N = 384, 1.8 % at 2048, 0.2 % at 4096, against 6144: ``benchmarks/resolution_scan.py
-dilute-kernel``, docs/numerics.md §4.1), so a
-bound below ``k Q`` leaves the dilute gas unresolved.  ``points_per_quality = None`` keeps
-``N = points_per_block`` everywhere.
+a bound on the cost in the dilute gas.  With the backward stencils the rule held there too: the kernel
+stress is carried by the cutoff modes (its weight ``k^4 S'(k)^2`` grows with k), and at phi = 0.01
+(Q = 445) its error was about ``0.1 Q/N``, so the bound left the gas unresolved.  The stencil fitted to
+the free sound (:mod:`granflow.mct.stencils`, knob ``sound_fit_step``) removes that error: the same solve
+is within 0.35 % from N = 256 on (``benchmarks/resolution_scan.py sound-fit-step``, docs/numerics.md §1.5, §4.1).
+``points_per_quality = None`` keeps ``N = points_per_block`` everywhere.
 
 **First step.**  The first block must resolve the fastest rate of the equation, ``r = max_q max(Omega_q,
 nu_q)`` (the cutoff sound mode, ~40; in the dense liquid the collisional damping, 81 at phi = 0.58):
 ``h0 <= first_step_fraction / r``.  With the fraction 0.04 a first step of 1e-3 holds up to phi ~ 0.5
 and is cut to 5e-4 at 0.58, 3e-4 at 0.63.  ``first_step_fraction = None`` keeps the preset's ``h0``.
 
-**Wavenumber grid.**  The grid error of mu is ~1e-4 at phi = 0.3 (1.5e-3 in the dilute gas) and grows steeply through the dense
+**Wavenumber grid.**  The grid error of mu is ~1e-4 at phi = 0.3 (5e-3 in the kernel-only dilute gas, docs/numerics.md §4.1) and grows steeply through the dense
 liquid into the sheared glass (Delta q = 0.4 against 0.2: ~1e-3 at phi = 0.4, 0.8 % at 0.55, 3.6 % at
 0.58): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
 correlators depend on the distance to it.  From ``fine_grid_phi`` on, a solve uses the grid refined

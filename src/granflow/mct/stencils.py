@@ -1,4 +1,4 @@
-"""Difference stencils of ``A Phi'' + B Phi'`` at the new point of a time-doubling step (docs/numerics.md §1.1).
+"""Difference stencils of ``A Phi'' + B Phi'`` at the new point of a time-doubling step (docs/numerics.md §1.5).
 
 The solver (:mod:`.timedoubling`) writes the inertial and damping terms of its equation at ``t_i`` as
 

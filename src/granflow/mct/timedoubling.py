@@ -16,7 +16,7 @@ Algorithm (Fuchs, Goetze, Hofacker, Latz, J. Phys.: Condens. Matter 3, 5047 (199
   ``dPhi_k = (1/h) int_{t_(k-1)}^{t_k} Phi``, ``dM_k`` likewise (docs/physics.md §6 step 2);
 * second-order backward stencils for ``Phi'`` and ``Phi''`` (step 3), or, with
   ``SolverSettings.sound_fit_step``, rows fitted to the free sound of underdamped components
-  (:mod:`.stencils`, docs/numerics.md §1.1);
+  (:mod:`.stencils`, docs/numerics.md §1.5);
 * the implicit equation for ``Phi_i`` (step 4) solved by fixed-point iteration with Anderson
   acceleration (Newton after :data:`NEWTON_AFTER` iterations), starting from one fixed-point step on
   the quadratic extrapolation of the memory kernel;
@@ -147,7 +147,7 @@ class SolverSettings:
         Plain fixed-point iterations before Anderson acceleration starts (most points converge in 2-3).
     sound_fit_step : float or None
         Largest ``w_d h`` (damped sound frequency times step) at which a component's stencil is fitted to
-        its free sound (:mod:`.stencils`, docs/numerics.md §1.1); None: the backward stencils of Fuchs
+        its free sound (:mod:`.stencils`, docs/numerics.md §1.5); None: the backward stencils of Fuchs
         et al. everywhere.  Below pi (the Nyquist limit).
     """
 
@@ -233,7 +233,7 @@ class Solution:
 
 
 def _short_time(eq: MemoryEquation, t: np.ndarray, m0: np.ndarray) -> np.ndarray:
-    """Phi at small t (docs/physics.md §6 step 5; docs/numerics.md §1.1).
+    """Phi at small t (docs/physics.md §6 step 5; docs/numerics.md §1.3).
 
     Second order (A > 0): the free solution ``Phi = phi0 exp(-nu t/2) [cosh(k t) + (nu/2) sinh(k t)/k]``,
     ``nu = B/A``, ``k^2 = nu^2/4 - W/A`` (imaginary for sound).  Its Taylor series is the expansion of

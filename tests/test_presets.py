@@ -49,9 +49,15 @@ def test_presets_are_ordered_by_resolution():
     assert draft["grid_dq"] == std["grid_dq"] > precise["grid_dq"] == ref["grid_dq"]
     assert std["pe_max_rtol"] > precise["pe_max_rtol"] > ref["pe_max_rtol"]
     assert {k for k in presets.KNOBS if precise[k] != ref[k]} == {"h0", "decay_threshold", "pe_max_rtol", "phi_density",
-                                                                   "pe_density", "eps_density", "n_scan"}
-    # only standard adapts N: precise needs its N = 512 in the sheared glass and is clipped at it in the gas
-    assert [r["points_per_quality"] for r in (draft, precise, ref)] == [None] * 3 and std["points_per_quality"] > 0
+                                                                   "pe_density", "eps_density", "n_scan",
+                                                                   "points_per_quality", "max_points_per_block"}
+    # standard adapts N everywhere; precise and the reference keep N = 512 (the sheared glass needs it) and
+    # raise it only in the dilute gas, the reference further
+    assert draft["points_per_quality"] is None and std["points_per_quality"] > 0
+    for r in (precise, ref):
+        assert r["min_points_per_block"] == r["points_per_block"] == 512 < r["max_points_per_block"]
+    assert precise["max_points_per_block"] < ref["max_points_per_block"]
+    assert precise["points_per_quality"] < ref["points_per_quality"]
     assert std["min_points_per_block"] < std["points_per_block"] < precise["points_per_block"]
 
 

@@ -171,15 +171,15 @@ PRESETS: dict[str, dict] = {
     "precise": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-5, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-3, "pe_max_rtol": 1e-4, "sound_fit_step": 2.5,
-        "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
-        "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
+        "points_per_quality": 2.5, "min_points_per_block": 512, "dense_min_points_per_block": None,
+        "max_points_per_block": 1024, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 1.0, "pe_density": 1.0, "eps_density": 1.0, "n_scan": 1200,
     },
     "reference": {
         "grid_m": 200, "grid_dq": 0.2, "points_per_block": 512, "h0": 1e-7, "t_max": 1e10, "rtol": 1e-9,
         "atol": 1e-12, "max_iterations": 10_000, "decay_threshold": 1e-8, "pe_max_rtol": 1e-7, "sound_fit_step": 2.5,
-        "points_per_quality": None, "min_points_per_block": 64, "dense_min_points_per_block": None,
-        "max_points_per_block": None, "fine_grid_phi": None, "first_step_fraction": None,
+        "points_per_quality": 5.0, "min_points_per_block": 512, "dense_min_points_per_block": None,
+        "max_points_per_block": 2048, "fine_grid_phi": None, "first_step_fraction": None,
         "phi_density": 2.0, "pe_density": 2.0, "eps_density": 2.0, "n_scan": 4800,
     },
 }

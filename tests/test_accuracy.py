@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+
+from granflow.gitt.rheology import to_accuracy
 import xarray as xr
 
 from granflow import accuracy, presets
@@ -67,6 +69,9 @@ def test_knob_settings():
     assert q["grid_dq"] == 0.4 and q["grid_m"] == 120
     r = accuracy.knob_setting(ref, "rtol", 1e-6)
     assert r["atol"] == pytest.approx(1e-9)
+    n = accuracy.knob_setting(presets.resolve("reference"), "points_per_block", 64)   # adaptive in the gas
+    acc = to_accuracy(n, "n64")[0]
+    assert n["points_per_quality"] is None and acc.solver_at(0.01, 0.99).points_per_block == 64
     with pytest.raises(ValueError, match="unknown"):
         accuracy.knob_setting(ref, "nope", 1)
 

@@ -125,8 +125,11 @@ def _reference_knobs(cfg: Mapping, table=None) -> dict:
 
 
 def knob_setting(reference: Mapping, knob: str, value) -> dict:
-    """The reference knobs with one knob set (``grid_m`` at fixed cutoff, ``q_cutoff`` at fixed dq, ``rtol`` with atol)."""
+    """The reference knobs with one knob set (``grid_m`` at fixed cutoff, ``q_cutoff`` at fixed dq, ``rtol`` with atol,
+    ``points_per_block`` as a fixed N: the reference's adaptive N in the gas would override it)."""
     ref = dict(reference)
+    if knob == "points_per_block":
+        return resolve(ref, {"points_per_block": value, "points_per_quality": None})
     if knob == "grid_m":
         m = int(value)
         return resolve(ref, {"grid_m": m, "grid_dq": ref["grid_m"] * ref["grid_dq"] / m})

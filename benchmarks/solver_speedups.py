@@ -28,7 +28,7 @@ from granflow.presets import resolve
 POINTS = [(0.05, 0.99, 0.062), (0.40, 0.85, 0.0234), (0.55, 0.85, 0.0019)]
 
 
-def _prepare_q_outer(phi, m, dphi, dm, i, h, a, b, w):
+def _prepare_q_outer(phi, m, dphi, dm, i, c, w):
     """The previous history loop: q outer, k inner (strided reads of the (N, M) arrays)."""
     size = phi.shape[1]
     ib = i // 2
@@ -40,10 +40,9 @@ def _prepare_q_outer(phi, m, dphi, dm, i, h, a, b, w):
             r += (m[i - k + 1, q] - m[i - k, q]) * dphi[k, q]
         for k in range(2, j + 1):
             r += (phi[i - k + 1, q] - phi[i - k, q]) * dm[k, q]
-        den[q] = 2 * a[q] / h ** 2 + 1.5 * b[q] / h + w[q] + dm[1, q]
+        den[q] = c[q, 0] + w[q] + dm[1, q]
         cm[q] = phi[0, q] - dphi[1, q]
-        rhs[q] = (a[q] * (5 * phi[i - 1, q] - 4 * phi[i - 2, q] + phi[i - 3, q]) / h ** 2
-                  + b[q] * (4 * phi[i - 1, q] - phi[i - 2, q]) / (2 * h) - r)
+        rhs[q] = -(c[q, 1] * phi[i - 1, q] + c[q, 2] * phi[i - 2, q] + c[q, 3] * phi[i - 3, q]) - r
         x[q] = (cm[q] * (3 * m[i - 1, q] - 3 * m[i - 2, q] + m[i - 3, q]) + rhs[q]) / den[q]
     return rhs, den, cm, x
 

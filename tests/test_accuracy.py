@@ -2,11 +2,10 @@
 
 import numpy as np
 import pytest
-
-from granflow.gitt.rheology import to_accuracy
 import xarray as xr
 
 from granflow import accuracy, presets
+from granflow.gitt.rheology import to_accuracy
 
 CHEAP = {**accuracy.CHEAP_STUDY, "knobs": {"points_per_block": [16, 32], "pe_max_rtol": [1e-2]}}
 

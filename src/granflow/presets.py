@@ -55,11 +55,12 @@ tables in ``benchmarks/README.md``, README "Accuracy presets" and docs/numerics.
 =============  =======================  ========================  ==================  ======================
 preset         error mu / P / Pe_max    time (24 evaluations)     N                   grid (M, dq)
 =============  =======================  ========================  ==================  ======================
-``draft``      5.1e-2 / 4.1e-2 / 2.4e-2  3.4 s                     64                  (100, 0.4)
-``standard``   4.2e-3 / 1.0e-3 / 3.0e-3  9.6 s                     10 Q in [128, 384]  (100, 0.4); (200, 0.2)
+``draft``      4.0e-2 / 3.9e-2 / 7.2e-3  3.7 s                     64                  (100, 0.4)
+``standard``   1.8e-3 / 1.1e-3 / 1.1e-3  11 s                      10 Q in [128, 384]  (100, 0.4); (200, 0.2)
                                                                    (>= 256 from 0.5)   from phi = 0.5
-``precise``    9.7e-5 / 7.1e-5 / 3.9e-5  40 s                      512                 (200, 0.2)
-``reference``  0 (by definition)         61 s                      512                 (200, 0.2)
+``precise``    5.2e-4 / 7.8e-5 / 2.7e-4  44 s                      2.5 Q in [512,      (200, 0.2)
+                                                                   1024]
+``reference``  0 (by definition)         145 s                     5 Q in [512, 2048]  (200, 0.2)
 =============  =======================  ========================  ==================  ======================
 
 What matters, one knob at a time from the reference:
@@ -78,21 +79,24 @@ What matters, one knob at a time from the reference:
 
 Presets:
 
-* ``reference``: grid (200, 0.2), N = 512, h0 = 1e-7, decay_threshold = 1e-8, pe_max_rtol = 1e-7, no
-  shortcut (rtol 1e-9 as everywhere: tighter changes nothing).  Its own error is in the dilute gas,
-  where N = 512 leaves the time grid unresolved (phi <= 0.05: ~1 % in the full mu at low Pe, 7-8 % in the
-  kernel-only stress at phi = 0.01; docs/numerics.md §4.1).
-* ``precise`` (~0.1 %): grid (200, 0.2) ("fine"), N = 512, h0 = 1e-5, decay_threshold = 1e-3,
-  pe_max_rtol = 1e-4: within 9.7e-5 of the reference at the hard points and 4.0e-4 on every figure grid.
-  No adaptive N: with 100 Q in [256, 512] it acted only from phi ~ 0.37 on, where the sheared glass needs
-  512 (1.4e-3 off in the pressure_trace reconstruction at phi = 0.58).
+* ``reference``: grid (200, 0.2), N = 512 raised to 5 Q (at most 2048) in the dilute gas, h0 = 1e-7,
+  decay_threshold = 1e-8, pe_max_rtol = 1e-7, no other shortcut (rtol 1e-9 as everywhere: tighter
+  changes nothing).  Before the fitted stencil its own error was in the dilute gas (12 % in the
+  kernel-only mu at phi = 0.01); what is left there is sound under-sampled past the fitted bound
+  (docs/numerics.md §4).
+* ``precise`` (~0.1 %): grid (200, 0.2) ("fine"), N = 512 raised to 2.5 Q (at most 1024) in the dilute
+  gas, h0 = 1e-5, decay_threshold = 1e-3, pe_max_rtol = 1e-4: within 5.2e-4 of the reference at the hard
+  points and 7.0e-4 on every figure grid.  N = 512 in the liquid and the glass: an adaptive N of 100 Q in
+  [256, 512] acted only from phi ~ 0.37 on, where the sheared glass needs 512 (1.4e-3 off in the
+  pressure_trace reconstruction at phi = 0.58); at N = 512 in the gas the kernel-only mu at phi = 0.01
+  was 2.7e-3 off, set by where the fitted bound falls on the time grid.
 * ``standard`` (~1 %, the default): the standard grid (100, 0.4) refined to (200, 0.2) from phi = 0.5,
   N = 10 Q within [128, 384] and at least 256 from phi = 0.5 (the glass), h0 = 1e-3 capped at 0.04 over
-  the fastest rate, decay_threshold = 1e-3, pe_max_rtol = 1e-3: within 0.42 % of the reference at every
-  hard point and 0.59 % on every figure grid above the dilute gas.  The standard grid alone
-  was 3.6 % off at phi = 0.58.
-* ``draft`` (~5 %): the settings granflow used before the presets (N = 64, h0 = 1e-6): a quick look
-  only (5 % off in the dilute gas at low Pe, 4 % in the glass).
+  the fastest rate, decay_threshold = 1e-3, pe_max_rtol = 1e-3: within 0.18 % of the reference at every
+  hard point and 0.38 % on every figure grid, the dilute gas included.  The standard grid alone
+  was 3.2 % off at phi = 0.58.
+* ``draft`` (~5 %): the settings granflow used before the presets (N = 64, h0 = 1e-6), with the fitted
+  stencil: a quick look only (4 % off in the glass).
 
 Scene grid densities are not accuracy-tested (their cost is linear in the number of points,
 ``benchmarks/scaling.py``): ``standard`` halves the config.yaml grids, ``reference`` doubles them.  The
@@ -186,7 +190,7 @@ PRESETS: dict[str, dict] = {
 
 PRESET_NAMES = tuple(PRESETS)
 
-#: the relative error each preset promises (docs/numerics.md §4: measured 5.1e-2, 4.2e-3, 9.7e-5 at the
+#: the relative error each preset promises (docs/numerics.md §4: measured 4.0e-2, 1.8e-3, 5.2e-4 at the
 #: hard points): a difference below it is not resolved by that preset's numerics (e.g. a claim that mu
 #: rises at every step of a flow curve, granflow.claims).
 STATED_ERROR: dict[str, float] = {"draft": 5e-2, "standard": 1e-2, "precise": 1e-3, "reference": 0.0}

@@ -26,6 +26,16 @@ def test_read_by_stress_drops_the_wavenumbers_below_the_advected_first_point():
     assert read_by_stress(Q, 0.4, 1.0, 1e-9, Switches()).all()  # no strain: all
 
 
+def test_phi_end_is_zero_once_the_strain_has_advected_every_wavenumber_off_the_grid():
+    # gamma_c_stress = 0.1: q_0 a(t), a = sqrt(1 + (strain/0.1)^2), passes q_max + dq = 40.2 at a strain of 20
+    sw = Switches(gamma_c_stress=0.1)
+    assert read_by_stress(Q, 0.4, 1.0, 19.0, sw).any() and not read_by_stress(Q, 0.4, 1.0, 21.0, sw).any()
+    acc = Accuracy.from_options({"preset": "draft"})[0]
+    run = solve_sheared(0.3, 0.85, 0.05, sw, acc.grid_at(0.3), acc.solver_at(0.3, 0.85))
+    run = replace(run, gammadot=1e3 / float(run.solution.t[-1]))   # the last time at a strain of 1e3
+    assert run.phi_end() == 0.0
+
+
 def test_stopping_on_the_read_correlators_keeps_the_stress_integrals(monkeypatch):
     # dilute gas at the Bagnold shear rate: the small-q sound modes outlive the stress integrand
     acc = Accuracy.from_options({"preset": "standard"})[0]

@@ -1,5 +1,5 @@
 # The accuracy study (docs/numerics.md §4): what each numerical knob buys and what it costs.
-# Not part of `rule all` (10 min on 2 cores): build it with `snakemake -j2 accuracy`.
+# Not part of `rule all` (about 20 min on 2 cores): build it with `snakemake -j2 accuracy`.
 
 ACCURACY = config.get("accuracy", {})
 ACCURACY_PARTS = ACCURACY.get("parts", {"time_grid": ["points_per_block", "grid_m", "q_cutoff", "pe_max_rtol"],

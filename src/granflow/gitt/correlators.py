@@ -57,10 +57,11 @@ class ShearedSolve:
     switches: Switches = Switches()
 
     def phi_end(self) -> float:
-        """Largest ``|Phi_q|`` at the last solved time among the correlators the stress integrals read then (1)."""
+        """Largest ``|Phi_q|`` at the last solved time among the correlators the stress integrals read then (1);
+        0 once the strain has advected every wavenumber off the grid (the integrals read nothing more)."""
         t = float(self.solution.t[-1])
         read = read_by_stress(self.kernel.q, self.kernel.grid.dq, self.gammadot, t, self.switches)
-        return float(np.max(np.abs(self.solution.phi[-1][read])))
+        return float(np.max(np.abs(self.solution.phi[-1][read]), initial=0.0))
 
 
 def read_by_stress(q: np.ndarray, dq: float, gammadot: float, t: float, switches: Switches) -> np.ndarray:

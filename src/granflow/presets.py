@@ -66,13 +66,14 @@ preset         error mu / P / Pe_max    time (24 evaluations)     N             
 What matters, one knob at a time from the reference:
 
 * points per block N, in the gas: the weakly damped sound modes ``Omega_q ~ q`` (up to q = 40, period
-  ~0.16) outlive many doublings of the time step ``h = 2 t / N``; mu at low Pe is 5.2 % off at N = 64,
-  3.1 % at 128, 1.3 % at 256 (roughly ~1/N).  The need falls with the quality factor Q of the cutoff
-  sound mode, ~1/(phi chi): hence the adaptive N (docs/numerics.md §4.1).
-* the wavenumber spacing at fixed cutoff, in the dense liquid and the glass: dq = 0.4 is 0.5-0.7 % off
-  dq = 0.2 at phi = 0.55 and 3.0-3.6 % at 0.58 (M = 50: 20 %): hence the refined grid from phi = 0.5.
+  ~0.16) outlive many doublings of the time step ``h = 2 t / N``; mu at low Pe is 1.6 % off at N = 64,
+  0.86 % at 128, 0.25 % at 256 with the fitted stencil (5.2 %, 3.1 %, 1.3 % with the backward one).  The
+  need falls with the quality factor Q of the cutoff sound mode, ~1/(phi chi): hence the adaptive N
+  (docs/numerics.md §4.1).
+* the wavenumber spacing at fixed cutoff, in the dense liquid and the glass: dq = 0.4 is 1.1e-3 off
+  dq = 0.2 at phi = 0.55 and 3.2 % at 0.58 (M = 50: 20 %): hence the refined grid from phi = 0.5.
 * h0 = 1e-7 ... 1e-3 (uncapped), rtol 1e-6 ... 1e-9 and decay_threshold 1e-3 ... 1e-8 change mu by
-  < 4.4e-4.
+  < 2.5e-4.
 * the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu by up to 9 %, Pe_max by 5 %): it is part of the
   model (the standard Franosch et al. cutoff, docs/physics.md §5), not a numerical knob, and every
   preset keeps ``M dq = 40``.

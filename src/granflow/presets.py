@@ -97,7 +97,8 @@ Presets:
   hard point and 0.38 % on every figure grid, the dilute gas included.  The standard grid alone
   was 3.2 % off at phi = 0.58.
 * ``draft`` (~5 %): the settings granflow used before the presets (N = 64, h0 = 1e-6), with the fitted
-  stencil: a quick look only (4 % off in the glass).
+  stencil: a quick look only (4 % off at the glass hard points; on its one grid the liquid-gas
+  reconstructions at phi = 0.58 are up to 25 % off the reference).
 
 Scene grid densities are not accuracy-tested (their cost is linear in the number of points,
 ``benchmarks/scaling.py``): ``standard`` halves the config.yaml grids, ``reference`` doubles them.  The

@@ -17,6 +17,8 @@ finest setting of the same run, so nothing depends on the machine's speed:
   the kernel-only mu at Pe = 1e-3 against N up to 3072;
 * ``sound-fit-step`` -- the kernel stress of that solve against N for bounds 1, 2, 2.5, 3 of the fitted stencil
   and for the backward one;
+* ``precise-gas`` -- the kernel-only Bagnold point at phi = 0.01, eps = 0.99 at precise with N = 512 (and
+  the reference's h0), and with its own N, against the reference;
 * ``gas`` -- the figMuSto gas points (eps = 0.99, phi = 0.01 ... 0.1, kernel-only and full): mu of one solve
   at the preset's Bagnold Pe_max, with the preset's N and stencil, and with that N on the backward stencil,
   against the backward stencil at N = ``--n-ref`` (8192; independent of the fitted rows), for ``--presets``
@@ -29,9 +31,10 @@ finest setting of the same run, so nothing depends on the machine's speed:
   first-step cap, phi = 0.2, 0.6, 0.63.
 
 Run: ``python benchmarks/resolution_scan.py MODE [--eps 0.85 0.99] [--stencil fitted|backward]``, MODE one of
-n, glass, dilute, dilute-grid, dilute-kernel, sound-fit-step, gas, pressure-trace, grid, first-step.
-``--stencil backward`` (``sound_fit_step = None``) gives the tables measured before the fitted stencil
-(docs/numerics.md §1.5, §4.1); the default is the presets' one.
+n, glass, dilute-grid, dilute-kernel, sound-fit-step, precise-gas, gas, pressure-trace, grid,
+first-step.
+``--stencil backward`` (``sound_fit_step = None``) repeats a mode with the backward stencils (the N table of
+docs/numerics.md §4.1); the default is the presets' one.
 """
 
 from __future__ import annotations
@@ -68,25 +71,23 @@ def n_scan(phis, eps_list, ns, grid, low_pe: bool, effect: str = "full") -> None
                 print(f"eps={eps} phi={phi} Pe={pe:.3g} ({effect}; mu/P against N={ns[-1]}) {cells}", flush=True)
 
 
-def dilute(eps_list) -> None:
-    n_scan([0.01, 0.02], eps_list, [384, 768, 1536, 3072], (100, 0.4), low_pe=True)
-    pe = bagnold_point(0.01, 0.99, "kernel", None, accuracy())["pe_max"]
-    taus = {n: point(0.01, 0.99, pe, "kernel", None, accuracy(points_per_block=n))["tau_kernel"] for n in (384, 512, 1024, 2048)}
-    print(f"kernel-only Bagnold point phi=0.01 eps=0.99 Pe={pe:.3g}: tau^K " + ", ".join(f"N={n}: {t:.5f}" for n, t in taus.items()))
+def dilute_solve(**solver):
+    """One solve at the dilute point phi = 0.01, eps = 0.99, Pe = 0.544 (the reference's kernel-only Bagnold
+    point) on the scans' settings, with SolverSettings fields ``solver`` replaced."""
+    from dataclasses import replace
+
+    from granflow.gitt.correlators import solve_sheared
+
+    acc = accuracy()
+    return solve_sheared(0.01, 0.99, 0.544, None, acc.grid_at(0.01), replace(acc.solver_at(0.01, 0.99), **solver))
 
 
 def dilute_kernel() -> None:
     """tau^K against N at the dilute point, and whether the error is in the solve or in the time quadrature."""
-    from dataclasses import replace
-
-    from granflow.gitt.correlators import solve_sheared
     from granflow.gitt.stress import kernel_integrands
 
-    acc = accuracy()
     ns = (384, 768, 1536, 2048, 3072, 4096, 6144)
-    runs = {n: kernel_integrands(solve_sheared(0.01, 0.99, 0.544, None, acc.grid_at(0.01),
-                                               replace(acc.solver_at(0.01, 0.99), points_per_block=n)), 0.99)
-            for n in ns}
+    runs = {n: kernel_integrands(dilute_solve(points_per_block=n), 0.99) for n in ns}
     fine = runs[ns[-1]]
     for n, k in runs.items():
         inside = k["t"] <= fine["t"][-1]            # the solves stop at slightly different times
@@ -100,19 +101,25 @@ def dilute_kernel() -> None:
 
 
 def sound_fit_step() -> None:
-    """tau^K of the dilute solve of ``dilute-kernel`` against N for bounds of the fitted stencil (None: backward)."""
-    from dataclasses import replace
-
-    from granflow.gitt.correlators import solve_sheared
+    """tau^K of the dilute solve against N for bounds of the fitted stencil (None: backward)."""
     from granflow.gitt.stress import kernel_integrals
 
-    acc = accuracy()
+    ns = (256, 384, 512, 768, 2048)
     for bound in (None, 1.0, 2.0, 2.5, 3.0):
-        taus = [kernel_integrals(solve_sheared(0.01, 0.99, 0.544, None, acc.grid_at(0.01), replace(
-            acc.solver_at(0.01, 0.99), points_per_block=n, sound_fit_step=bound)), 0.99)["tau_kernel"]
-                for n in (256, 384, 512, 768, 2048)]
-        print(f"phi=0.01 eps=0.99 Pe=0.544 sound_fit_step={bound}: tau^K at N = 256, 384, 512, 768, 2048: "
+        taus = [kernel_integrals(dilute_solve(points_per_block=n, sound_fit_step=bound), 0.99)["tau_kernel"] for n in ns]
+        print(f"phi=0.01 eps=0.99 Pe=0.544 sound_fit_step={bound}: tau^K at N = {', '.join(map(str, ns))}: "
               + ", ".join(f"{x:.5f}" for x in taus), flush=True)
+
+
+def precise_gas() -> None:
+    """The kernel-only Bagnold point at phi = 0.01, eps = 0.99: precise with N = 512 (and the reference's h0)
+    and with its own N against the reference, the choice behind their N in the gas."""
+    ref = bagnold_point(0.01, 0.99, "kernel", None, Accuracy.from_options({"preset": "reference"})[0])["mu"]
+    fixed = {"preset": "precise", "points_per_quality": None}
+    for label, opts in (("precise, N = 512", fixed), ("precise, N = 512, h0 = 1e-7", {**fixed, "h0": 1e-7}),
+                        ("precise (N = 1024 here)", {"preset": "precise"})):
+        mu = bagnold_point(0.01, 0.99, "kernel", None, Accuracy.from_options(opts)[0])["mu"]
+        print(f"kernel-only Bagnold mu, phi=0.01 eps=0.99, {label}: {mu / ref - 1:+.2e} against the reference", flush=True)
 
 
 def gas(presets, n_ref: int) -> None:
@@ -203,7 +210,7 @@ def first_step() -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("mode", choices=["n", "glass", "dilute", "dilute-grid", "dilute-kernel", "sound-fit-step", "gas",
+    parser.add_argument("mode", choices=["n", "glass", "dilute-grid", "dilute-kernel", "sound-fit-step", "precise-gas", "gas",
                                          "pressure-trace", "grid", "first-step"])
     parser.add_argument("--stencil", choices=["fitted", "backward"], default="fitted")
     parser.add_argument("--presets", nargs="+", default=["standard", "precise", "reference"])
@@ -218,8 +225,8 @@ def main() -> None:
         n_scan([0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.55], args.eps, [64, 128, 192, 256, 384, 768], grid, low_pe=True)
     elif args.mode == "glass":
         n_scan([0.46, 0.5, 0.54, 0.58], args.eps, [64, 128, 192, 256, 384, 512, 1024], grid, low_pe=False)
-    elif args.mode == "dilute":
-        dilute(args.eps)
+    elif args.mode == "precise-gas":
+        precise_gas()
     elif args.mode == "sound-fit-step":
         sound_fit_step()
     elif args.mode == "dilute-grid":

@@ -88,7 +88,7 @@ Presets:
 * ``precise`` (~0.1 %): grid (200, 0.2) ("fine"), N = 512 raised to 2.5 Q (at most 1024) in the dilute
   gas, h0 = 1e-5, decay_threshold = 1e-3, pe_max_rtol = 1e-4: within 5.2e-4 of the reference at the hard
   points and 7.0e-4 on every figure grid.  N = 512 in the liquid and the glass: an adaptive N of 100 Q in
-  [256, 512] acted only from phi ~ 0.37 on, where the sheared glass needs 512 (1.4e-3 off in the
+  [256, 512] acted only from phi ~ 0.37 on, where the sheared glass needs 512 (1.6e-3 off in the
   pressure_trace reconstruction at phi = 0.58); at N = 512 in the gas the kernel-only mu at phi = 0.01
   was 2.7e-3 off, set by where the fitted bound falls on the time grid.
 * ``standard`` (~1 %, the default): the standard grid (100, 0.4) refined to (200, 0.2) from phi = 0.5,

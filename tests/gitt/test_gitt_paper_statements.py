@@ -42,8 +42,8 @@ def test_kernel_only_pe_max_grows_without_bound_as_phi_to_0():
 
 
 def test_enskog_and_full_pe_max_meet_as_phi_to_0():
-    """The kernel's share of Pe_max vanishes about linearly in phi (measured at standard: -16 %, -5.4 %,
-    -1.8 %, -0.42 % at phi = 0.1, 0.03, 0.01, 0.003; resolved solves with N = 2048 agree to 0.15 %)."""
+    """The kernel's share of Pe_max vanishes about linearly in phi (measured at standard, printed with -s:
+    -16 %, -5.4 %, -1.8 %, -0.42 % at phi = 0.1, 0.03, 0.01, 0.003)."""
     standard = to_accuracy(resolve("standard"), "standard")[0]
     phis = (0.1, 0.03, 0.01, 0.003)
     dev = {p: bagnold_point(p, 0.99, "full", accuracy=standard)["pe_max"] / float(pe_max_enskog(p, 0.01)) - 1

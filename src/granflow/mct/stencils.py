@@ -15,7 +15,8 @@ one row ``(c_0, c_1, c_2, c_3)`` per component, in units of ``A/h^2``.
   (docs/numerics.md §4.1).
 * **Fitted** to the free sound: the row that is exact for ``1``, ``t`` and the two free solutions
   ``exp(lambda_pm t)``, ``A lambda^2 + B lambda + W = 0``, of an underdamped component
-  (``4 A W > B^2``).  As ``h -> 0`` it tends to the backward row to ``O(h^2)``.  Then the discrete free
+  (``4 A W > B^2``).  As ``h -> 0`` it tends to the backward row, as ``(w h)^2`` without damping and as
+  ``nu h`` with it (the backward damping row is exact to degree 2 only; ``tests/mct/test_stencils.py``).  Then the discrete free
   mode is the exact one at every step size, and only the memory term (``O(phi)`` in the gas) is left to
   the grid.
 

@@ -239,7 +239,7 @@ def _short_time(eq: MemoryEquation, t: np.ndarray, m0: np.ndarray) -> np.ndarray
     ``nu = B/A``, ``k^2 = nu^2/4 - W/A`` (imaginary for sound).  Its Taylor series is the expansion of
     §6, ``phi0 [1 - W t^2/(2A) + B W t^3/(6A^2)]``, to the t^3 term where the memory first enters (t^4);
     unlike the truncated series it has no error in the free sound (at the GITT first step, Omega t = 0.28
-    at the last start point, the series put 4e-3 into the amplitude of the cutoff modes).
+    at the last start point, the series misses (Omega t)^3/6 = 3.7e-3 of Phi'/Omega for the cutoff modes).
     First order (A = 0): ``Phi = phi0 [1 - (W/B) t + (W + m0) W t^2 / (2 B^2)]``.
     """
     a, b, w, p0 = eq.A, eq.B, eq.W, eq.phi0

@@ -90,7 +90,8 @@ Presets:
   points and 7.0e-4 on every figure grid.  N = 512 in the liquid and the glass: an adaptive N of 100 Q in
   [256, 512] acted only from phi ~ 0.37 on, where the sheared glass needs 512 (1.6e-3 off in the
   pressure_trace reconstruction at phi = 0.58); at N = 512 in the gas the kernel-only mu at phi = 0.01
-  was 2.7e-3 off, set by where the fitted bound falls on the time grid.
+  is 1.7e-3 off and moves by 2.7e-3 with h0, set by where the fitted bound falls on the time grid
+  (``benchmarks/resolution_scan.py precise-gas``).
 * ``standard`` (~1 %, the default): the standard grid (100, 0.4) refined to (200, 0.2) from phi = 0.5,
   N = 10 Q within [128, 384] and at least 256 from phi = 0.5 (the glass), h0 = 1e-3 capped at 0.04 over
   the fastest rate, decay_threshold = 1e-3, pe_max_rtol = 1e-3: within 0.18 % of the reference at every

@@ -95,13 +95,29 @@ accuracy:
     - precise_late_stop: {preset: precise, decay_threshold: 1.0e-6}
   gas: {}
 
-# The DEM ground truth (LAMMPS; granflow.dem, docs/dem.md). Not in `all`: `snakemake -j2 dem`.
-# One job per (eps, phi) state; the densest phi is run again at stiffness_factors x kn.
+# The DEM ground truth (LAMMPS; granflow.dem, docs/dem.md). Not in `all`: `snakemake -j2 dem` (everything, with
+# the reference file src/granflow/data/dem_reference.nc that `all` draws) or `snakemake -j2 dem_size`.
+# One job per state; a state's protocol is `protocol`, then its eps's `by_eps`, its box's `size_study.by_box`,
+# then its variant (docs/dem.md §2, §10: why each value).
 dem:
-  eps: [0.85, 0.7]
-  phi: [0.05, 0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.55, 0.58]
+  eps: [0.7, 0.85, 0.9, 0.99]
+  phi: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.5, 0.55, 0.58]
+  box: 10                # production box edge (the size study shows it converged)
   stiffness_factors: [2.0]
-  protocol: {kn: 4.0e+5, transient_strain: 8.0, sample_strain: 24.0}
+  mpi_min_particles: 3000  # 2 MPI ranks per state from this many spheres on, else 1
+  protocol: {kn: 4.0e+5, transient_strain: 8.0, sample_strain: 24.0, compress_time: 5.0, start_temperature: 0.6}
+  by_eps:
+    0.99: {transient_strain: 14.0}   # T relaxes over ~1/sqrt(1 - eps^2) times the strain of eps = 0.85
+  size_study:
+    eps: 0.85
+    boxes: [10, 15, 20]
+    by_box:                # the same error bars with fewer strain units in larger boxes (N x strain)
+      15: {sample_strain: 12.0}
+      20: {sample_strain: 10.0}
+  knobs:                   # protocol knobs against error and wall time (gas, dense gas, liquid)
+    eps: 0.85
+    phi: [0.1, 0.3, 0.55]
+    variants: {kn2: {kn_factor: 2.0}, spc25: {steps_per_contact: 25}, spc100: {steps_per_contact: 100}}
 
 # The liquid-gas study (docs/liquid_gas.md; rules in workflow/rules/liquid_gas.smk): the mechanism of the GITT
 # Bagnold mu (results/gitt/mu_decomposition.nc, figure mu_decomposition) and the Bagnold mu(phi) of every
@@ -152,7 +168,7 @@ claims:
     bagnold_kernel_gas: {scene: figMuSto, effect: kernel}
     master_curve_085: {scene: figMas85, analysis: true}
     master_curve_099: {scene: figMas99, analysis: true}
-  settings: [switch_pressure_sign, switch_unadvected, switch_both]
+  settings: [switch_pressure_sign, switch_unadvected, switch_both, figMu85_consistent]
 
 # One figure per scene: results/figures/<scene>.png and .pdf, drawn from the netCDF results only by
 # the function `draw: <module>.<name>` = granflow.plotting.<module>.draw_<name> (the schema lists them).
@@ -341,6 +357,30 @@ scenes:
     <<: *gitt_mu
     figure: figMu99
     eps: [0.99]
+  # The consistent power balance (docs/physics.md §4.6): the dissipated power density is (3/2) n Gamma_d omega_c T,
+  # so tau-bar Pe = (3/2) Gamma_d at the Bagnold point (kappa = 3/2), beside the printed kappa = 1.
+  figMu85_consistent:
+    <<: *gitt_mu
+    figure: figMu85
+    title: 'GITT, consistent power balance ($\kappa$ = 3/2): effective friction $\mu(\varphi)$ at the Bagnold point'
+    gitt: {run: bagnold, effects: [full], switches: {kappa: 1.5}}
+  figMu99_consistent:
+    <<: *gitt_mu
+    figure: figMu99
+    title: 'GITT, consistent power balance ($\kappa$ = 3/2): effective friction $\mu(\varphi)$ at the Bagnold point'
+    gitt: {run: bagnold, effects: [full], switches: {kappa: 1.5}}
+    eps: [0.99]
+  figPeMax85:
+    <<: *gitt_mu
+    figure: figMu85
+    title: 'GITT Bagnold Peclet number $\mathrm{Pe}_{\max}(\varphi)$, printed and consistent power balance, against the grains'
+    outputs: [pe_max]
+  figPeMax85_consistent:
+    <<: *gitt_mu
+    figure: figMu85
+    title: 'GITT Bagnold Peclet number $\mathrm{Pe}_{\max}(\varphi)$, consistent power balance ($\kappa$ = 3/2), against the grains'
+    gitt: {run: bagnold, effects: [full], switches: {kappa: 1.5}}
+    outputs: [pe_max]
   figMuSto: &gitt_gas
     figure: figMuSto
     draw: gitt.bagnold

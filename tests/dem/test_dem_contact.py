@@ -48,3 +48,17 @@ def test_lammps_collision_converges_to_eps_at_first_order():
     assert errors[1] < 2e-3                       # the production time step (50 per contact)
     order = np.log2(errors[:-1] / errors[1:])
     assert np.all((order > 0.7) & (order < 1.5))     # velocity Verlet with a dashpot: first order in dt
+
+
+def test_dashpot_work_is_the_energy_lost_in_a_collision():
+    """Stepping one LAMMPS collision: the integrator's dashpot work equals the kinetic energy lost up to a
+    first-order error of the discrete spring, which vanishes with dt (0.1 % at 50 steps per contact)."""
+    from granflow.dem.collision import collision_energy_budget
+
+    contact = HookeanContact(0.7, 4.0e5)
+    gaps = []
+    for steps in (50, 100, 200):
+        loss, work = collision_energy_budget(contact, steps)
+        gaps.append(abs(work / loss - 1.0))
+        assert loss == pytest.approx(0.5 * 2 * (1 - 0.7**2), rel=0.01)     # m_eff g^2 (1 - e^2)/2 with g = 2
+    assert gaps[0] < 2e-3 and gaps[2] < gaps[1] < gaps[0] and gaps[2] < 1e-4

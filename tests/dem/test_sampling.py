@@ -51,3 +51,19 @@ def test_homogeneity_thresholds():
     assert not banded.homogeneous and banded.density_contrast == pytest.approx(0.5)
     plug = homogeneity(np.full(5, 100.0), np.array([0.5, 2.5, 2.5, 2.5, 4.5]), y, 0.5, 10.0)
     assert not plug.homogeneous and plug.velocity_deviation == pytest.approx(1.0 / 5.0)
+
+
+def test_integrated_autocorrelation_of_an_ar1_series():
+    """AR(1) x_t = a x_{t-1} + noise: tau_int = (1 + a) / (2 (1 - a)) exactly; independent samples: 1/2."""
+    from granflow.dem.sampling import integrated_autocorrelation
+
+    rng = np.random.default_rng(3)
+    a = 0.8
+    noise = rng.normal(size=200_000)
+    x = np.empty_like(noise)
+    x[0] = noise[0]
+    for t in range(1, x.size):
+        x[t] = a * x[t - 1] + noise[t]
+    assert integrated_autocorrelation(x) == pytest.approx((1 + a) / (2 * (1 - a)), rel=0.08)
+    assert integrated_autocorrelation(rng.normal(size=50_000)) == pytest.approx(0.5, abs=0.05)
+    assert integrated_autocorrelation(np.ones(100)) == 0.5

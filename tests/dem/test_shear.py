@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from granflow.dem.shear import ShearProtocol, ShearRun, dissipation_rate, run_shear
+from granflow.dem.shear import (ShearProtocol, ShearRun, dissipation_rate, find_contacts, integrator_dissipation_rate,
+                                mechanical_energy, run_shear)
 from granflow.dem.steady_state import MEASURED, assemble_states, state_dataset, summarise
 from granflow.io import read_dataset, write_dataset
 
@@ -29,11 +30,32 @@ def test_dissipation_of_a_lees_edwards_image_pair():
     assert dissipation_rate(x_far, v, h, np.zeros(3), gammadot, eta) == 0.0
 
 
+def test_integrator_dissipation_uses_the_half_step_velocity():
+    """eta v_n(t - dt/2) v_n(t): the dashpot force of the step (half-step velocity) times the full-step velocity."""
+    h = np.diag([4.0, 4.0, 4.0])
+    x = np.array([[1.0, 1.0, 1.0], [1.6, 1.0, 1.0]])          # touching along x, overlap 0.4
+    v = np.array([[0.5, 0.0, 0.0], [-0.5, 0.0, 0.0]])
+    f = np.array([[-2.0, 0.0, 0.0], [2.0, 0.0, 0.0]])
+    dt, eta = 0.1, 3.0
+    contacts = find_contacts(x, h, np.zeros(3))
+    assert contacts.overlap == pytest.approx([0.4])
+    # v_n = (v_i - v_j).n with n from j to i (-x): -(0.5 - (-0.5)) = -1; half step: v - dt/2 f -> 0.6, -0.6: -1.2
+    assert integrator_dissipation_rate(contacts, v, f, dt, 0.0, eta) == pytest.approx(eta * 1.2 * 1.0)
+    assert integrator_dissipation_rate(contacts, v, 0 * f, dt, 0.0, eta) == pytest.approx(dissipation_rate(x, v, h, np.zeros(3), 0.0, eta))
+    # peculiar kinetic energy (streaming u_x = gammadot y removed) plus the spring kn delta^2/2
+    assert mechanical_energy(contacts, x, v, np.zeros(3), 0.0, kn=10.0) == pytest.approx(0.25 + 0.8)
+    assert mechanical_energy(contacts, x, v + [0.2, 0, 0], np.zeros(3), 0.2, kn=10.0) == pytest.approx(0.25 + 0.8)
+
+
 def test_shear_heating_balances_dissipation(tiny):
     run, s = tiny
     assert run.n == round(0.3 * 5.5**3 / (np.pi / 6)) and s["steady"]
-    assert abs(s["power_balance"] - 1.0) < max(3.0 * s["power_balance_err"], 0.05)
-    assert s["power_balance_err"] < 0.1
+    # the energy balance of the discrete dynamics closes tightly; the dashpot estimators within their noise
+    assert abs(s["power_balance"] - 1.0) < 3.0 * s["power_balance_err"]
+    assert s["power_balance_err"] < 0.03
+    for name in ("power_balance_dashpot", "power_balance_snapshot"):
+        assert abs(s[name] - 1.0) < max(3.0 * s[f"{name}_err"], 0.05) and s[f"{name}_err"] < 0.1
+    assert 0.0 < s["overlap_max"] < 0.05 and s["relaxation_strain"] > 0 and s["ranks"] == 1
 
 
 def test_steady_state_is_a_sheared_fluid(tiny):

@@ -1,68 +1,110 @@
-# The Bagnold problem simulated with LAMMPS (granflow.dem; docs/dem.md): one job per (eps, phi)
-# state, one assembly per eps, the stiffness check at the densest phi (kn x stiffness_factors). Not part of `rule all`: build
-# it with `snakemake -j2 dem` (needs the `dem` extra: pip install -e ".[dem]").
+# The Bagnold problem simulated with LAMMPS (granflow.dem; docs/dem.md): one job per state (box, eps, phi,
+# protocol variant) on `threads` MPI ranks, one assembly per (eps, box), the size study, the stiffness check,
+# the knob study and the versioned reference file the reproduction draws. Not part of `rule all`: build it
+# with `snakemake -j2 dem` (needs the `dem` extra: pip install -e ".[dem]").
 
 from granflow.dem import study as gf_dem
 
 DEM = config.get("dem", {})
+DEM_BOX = gf_dem.production_box(DEM) if DEM else 10.0
 #: Sources of a simulation (an edit reruns LAMMPS) and of the analysis of its raw series (an edit
 #: reruns only the assembly). The shear-rate estimate (gitt/bagnold.py) is left out on purpose: it
 #: only sets the unit of temperature of a Bagnold state.
-DEM_RUN_CODE = ("dem/engine.py", "dem/contact.py", "dem/shear.py", "mct/dynamics.py")
-DEM_ANALYSIS_CODE = ("dem/sampling.py", "dem/steady_state.py", "dem/comparison.py", "io.py", "variables.py")
+DEM_RUN_CODE = ("dem/engine.py", "dem/contact.py", "dem/shear.py", "dem/run_state.py", "mct/dynamics.py")
+DEM_ANALYSIS_CODE = ("dem/sampling.py", "dem/steady_state.py", "dem/comparison.py", "dem/size.py", "dem/knobs.py",
+                     "dem/reference.py", "io.py", "variables.py")
+
+
+def dem_size_inputs():
+    size = DEM.get("size_study")
+    if not size:
+        return []
+    return [gf_dem.dataset_path(size["eps"], box) for box in size["boxes"]]
 
 
 rule dem:
-    """Target: every DEM dataset of the study."""
+    """Target: every DEM dataset of the study and the reference file."""
     input:
         gf_dem.study_paths(DEM) if DEM else [],
+        gf_dem.size_study_paths(DEM) if DEM else [],
+        [gf_dem.knobs_path()] if DEM.get("knobs") else [],
         [f"results/dem/comparison_eps{eps:g}.nc" for eps in DEM.get("eps", [])],
         [f"results/figures/dem_vs_models_eps{eps:g}.png" for eps in DEM.get("eps", [])],
+        [gf_dem.REFERENCE_PATH] if DEM else [],
+
+
+rule dem_size:
+    """Target: the size study alone (results/dem/size_eps<eps>.nc)."""
+    input:
+        gf_dem.size_study_paths(DEM) if DEM else [],
 
 
 rule dem_run:
-    """One sheared state (phi, eps) in LAMMPS -> its steady-state averages, errors and flags."""
+    """One sheared state (box, eps, phi, variant) in LAMMPS on `threads` MPI ranks -> its averages and series.
+
+    On a cluster the ranks are MPI tasks: the slurm profile maps `tasks` to --ntasks and sets mpi="srun"."""
     output:
-        "results/dem/states/eps{eps}_phi{phi}{kn}.nc",
+        "results/dem/states/L{box}/eps{eps}_phi{phi}{variant}.nc",
     wildcard_constraints:
+        box="[0-9.]+",
         eps="[0-9.]+",
         phi="[0-9.]+",
-        kn="(_kn[0-9.]+)?",
+        variant="(_[a-z]+[0-9.]+)?",
     params:
-        protocol=lambda wc: gf_dem.protocol_options(DEM, float(wc.kn[3:]) if wc.kn else 1.0),
+        protocol=lambda wc: gf_dem.protocol_json(DEM, float(wc.eps), float(wc.box), wc.variant.lstrip("_")),
         code=code_hash(*DEM_RUN_CODE),
     log:
-        "results/logs/dem/eps{eps}_phi{phi}{kn}.log",
+        "results/logs/dem/L{box}/eps{eps}_phi{phi}{variant}.log",
     benchmark:
-        "results/benchmarks/dem/eps{eps}_phi{phi}{kn}.tsv"
-    threads: 1
+        "results/benchmarks/dem/L{box}/eps{eps}_phi{phi}{variant}.tsv"
+    threads: lambda wc: gf_dem.ranks(DEM, float(wc.phi), float(wc.box))
     resources:
         runtime=60,
-    script:
-        "../scripts/dem_run.py"
+        tasks=lambda wc, threads: threads,
+        mpi="mpiexec",
+    shell:
+        "{resources.mpi} -n {threads} python -m granflow.dem.run_state --phi {wildcards.phi} --eps {wildcards.eps}"
+        " --protocol '{params.protocol}' --output {output} --log {log}"
 
 
 rule dem_assemble:
-    """The states of one eps along phi -> results/dem/bagnold_eps<eps>.nc."""
+    """The states of one (eps, box) along phi -> results/dem/L<box>/bagnold_eps<eps>.nc."""
     input:
-        lambda wc: gf_dem.state_paths(DEM, float(wc.eps)),
+        lambda wc: gf_dem.state_paths(DEM, float(wc.eps), float(wc.box)),
     output:
-        "results/dem/bagnold_eps{eps}.nc",
+        "results/dem/L{box}/bagnold_eps{eps}.nc",
+    wildcard_constraints:
+        box="[0-9.]+",
+        eps="[0-9.]+",
+    params:
+        code=code_hash(*DEM_ANALYSIS_CODE),
+    log:
+        "results/logs/dem/L{box}/assemble_eps{eps}.log",
+    script:
+        "../scripts/dem_assemble.py"
+
+
+rule dem_size_study:
+    """The size study at one eps: mu, Pe_max per box and their extrapolation in 1/N -> results/dem/size_eps<eps>.nc."""
+    input:
+        lambda wc: [gf_dem.dataset_path(float(wc.eps), box) for box in DEM["size_study"]["boxes"]],
+    output:
+        "results/dem/size_eps{eps}.nc",
     wildcard_constraints:
         eps="[0-9.]+",
     params:
         code=code_hash(*DEM_ANALYSIS_CODE),
     log:
-        "results/logs/dem/assemble_eps{eps}.log",
+        "results/logs/dem/size_eps{eps}.log",
     script:
-        "../scripts/dem_assemble.py"
+        "../scripts/dem_size.py"
 
 
 rule dem_stiffness:
     """mu at kn and at kn x each stiffness factor, densest phi -> results/dem/stiffness_eps<eps>.nc."""
     input:
-        nominal=lambda wc: gf_dem.state_path(float(wc.eps), max(DEM["phi"])),
-        stiff=lambda wc: [gf_dem.state_path(float(wc.eps), max(DEM["phi"]), float(f))
+        nominal=lambda wc: gf_dem.state_path(DEM_BOX, float(wc.eps), max(DEM["phi"])),
+        stiff=lambda wc: [gf_dem.state_path(DEM_BOX, float(wc.eps), max(DEM["phi"]), gf_dem.kn_variant(f))
                           for f in DEM.get("stiffness_factors", [2.0])],
     output:
         "results/dem/stiffness_eps{eps}.nc",
@@ -74,6 +116,38 @@ rule dem_stiffness:
         "results/logs/dem/stiffness_eps{eps}.log",
     script:
         "../scripts/dem_assemble.py"
+
+
+rule dem_knobs:
+    """Error and wall time of mu and Pe_max against each protocol knob -> results/dem/knobs.nc."""
+    input:
+        nominal=lambda wc: list(dict.fromkeys(gf_dem.state_path(DEM_BOX, eps, phi) for eps, phi, _ in gf_dem.knob_states(DEM))),
+        variants=lambda wc: [gf_dem.state_path(DEM_BOX, eps, phi, v) for eps, phi, v in gf_dem.knob_states(DEM)],
+        size_study=lambda wc: gf_dem.size_study_paths(DEM),
+    output:
+        gf_dem.knobs_path(),
+    params:
+        variants=[v for _, _, v in gf_dem.knob_states(DEM)],
+        code=code_hash(*DEM_ANALYSIS_CODE),
+    log:
+        "results/logs/dem/knobs.log",
+    script:
+        "../scripts/dem_knobs.py"
+
+
+rule dem_reference:
+    """The versioned reference file: size-checked mu, Pe_max, P, T per (eps, phi) with errors and protocol."""
+    input:
+        production=[gf_dem.dataset_path(eps, DEM_BOX) for eps in DEM.get("eps", [])],
+        size_study=gf_dem.size_study_paths(DEM) if DEM else [],
+    output:
+        gf_dem.REFERENCE_PATH,
+    params:
+        code=code_hash(*DEM_ANALYSIS_CODE),
+    log:
+        "results/logs/dem/reference.log",
+    script:
+        "../scripts/dem_reference.py"
 
 
 def dem_model_inputs(wildcards):
@@ -91,7 +165,7 @@ def dem_model_inputs(wildcards):
 rule dem_compare:
     """DEM against every model at one eps: model curves, extrema of mu(phi), closest model per regime."""
     input:
-        unpack(lambda wc: {"dem": f"results/dem/bagnold_eps{wc.eps}.nc", **dem_model_inputs(wc)}),
+        unpack(lambda wc: {"dem": gf_dem.dataset_path(float(wc.eps), DEM_BOX), **dem_model_inputs(wc)}),
     output:
         "results/dem/comparison_eps{eps}.nc",
         "results/dem/comparison_eps{eps}.csv",
@@ -108,7 +182,7 @@ rule dem_compare:
 rule figure_dem_vs_models:
     """mu(phi) and Pe_max(phi): the DEM states (error bars, flagged runs open) over every model's curve."""
     input:
-        dem="results/dem/bagnold_eps{eps}.nc",
+        dem=lambda wc: gf_dem.dataset_path(float(wc.eps), DEM_BOX),
         comparison="results/dem/comparison_eps{eps}.nc",
     output:
         png=report("results/figures/dem_vs_models_eps{eps}.png", caption="../report/dem_vs_models.rst",

@@ -6,6 +6,27 @@ type: object
 additionalProperties: false
 
 $defs:
+  dem_protocol:
+    description: overrides of granflow.dem.shear.ShearProtocol (box, kn, steps_per_contact, ...)
+    type: object
+    additionalProperties: false
+    properties:
+      box: {type: number, minimum: 3}
+      kn: {type: number, exclusiveMinimum: 0}
+      steps_per_contact: {type: integer, minimum: 10}
+      transient_strain: {type: number, exclusiveMinimum: 0}
+      sample_strain: {type: number, exclusiveMinimum: 0}
+      max_extensions: {type: integer, minimum: 0}
+      chunk_strain: {type: number, exclusiveMinimum: 0}
+      snapshots_per_chunk: {type: integer, minimum: 1}
+      insert_phi: {type: number, exclusiveMinimum: 0, maximum: 0.35}
+      compress_time: {type: number, exclusiveMinimum: 0}
+      bins: {type: integer, minimum: 2}
+      n_blocks: {type: integer, minimum: 4}
+      seed: {type: integer, minimum: 1}
+      density_tolerance: {type: number, exclusiveMinimum: 0}
+      velocity_tolerance: {type: number, exclusiveMinimum: 0}
+      start_temperature: {type: number, exclusiveMinimum: 0}
   grid:
     description: >
       A grid: explicit decimal values, {values: [...]}, or {start, stop, num, spacing}
@@ -203,26 +224,40 @@ properties:
         items: {type: number, exclusiveMinimum: 1}
         minItems: 1
         default: [2.0]
-      protocol:
-        description: overrides of granflow.dem.shear.ShearProtocol (box, kn, steps_per_contact, ...)
+      box: {type: number, minimum: 3, description: production box edge in sigma}
+      mpi_min_particles: {type: number, minimum: 1, description: spheres from which a state runs on 2 MPI ranks}
+      ranks: {type: integer, minimum: 1, description: MPI ranks of a large state (default 2)}
+      by_eps:
+        description: protocol overrides per eps (keys are eps values)
+        type: object
+        additionalProperties: {$ref: "#/$defs/dem_protocol"}
+      size_study:
         type: object
         additionalProperties: false
+        required: [eps, boxes]
         properties:
-          box: {type: number, minimum: 3}
-          kn: {type: number, exclusiveMinimum: 0}
-          steps_per_contact: {type: integer, minimum: 10}
-          transient_strain: {type: number, exclusiveMinimum: 0}
-          sample_strain: {type: number, exclusiveMinimum: 0}
-          max_extensions: {type: integer, minimum: 0}
-          chunk_strain: {type: number, exclusiveMinimum: 0}
-          snapshots_per_chunk: {type: integer, minimum: 1}
-          insert_phi: {type: number, exclusiveMinimum: 0, maximum: 0.35}
-          compress_time: {type: number, exclusiveMinimum: 0}
-          bins: {type: integer, minimum: 2}
-          n_blocks: {type: integer, minimum: 4}
-          seed: {type: integer, minimum: 1}
-          density_tolerance: {type: number, exclusiveMinimum: 0}
-          velocity_tolerance: {type: number, exclusiveMinimum: 0}
+          eps: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          boxes: {type: array, items: {type: number, minimum: 3}, minItems: 2}
+          by_box:
+            type: object
+            additionalProperties: {$ref: "#/$defs/dem_protocol"}
+      knobs:
+        type: object
+        additionalProperties: false
+        required: [eps, phi, variants]
+        properties:
+          eps: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          phi: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}, minItems: 1}
+          variants:
+            type: object
+            propertyNames: {pattern: "^[a-z]+[0-9.]+$"}
+            additionalProperties:
+              type: object
+              properties:
+                kn_factor: {type: number, exclusiveMinimum: 0}
+                steps_per_contact: {type: integer, minimum: 10}
+      protocol:
+        $ref: "#/$defs/dem_protocol"
         default: {}
     required: [eps, phi]
   liquid_gas:

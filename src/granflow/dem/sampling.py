@@ -10,6 +10,10 @@ Pure numpy, independent of the engine, so that it is tested on synthetic series 
   halves agree within three combined block errors or within 2 % (a stationarity test).
 * Error bars: block averages (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989)): the standard
   error of the mean of ``n_blocks`` contiguous block means.
+* Correlation time: the integrated autocorrelation time with Sokal's self-consistent window
+  (A. Sokal, in *Functional Integration*, Plenum 1997, §3): ``tau_int = 1/2 + sum_{t=1}^{W} rho(t)``
+  with the smallest window ``W >= 5 tau_int``. For an exponential autocorrelation ``exp(-t/tau)``,
+  ``tau_int = tau`` up to ``O(1/tau)``: it is the relaxation time of the series in samples.
 * Homogeneity: inelastic shear flow clusters and bands along the gradient direction y. From
   time-averaged profiles across y, the run is *homogeneous* when the density of every bin lies within
   ``density_tolerance`` of the mean and the mean streaming velocity follows the imposed linear profile
@@ -22,7 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["mser_truncation", "block_means", "block_average", "Homogeneity", "homogeneity"]
+__all__ = ["mser_truncation", "block_means", "block_average", "integrated_autocorrelation", "Homogeneity",
+           "homogeneity"]
 
 
 def mser_truncation(series, batch: int = 5, drift_tolerance: float = 0.02) -> tuple[int, bool]:
@@ -87,6 +92,36 @@ def block_average(series, n_blocks: int = 10) -> tuple[float, float]:
     """Mean and its standard error from ``n_blocks`` contiguous block means (:func:`block_means`)."""
     blocks = block_means(np.ravel(series), n_blocks)
     return float(blocks.mean()), float(blocks.std(ddof=1) / np.sqrt(n_blocks))
+
+
+def integrated_autocorrelation(series, window_factor: float = 5.0) -> float:
+    """Integrated autocorrelation time of a stationary series, in samples (module docstring).
+
+    Parameters
+    ----------
+    series : array_like
+        Stationary samples, oldest first.
+    window_factor : float
+        Sokal's ``c``: the sum stops at the first lag ``W >= c tau_int(W)``.
+
+    Returns
+    -------
+    float
+        ``tau_int >= 1/2`` (1/2 for independent samples); ``inf`` if the window never closes within
+        the series (the series is too short for its correlation time).
+    """
+    x = np.asarray(series, dtype=float)
+    x = x - x.mean()
+    n = x.size
+    var = float(np.dot(x, x)) / n
+    if n < 4 or var == 0.0:
+        return 0.5
+    spectrum = np.fft.rfft(x, 2 * n)
+    acf = np.fft.irfft(spectrum * np.conj(spectrum))[:n] / (n * var)
+    tau = 0.5 + np.cumsum(acf[1:])
+    lags = np.arange(1, n)
+    closed = np.nonzero(lags >= window_factor * tau)[0]
+    return float(tau[closed[0]]) if closed.size else float("inf")
 
 
 @dataclass(frozen=True)

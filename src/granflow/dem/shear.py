@@ -47,7 +47,8 @@ from .contact import HookeanContact
 from .engine import open_lammps
 from .sampling import mser_truncation
 
-__all__ = ["ShearProtocol", "ShearRun", "run_shear", "dissipation_rate", "n_particles", "shear_heating"]
+__all__ = ["ShearProtocol", "ShearRun", "Contacts", "run_shear", "find_contacts", "dissipation_rate",
+           "integrator_dissipation_rate", "mechanical_energy", "n_particles", "shear_heating"]
 
 log = logging.getLogger(__name__)
 
@@ -83,6 +84,10 @@ class ShearProtocol:
         Packing fraction of the random insertion; denser states are compressed from it.
     compress_time : float
         Duration of the compression (units sigma sqrt(m/T)).
+    start_temperature : float
+        Temperature of the initial velocities and of the compression thermostat. The Bagnold state at
+        the chosen shear rate has T ~ 0.5-0.8 (docs/dem.md §7): starting near it shortens the transient,
+        which matters at eps -> 1 where T relaxes over a strain ~ 1/sqrt(1 - eps^2).
     bins : int
         Number of y bins of the homogeneity profiles.
     n_blocks : int
@@ -103,6 +108,7 @@ class ShearProtocol:
     snapshots_per_chunk: int | None = None
     insert_phi: float = 0.3
     compress_time: float = 10.0
+    start_temperature: float = 1.0
     bins: int = 5
     n_blocks: int = 10
     seed: int = 12345
@@ -134,7 +140,15 @@ class ShearRun:
         Chunk means of the kinetic and contact pressure tensors (xx, yy, zz, xy, xz, yz), LAMMPS sign
         convention (pressure = minus stress).
     dissipation : ndarray (chunks,)
-        Dashpot power per volume, mean of the chunk's snapshots.
+        Dashpot power per volume at the snapshots' full-step velocities (:func:`dissipation_rate`),
+        mean of the chunk's snapshots.
+    dissipation_integrator : ndarray (chunks,)
+        Dashpot power per volume the integrator removes (:func:`integrator_dissipation_rate`), mean of
+        the chunk's snapshots.
+    energy : ndarray (chunks,)
+        Peculiar kinetic plus spring energy per volume at the end of the chunk (:func:`mechanical_energy`).
+    overlap_max : ndarray (chunks,)
+        Largest overlap over the chunk's snapshots, in sigma.
     density_profile, y_profile, velocity_profile : ndarray (chunks, bins)
         Counts, summed heights and summed streaming velocities per y bin, summed over the chunk's
         snapshots.
@@ -155,24 +169,32 @@ class ShearRun:
     pressure_kinetic: np.ndarray
     pressure_contact: np.ndarray
     dissipation: np.ndarray
+    dissipation_integrator: np.ndarray
+    energy: np.ndarray
+    overlap_max: np.ndarray
     density_profile: np.ndarray
     y_profile: np.ndarray
     velocity_profile: np.ndarray
     wall_time: float
     particle_steps_per_second: float
     extensions: int = 0
+    ranks: int = 1
 
     _SERIES: ClassVar[dict] = {
         "temperature": (("strain",), "granular temperature T (chunk means)", "m sigma^2/t^2"),
         "pressure_kinetic": (("strain", "component"), "kinetic pressure tensor (chunk means)", "m/(sigma t^2)"),
         "pressure_contact": (("strain", "component"), "contact pressure tensor (chunk means)", "m/(sigma t^2)"),
-        "dissipation": (("strain",), "dashpot power per volume (snapshot means)", "m/(sigma t^3)"),
+        "dissipation": (("strain",), "dashpot power per volume at full-step velocities (snapshot means)", "m/(sigma t^3)"),
+        "dissipation_integrator": (("strain",), "dashpot power per volume removed by the integrator (snapshot means)",
+                                   "m/(sigma t^3)"),
+        "energy": (("strain",), "peculiar kinetic + spring energy per volume at the chunk end", "m/(sigma t^2)"),
+        "overlap_max": (("strain",), "largest overlap of the chunk's snapshots", "sigma"),
         "density_profile": (("strain", "bin"), "particle counts per y bin (summed over snapshots)", "1"),
         "y_profile": (("strain", "bin"), "summed heights per y bin", "sigma"),
         "velocity_profile": (("strain", "bin"), "summed streaming velocities u_x per y bin", "sigma/t"),
     }
     _SCALARS: ClassVar[tuple] = ("phi", "eps", "gammadot", "n", "volume", "wall_time", "particle_steps_per_second",
-                                 "extensions")
+                                 "extensions", "ranks")
 
     def to_dataset(self) -> xr.Dataset:
         """The raw series as a Dataset (dims ``strain``, ``component`` = xx yy zz xy xz yz, ``bin``), so that
@@ -189,6 +211,7 @@ class ShearRun:
         """Rebuild a run from :meth:`to_dataset` output, or from a state file (``prefix="series_"``)."""
         scalars = {k: ds.attrs[f"run_{k}"] for k in cls._SCALARS if f"run_{k}" in ds.attrs}
         scalars["n"], scalars["extensions"] = int(scalars["n"]), int(scalars.get("extensions", 0))
+        scalars["ranks"] = int(scalars.get("ranks", 1))
         series = {name: np.asarray(ds[prefix + name].values) for name in cls._SERIES}
         return cls(strain=np.asarray(ds["strain"].values), **scalars, **series)
 
@@ -204,24 +227,51 @@ def target_shear_rate(phi: float, eps: float) -> float:
     return pe * collision_frequency(phi)
 
 
-def dissipation_rate(x, v, box_matrix, origin, gammadot: float, damping: float, diameter: float = 1.0) -> float:
-    """Instantaneous dashpot power ``sum_{contacts} eta v_n^2`` (energy per time) of one snapshot.
+@dataclass(frozen=True)
+class Contacts:
+    """Touching pairs of one snapshot (minimum image through Lees-Edwards boundaries).
+
+    Attributes
+    ----------
+    i, j : ndarray of int
+        Particle indices of each touching pair.
+    image_y : ndarray
+        Image shift of j relative to i along y, in box heights (-1, 0 or 1): the image one box up
+        moves faster by ``gammadot Ly`` along x.
+    normal : ndarray (pairs, 3)
+        Unit vector from j (its image) to i.
+    overlap : ndarray
+        ``diameter - |r_ij|`` in sigma.
+    ly : float
+        Box height, for the Lees-Edwards velocity offset.
+    """
+
+    i: np.ndarray
+    j: np.ndarray
+    image_y: np.ndarray
+    normal: np.ndarray
+    overlap: np.ndarray
+    ly: float
+
+    def normal_velocity(self, v: np.ndarray, gammadot: float) -> np.ndarray:
+        """Relative normal velocity ``(v_i - v_j') . n`` of each pair, j' the image of j (LE offset)."""
+        dv = v[self.i] - v[self.j]
+        dv[:, 0] -= self.image_y * gammadot * self.ly
+        return np.einsum("ij,ij->i", dv, self.normal)
+
+
+def find_contacts(x, box_matrix, origin, diameter: float = 1.0) -> Contacts:
+    """The touching pairs of one snapshot.
 
     Parameters
     ----------
-    x, v : ndarray (N, 3)
-        Positions and velocities in the box frame (LAMMPS: velocities include the streaming profile
-        ``gammadot (y - y_lo)``).
+    x : ndarray (N, 3)
+        Positions in the box frame.
     box_matrix : ndarray (3, 3)
         Upper-triangular cell matrix H with columns the edge vectors (``[[Lx, xy, xz], [0, Ly, yz],
         [0, 0, Lz]]``).
     origin : ndarray (3,)
         Lower corner of the box.
-    gammadot : float
-        Shear rate; the periodic image one box up in y moves faster by ``gammadot Ly`` along x
-        (Lees-Edwards).
-    damping : float
-        Dashpot coefficient eta.
     diameter : float
         Contact distance.
 
@@ -235,19 +285,86 @@ def dissipation_rate(x, v, box_matrix, origin, gammadot: float, damping: float, 
     s = np.mod((x - origin) @ h_inv.T, 1.0)
     tree = cKDTree(s, boxsize=1.0)
     pairs = tree.query_pairs(np.linalg.norm(h_inv, 2) * diameter * (1.0 + 1e-9), output_type="ndarray")
+    empty = np.zeros(0)
     if pairs.size == 0:
-        return 0.0
+        return Contacts(empty.astype(int), empty.astype(int), empty, np.zeros((0, 3)), empty, float(box_matrix[1, 1]))
     i, j = pairs[:, 0], pairs[:, 1]
     ds = s[i] - s[j]
     image = np.rint(ds)
     dr = (ds - image) @ box_matrix.T
-    dist2 = np.einsum("ij,ij->i", dr, dr)
-    touching = dist2 < diameter * diameter
-    dr, dist = dr[touching], np.sqrt(dist2[touching])
-    dv = v[i[touching]] - v[j[touching]]
-    dv[:, 0] -= image[touching, 1] * gammadot * box_matrix[1, 1]
-    vn = np.einsum("ij,ij->i", dv, dr) / dist
+    dist = np.sqrt(np.einsum("ij,ij->i", dr, dr))
+    touching = dist < diameter
+    return Contacts(i[touching], j[touching], image[touching, 1], dr[touching] / dist[touching, None],
+                    diameter - dist[touching], float(box_matrix[1, 1]))
+
+
+def dissipation_rate(x, v, box_matrix, origin, gammadot: float, damping: float, diameter: float = 1.0) -> float:
+    """Dashpot power ``sum_{contacts} eta v_n^2`` (energy per time) of one snapshot, from its velocities.
+
+    The dashpot of the continuous contact law at the snapshot's full-step velocities. The integrator
+    applies the dashpot with half-step velocities instead: :func:`integrator_dissipation_rate` is the
+    energy it actually removes (docs/dem.md §8).
+
+    Parameters
+    ----------
+    x, v : ndarray (N, 3)
+        Positions and velocities in the box frame (LAMMPS: velocities include the streaming profile
+        ``gammadot (y - y_lo)``).
+    box_matrix, origin : ndarray
+        Cell matrix and lower corner (:func:`find_contacts`).
+    gammadot : float
+        Shear rate; the periodic image one box up in y moves faster by ``gammadot Ly`` along x
+        (Lees-Edwards).
+    damping : float
+        Dashpot coefficient eta.
+    diameter : float
+        Contact distance.
+    """
+    vn = find_contacts(x, box_matrix, origin, diameter).normal_velocity(v, gammadot)
     return float(damping * np.sum(vn * vn))
+
+
+def integrator_dissipation_rate(contacts: Contacts, v, f, dt: float, gammadot: float, damping: float,
+                                mass: float = 1.0) -> float:
+    """Energy per time the velocity-Verlet integrator removes through the dashpots at one step.
+
+    LAMMPS computes the force of step n at ``x_n`` with the half-step velocities
+    ``v_{n-1/2} = v_n - (dt/2) f_n / m``; the two half kicks of that force change the kinetic energy by
+    exactly ``dt f_n . (v_{n-1/2} + v_{n+1/2})/2 = dt f_n . v_n``. The dashpot part of ``f_n`` is
+    ``-eta v_n^{(n-1/2)} n`` per contact, so the dissipated power is
+
+        ``D_n = eta sum_{contacts} v_n^{(n-1/2)} v_n^{(n)}``
+
+    (normal relative velocities, Lees-Edwards images included), exact for the discrete dynamics; the
+    continuous ``eta v_n^2`` of :func:`dissipation_rate` differs from it at first order in ``dt/t_c``.
+
+    Parameters
+    ----------
+    contacts : Contacts
+        The touching pairs at ``x_n``.
+    v, f : ndarray (N, 3)
+        Full-step velocities and the forces of the step (LAMMPS ``v`` and ``f`` after a ``run``).
+    dt : float
+        Time step.
+    gammadot, damping : float
+        Shear rate and dashpot coefficient eta.
+    mass : float
+        Particle mass (1 in granflow's units).
+    """
+    v_half = v - 0.5 * dt * f / mass
+    return float(damping * np.sum(contacts.normal_velocity(v_half, gammadot) * contacts.normal_velocity(v, gammadot)))
+
+
+def mechanical_energy(contacts: Contacts, x, v, origin, gammadot: float, kn: float, mass: float = 1.0) -> float:
+    """Peculiar kinetic plus spring energy ``sum m |v - u(y)|^2 / 2 + sum_contacts kn delta^2 / 2``.
+
+    The energy whose rate of change is shear heating minus dissipation,
+    ``dE/dt = -P_xy gammadot V - D`` (docs/dem.md §8), with ``u(y) = gammadot (y - y_lo)`` the profile
+    ``compute temp/deform`` removes.
+    """
+    c = v.copy()
+    c[:, 0] -= gammadot * (x[:, 1] - origin[1])
+    return float(0.5 * mass * np.sum(c * c) + 0.5 * kn * np.sum(contacts.overlap**2))
 
 
 def _snapshots(protocol: ShearProtocol, n: int, phi: float, contact: HookeanContact) -> int:
@@ -279,7 +396,7 @@ region box prism 0 {L0} 0 {L0} 0 {L0} 0 0 0
 create_box 1 box
 create_atoms 1 random {n} {protocol.seed} NULL overlap 1.0 maxtry 10000
 set atom * diameter 1.0 density {GRAIN_DENSITY}
-velocity all create 1.0 {protocol.seed + 1} dist gaussian mom yes
+velocity all create {protocol.start_temperature} {protocol.seed + 1} dist gaussian mom yes
 pair_style granular
 pair_coeff * * hooke {contact.kn} {contact.damping} tangential linear_nohistory 0 0 damping velocity
 comm_modify vel yes
@@ -296,7 +413,7 @@ timestep {dt}
         steps = max(1, int(round(protocol.compress_time / dt)))
         lmp.commands_string(f"""
 fix compress all deform 1 x final 0 {L} y final 0 {L} z final 0 {L} remap x
-fix hold all temp/berendsen 1.0 1.0 0.5
+fix hold all temp/berendsen {protocol.start_temperature} {protocol.start_temperature} 0.5
 run {steps}
 unfix compress
 unfix hold
@@ -330,6 +447,7 @@ def run_shear(phi: float, eps: float, protocol: ShearProtocol | None = None, pro
     lmp = open_lammps()
     try:
         n = _setup(lmp, phi, contact, protocol, dt)
+        ranks = int(lmp.extract_setting("world_size"))
         lmp.commands_string(f"""
 compute tpec all temp/deform
 compute_modify tpec extra/dof 0
@@ -341,7 +459,7 @@ fix sample all ave/time 10 {steps_per_chunk // 10} {steps_per_chunk} c_tpec c_pk
 """)
         volume = L**3
         sub_steps = _split(steps_per_chunk, _snapshots(protocol, n, phi, contact))
-        sampler = _ChunkSampler(lmp, n, volume, gammadot, contact.damping, protocol.bins, sub_steps)
+        sampler = _ChunkSampler(lmp, n, volume, gammadot, contact, dt, protocol.bins, sub_steps)
         label = f"phi={phi:.3f} eps={eps:.3f}"
         start = time.perf_counter()
         sampler.sample(n_chunks, label if progress else None, start)
@@ -360,14 +478,23 @@ fix sample all ave/time 10 {steps_per_chunk // 10} {steps_per_chunk} c_tpec c_pk
     n_chunks = series["temperature"].size
     strain = np.arange(1, n_chunks + 1) * steps_per_chunk * dt * gammadot
     return ShearRun(phi, eps, gammadot, n, volume, strain, wall_time=wall,
-                    particle_steps_per_second=n * n_chunks * steps_per_chunk / wall, extensions=extensions, **series)
+                    particle_steps_per_second=n * n_chunks * steps_per_chunk / wall, extensions=extensions,
+                    ranks=ranks, **series)
+
+
+def _gather(lmp, name: str, n: int) -> np.ndarray:
+    """Per-atom vector ``name`` of all ``n`` atoms, ordered by atom ID, on every MPI rank (collective)."""
+    return np.ctypeslib.as_array(lmp.gather_atoms(name, 1, 3)).reshape(n, 3).copy()
 
 
 class _ChunkSampler:
-    """Runs chunks of the sheared LAMMPS instance and collects their averages and snapshots."""
+    """Runs chunks of the sheared LAMMPS instance and collects their averages and snapshots.
 
-    def __init__(self, lmp, n, volume, gammadot, damping, bins, sub_steps):
-        self.lmp, self.n, self.volume, self.gammadot, self.damping = lmp, n, volume, gammadot, damping
+    Every rank runs the same Python: the snapshots are gathered (collective) and analysed on each.
+    """
+
+    def __init__(self, lmp, n, volume, gammadot, contact, dt, bins, sub_steps):
+        self.lmp, self.n, self.volume, self.gammadot, self.contact, self.dt = lmp, n, volume, gammadot, contact, dt
         self.bins, self.sub_steps = bins, sub_steps
         self.rows: dict[str, list] = {k: [] for k in ShearRun._SERIES}
 
@@ -377,27 +504,33 @@ class _ChunkSampler:
 
     def sample(self, count: int, label: str | None, start: float) -> None:
         """Run ``count`` chunks; log a line per 10 % with elapsed time and ETA when ``label`` is given."""
-        lmp, n = self.lmp, self.n
+        lmp, n, eta = self.lmp, self.n, self.contact.damping
         report_every = max(1, count // 10)
         for c in range(count):
-            dissipation = 0.0
+            full = integrator = overlap = energy = 0.0
             counts, heights, speeds = np.zeros(self.bins), np.zeros(self.bins), np.zeros(self.bins)
             for steps in self.sub_steps:
                 lmp.command(f"run {steps}")
                 lo, hi, xy, yz, xz, _, _ = lmp.extract_box()
                 h = np.array([[hi[0] - lo[0], xy, xz], [0.0, hi[1] - lo[1], yz], [0.0, 0.0, hi[2] - lo[2]]])
-                x = np.array(lmp.numpy.extract_atom("x")[:n], copy=True)
-                v = np.array(lmp.numpy.extract_atom("v")[:n], copy=True)
-                dissipation += dissipation_rate(x, v, h, np.asarray(lo), self.gammadot, self.damping) / self.volume
+                x, v, f = (_gather(lmp, name, n) for name in ("x", "v", "f"))
+                contacts = find_contacts(x, h, np.asarray(lo))
+                vn = contacts.normal_velocity(v, self.gammadot)
+                full += eta * float(np.sum(vn * vn)) / self.volume
+                integrator += integrator_dissipation_rate(contacts, v, f, self.dt, self.gammadot, eta) / self.volume
+                overlap = max(overlap, float(contacts.overlap.max(initial=0.0)))
+                energy = mechanical_energy(contacts, x, v, np.asarray(lo), self.gammadot, self.contact.kn) / self.volume
                 y = np.mod(x[:, 1] - lo[1], h[1, 1])
                 b = np.minimum((y / h[1, 1] * self.bins).astype(int), self.bins - 1)
                 counts += np.bincount(b, minlength=self.bins)
                 heights += np.bincount(b, weights=y, minlength=self.bins)
                 speeds += np.bincount(b, weights=v[:, 0], minlength=self.bins)
             values = [lmp.extract_fix("sample", 0, 1, k) for k in range(13)]
+            snaps = len(self.sub_steps)
             for key, value in (("temperature", values[0]), ("pressure_kinetic", values[1:7]),
-                               ("pressure_contact", values[7:13]),
-                               ("dissipation", dissipation / len(self.sub_steps)), ("density_profile", counts),
+                               ("pressure_contact", values[7:13]), ("dissipation", full / snaps),
+                               ("dissipation_integrator", integrator / snaps), ("energy", energy),
+                               ("overlap_max", overlap), ("density_profile", counts),
                                ("y_profile", heights), ("velocity_profile", speeds)):
                 self.rows[key].append(value)
             if label and ((c + 1) % report_every == 0 or c + 1 == count):

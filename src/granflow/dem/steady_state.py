@@ -10,7 +10,14 @@ stress), in the reductions the models use (docs/dem.md):
   frequency of granflow's models, Carnahan-Starling chi, sigma = m = 1): the simulated Pe_max;
 * the Bagnold coefficient ``pressure_bagnold = P/(rho_p sigma^2 gammadot^2)`` and the inertial number
   ``I = gammadot sigma sqrt(rho_p / P)``;
-* ``power_balance = D / (-P_xy gammadot)``: dashpot dissipation over shear heating, 1 in a steady state.
+* ``power_balance = D / (-P_xy gammadot)`` with the dissipation from the exact energy balance of the
+  discrete dynamics, ``D = -P_xy gammadot - dE/dt`` per block (E the peculiar kinetic plus spring
+  energy): 1 in a steady state (docs/dem.md §8). Two estimators of the dashpot power alone are kept as
+  diagnostics: ``power_balance_dashpot`` (the integrator's dashpot, half-step velocities) and
+  ``power_balance_snapshot`` (the continuous ``eta v_n^2`` at full-step velocities); in dense states
+  they exceed 1 at first order in ``dt/t_c``, by the energy the discrete springs inject (§8);
+* ``relaxation_strain``: the integrated autocorrelation strain of T over the steady part, the strain
+  over which the temperature forgets a fluctuation (``decorrelated`` when a block is at least twice it).
 
 Errors are standard errors from block averages of the chunk means over the steady part; ratios are
 averaged block by block (mean of block ratios).
@@ -25,14 +32,15 @@ import xarray as xr
 
 from ..mct.dynamics import collision_frequency
 from ..variables import Variable
-from .sampling import block_average, block_means, homogeneity, mser_truncation
+from .sampling import block_average, block_means, homogeneity, integrated_autocorrelation, mser_truncation
 from .shear import GRAIN_DENSITY, ShearProtocol, ShearRun, shear_heating
 
 __all__ = ["summarise", "state_dataset", "resummarise", "assemble_states", "stiffness_check", "METADATA", "MEASURED"]
 
 #: measured quantities, each stored with an ``_err`` twin (standard error).
 MEASURED = ("mu", "pe", "temperature", "tau", "pressure", "tau_kinetic", "tau_contact",
-            "pressure_kinetic", "pressure_contact", "pressure_bagnold", "inertial_number", "power_balance")
+            "pressure_kinetic", "pressure_contact", "pressure_bagnold", "inertial_number", "power_balance",
+            "power_balance_dashpot", "power_balance_snapshot")
 
 METADATA = {
     "mu": Variable("effective friction mu", "1", "mu = -P_xy/P, kinetic + contact parts (LAMMPS compute pressure)"),
@@ -50,7 +58,21 @@ METADATA = {
                                  "pressure over rho_p sigma^2 gammadot^2, rho_p = 6 m/(pi sigma^3); reduction rho_p sigma^2 gammadot^2"),
     "inertial_number": Variable("inertial number I", "1", "gammadot sigma sqrt(rho_p/P)"),
     "power_balance": Variable("dissipation over shear heating", "1",
-                              "sum_contacts eta v_n^2 / (-P_xy gammadot V): 1 in the steady state"),
+                              "(-P_xy gammadot - dE/dt) / (-P_xy gammadot) per block, E the peculiar kinetic + spring "
+                              "energy per volume at the block ends: the exact energy balance, 1 in the steady state "
+                              "(docs/dem.md)"),
+    "power_balance_dashpot": Variable("dashpot dissipation over shear heating", "1",
+                                      "eta sum_contacts v_n(t - dt/2) v_n(t) / (-P_xy gammadot V): the dashpot power of "
+                                      "the velocity-Verlet integrator; above 1 at first order in dt in dense states"),
+    "power_balance_snapshot": Variable("snapshot dashpot dissipation over shear heating", "1",
+                                       "eta sum_contacts v_n(t)^2 / (-P_xy gammadot V) at full-step velocities"),
+    "relaxation_strain": Variable("relaxation strain of T", "1",
+                                  "integrated autocorrelation time of the chunk means of T over the steady part, "
+                                  "times the chunk strain (Sokal window)"),
+    "decorrelated": Variable("blocks longer than twice the relaxation strain", "1",
+                             "the block errors count independent blocks"),
+    "overlap_max": Variable("largest overlap", "sigma", "largest sphere overlap over the snapshots of the steady part"),
+    "ranks": Variable("MPI ranks", "1", "LAMMPS domain-decomposition ranks of the run"),
     "gammadot": Variable("imposed shear rate", "1/t (LAMMPS lj units)", "fix deform xy erate"),
     "n_particles": Variable("number of spheres", "1", "phi L^3/(pi/6), rounded"),
     "extensions": Variable("run extensions", "1", "times the run was extended by sample_strain because T was not stationary"),
@@ -76,8 +98,11 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
     t = block_means(run.temperature[part], nb)
     pk = block_means(run.pressure_kinetic[part], nb)
     pc = block_means(run.pressure_contact[part], nb)
-    heat = block_means(shear_heating(run)[part], nb)
+    heat_series = shear_heating(run)
+    heat = block_means(heat_series[part], nb)
     diss = block_means(run.dissipation[part], nb)
+    diss_int = block_means(run.dissipation_integrator[part], nb)
+    bookkeeping = _bookkeeping_blocks(run, heat_series, max(start, 1), nb)
     density = run.n / run.volume
     nt = density * t
     p_tot = (pk[:, :3].sum(axis=1) + pc[:, :3].sum(axis=1)) / 3.0
@@ -93,7 +118,9 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
         "pressure_contact": pc[:, :3].sum(axis=1) / (3.0 * nt),
         "pressure_bagnold": p_tot / (GRAIN_DENSITY * run.gammadot**2),
         "inertial_number": run.gammadot * np.sqrt(GRAIN_DENSITY / p_tot),
-        "power_balance": diss / heat,
+        "power_balance": bookkeeping,
+        "power_balance_dashpot": diss_int / heat,
+        "power_balance_snapshot": diss / heat,
     }
     out = {}
     for name, values in blocks.items():
@@ -104,8 +131,13 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
     u_mean = run.velocity_profile[profile].sum(axis=0) / counts
     flags = homogeneity(counts, u_mean, y_mean, run.gammadot, protocol.box,
                         protocol.density_tolerance, protocol.velocity_tolerance)
+    chunk_strain = float(run.strain[1] - run.strain[0])
+    relaxation = integrated_autocorrelation(run.temperature[part]) * chunk_strain
+    block_strain = (run.strain.size - start) // nb * chunk_strain
     out.update(
         gammadot=run.gammadot, n_particles=run.n, steady=steady, extensions=run.extensions,
+        relaxation_strain=relaxation, decorrelated=bool(block_strain >= 2.0 * relaxation),
+        overlap_max=float(run.overlap_max[part].max()), ranks=run.ranks,
         steady_strain=float(run.strain[start - 1]) if start > 0 else 0.0,
         sampled_strain=float(run.strain[-1] - (run.strain[start - 1] if start > 0 else 0.0)),
         density_contrast=flags.density_contrast, velocity_deviation=flags.velocity_deviation,
@@ -113,6 +145,24 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
         particle_steps_per_second=run.particle_steps_per_second,
     )
     return out
+
+
+def _bookkeeping_blocks(run: ShearRun, heat: np.ndarray, start: int, n_blocks: int) -> np.ndarray:
+    """Per-block ``(W - dE/dt)/W``: the dissipation from the energy balance over the shear heating W.
+
+    ``dE/dt = W - D`` for the peculiar kinetic plus spring energy E (docs/dem.md §8), so each block's
+    dissipation is its mean shear heating minus its energy change over its duration; E is sampled at
+    the chunk ends, so block b spans the chunks ``k0 .. k1 - 1`` and ``dE = E[k1 - 1] - E[k0 - 1]``
+    (hence ``start >= 1``).
+    """
+    count = run.strain.size - start
+    size = count // n_blocks
+    first = run.strain.size - size * n_blocks
+    edges = first + size * np.arange(n_blocks + 1)
+    duration = (run.strain[edges[1:] - 1] - run.strain[edges[:-1] - 1]) / run.gammadot
+    d_energy = run.energy[edges[1:] - 1] - run.energy[edges[:-1] - 1]
+    w = np.array([heat[a:b].mean() for a, b in zip(edges[:-1], edges[1:])])
+    return (w - d_energy / duration) / w
 
 
 def state_dataset(summary: dict, phi: float, eps: float, attrs: dict | None = None,
@@ -129,7 +179,8 @@ def state_dataset(summary: dict, phi: float, eps: float, attrs: dict | None = No
         if name.endswith("_err"):
             meta = Variable(f"standard error of {meta.long_name}", meta.units,
                             f"block-average standard error of {base}")
-        dtype = bool if name in ("steady", "homogeneous") else (np.int64 if name in ("n_particles", "extensions") else float)
+        dtype = (bool if name in ("steady", "homogeneous", "decorrelated")
+                 else np.int64 if name in ("n_particles", "extensions", "ranks") else float)
         data[name] = (("eps", "phi"), np.full((1, 1), value, dtype=dtype), meta.attrs())
     coords = {"eps": ("eps", [float(eps)], {"long_name": "restitution coefficient", "units": "1"}),
               "phi": ("phi", [float(phi)], {"long_name": "packing fraction", "units": "1"})}

@@ -1,0 +1,78 @@
+"""The versioned DEM reference: the simulated Bagnold states the reproduction draws without running LAMMPS.
+
+``src/granflow/data/dem_reference.nc`` (a few kB, in the repository) holds, per (eps, phi), the
+production-box states of the DEM study with their standard errors, flags and protocol, and the
+size study (dims box, phi at its eps). ``snakemake -j2 dem`` regenerates it (rule ``dem_reference``);
+:func:`load` opens it; ``tests/dem/test_reference.py`` checks a short fresh run against it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import lru_cache
+from importlib import resources
+
+import numpy as np
+import xarray as xr
+
+__all__ = ["load", "build", "path", "REFERENCE_VARIABLES"]
+
+#: state variables copied from the production datasets (each with its ``_err``).
+REFERENCE_VARIABLES = ("mu", "pe", "pressure", "temperature", "tau", "tau_kinetic", "tau_contact",
+                       "pressure_kinetic", "pressure_contact", "power_balance", "power_balance_dashpot")
+_FLAGS = ("homogeneous", "steady", "n_particles", "relaxation_strain", "sampled_strain", "wall_time")
+
+
+def path():
+    """Location of the reference file inside the installed package."""
+    return resources.files("granflow") / "data" / "dem_reference.nc"
+
+
+@lru_cache(maxsize=1)
+def load() -> xr.Dataset:
+    """The DEM reference as an in-memory Dataset (dims ``eps``, ``phi``; size study on ``box``).
+
+    ``pe`` is the simulated Bagnold Peclet number Pe_max; ``valid`` marks the steady, homogeneous,
+    size-converged states the verdicts use (docs/dem.md §5, §9).
+    """
+    with resources.as_file(path()) as p, xr.open_dataset(p) as ds:
+        return ds.load()
+
+
+def build(production: Sequence[xr.Dataset], size: xr.Dataset | None) -> xr.Dataset:
+    """The reference from the assembled production datasets (one per eps) and the size study.
+
+    ``valid = steady & homogeneous & size_converged``, where ``size_converged`` comes from the size
+    study at its eps (it is measured there only; the attribute ``size_study_eps`` says so) and is
+    taken for every eps at the same phi.
+    """
+    parts = []
+    for ds in production:
+        keep = [v for name in REFERENCE_VARIABLES for v in (name, f"{name}_err")] + list(_FLAGS)
+        parts.append(ds[[k for k in keep if k in ds]])
+    out = xr.concat(parts, dim="eps", join="outer", combine_attrs="drop_conflicts").sortby("eps")
+    if size is not None:
+        converged = size["size_converged"].reindex(phi=out.phi, fill_value=False)
+        out["size_converged"] = converged.astype(bool)
+        for name in ("mu", "pe"):
+            for suffix in ("", "_err"):
+                by_box = size[f"{name}{suffix}"].rename(phi="phi_size")
+                out[f"{name}{suffix}_by_box"] = by_box
+            out[f"{name}_inf"] = size[f"{name}_inf"].rename(phi="phi_size")
+            out[f"{name}_inf_err"] = size[f"{name}_inf_err"].rename(phi="phi_size")
+        out["homogeneous_by_box"] = size["homogeneous"].rename(phi="phi_size")
+        out["n_particles_by_box"] = size["n_particles"].rename(phi="phi_size")
+        out.attrs["size_study_eps"] = float(size.attrs.get("title", "").split("=")[-1] or np.nan)
+    else:
+        out["size_converged"] = xr.zeros_like(out["mu"], dtype=bool)
+    out["size_converged"].attrs = {"long_name": "production box within 2 errors of the 1/N extrapolation",
+                                   "units": "1", "description": "measured in the size study (attribute size_study_eps)"}
+    valid = out["steady"].fillna(False).astype(bool) & out["homogeneous"].fillna(False).astype(bool) \
+        & out["size_converged"].broadcast_like(out["steady"])
+    out["valid"] = valid.transpose(*out["steady"].dims)
+    out["valid"].attrs = {"long_name": "state used in the verdicts", "units": "1",
+                          "description": "steady, homogeneous and size-converged (docs/dem.md)"}
+    out["n_particles"] = out["n_particles"].fillna(0).astype(np.int64)
+    out.attrs["title"] = "granflow DEM reference: simulated Bagnold states"
+    out.attrs["regenerate"] = "snakemake -j2 dem (rule dem_reference)"
+    return out

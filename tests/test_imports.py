@@ -1,44 +1,9 @@
 """No import cycles: the static import graph (function-level imports included) and a fresh import of every module."""
 
-import ast
 import subprocess
 import sys
-from pathlib import Path
 
-import granflow
-
-PACKAGE = Path(granflow.__file__).resolve().parent
-
-
-def _module_name(path: Path) -> str:
-    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
-    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
-
-
-def _modules() -> dict[str, Path]:
-    return {_module_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
-
-
-def _imports(name: str, path: Path, known: set[str]) -> set[str]:
-    """granflow modules imported anywhere in the file (module level *and* inside functions)."""
-    is_package = path.name == "__init__.py"
-    out = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.Import):
-            targets = [a.name for a in node.names]
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = name.split(".") if is_package else name.split(".")[:-1]
-                base = base[: len(base) - (node.level - 1)]
-                module = ".".join(base + ([node.module] if node.module else []))
-            else:
-                module = node.module or ""
-            # `from package import submodule` imports the submodule
-            targets = [f"{module}.{a.name}" if f"{module}.{a.name}" in known else module for a in node.names]
-        else:
-            continue
-        out.update(t for t in targets if t in known and t != name)
-    return out
+from granflow.pipeline.hashes import import_graph, package_modules
 
 
 def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
@@ -79,8 +44,7 @@ def test_cycle_detector_finds_a_cycle():
 
 
 def test_the_import_graph_has_no_cycle_even_through_function_level_imports():
-    modules = _modules()
-    graph = {name: _imports(name, path, set(modules)) for name, path in modules.items()}
+    graph = import_graph()
     # module-level and function-level imports are both edges
     assert "granflow.presets" in graph["granflow.gitt.rheology"] and "granflow.domain" in graph["granflow.api"]
     assert "granflow.registry" in graph["granflow.domain"]
@@ -89,14 +53,13 @@ def test_the_import_graph_has_no_cycle_even_through_function_level_imports():
 
 def test_the_table_of_settings_is_a_leaf():
     """granflow.presets imports no model code: everything may import it at module level."""
-    modules = _modules()
-    deps = _imports("granflow.presets", modules["granflow.presets"], set(modules))
+    deps = import_graph()["granflow.presets"]
     assert deps <= {"granflow.mct.statics", "granflow.mct"}
 
 
 def test_every_module_imports_first_in_a_fresh_interpreter():
     """Each module imported first (granflow.* purged from sys.modules before each): a cycle would raise."""
-    names = [n for n in _modules() if not n.endswith("__main__")]
+    names = [n for n in package_modules() if not n.endswith("__main__")]
     code = (
         "import importlib, sys\n"
         f"names = {names!r}\n"

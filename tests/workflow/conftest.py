@@ -10,11 +10,13 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 
 
-def run_snakemake(workdir: Path, *args: str, configfiles=(), timeout: int = 600) -> subprocess.CompletedProcess:
+def run_snakemake(workdir: Path, *args: str, configfiles=(), timeout: int = 600,
+                  env: dict | None = None) -> subprocess.CompletedProcess:
     """``python -m snakemake`` on the repo Snakefile with ``workdir`` as working directory.
 
     ``config.yaml`` is copied into ``workdir`` (the ``configfile:`` directive resolves
-    relative to it); extra ``configfiles`` are merged over it with absolute paths.
+    relative to it); extra ``configfiles`` are merged over it with absolute paths; ``env`` replaces the
+    environment (e.g. a ``PYTHONPATH`` to an edited copy of the package).
     """
     workdir.mkdir(parents=True, exist_ok=True)
     shutil.copy(REPO / "config.yaml", workdir / "config.yaml")
@@ -22,7 +24,7 @@ def run_snakemake(workdir: Path, *args: str, configfiles=(), timeout: int = 600)
     if configfiles:
         cmd += ["--configfile", str(workdir / "config.yaml"), *(str(Path(c).resolve()) for c in configfiles)]
     cmd += list(args)
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL)
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL, env=env)
 
 
 def job_counts(stdout: str) -> dict[str, int]:

@@ -7,12 +7,14 @@ tested in test_gitt_scenes.py.)
 """
 
 import json
+import os
+import shutil
 
 import numpy as np
 import pytest
 import xarray as xr
 
-from .conftest import PROVENANCE, REPO, run_snakemake
+from .conftest import PROVENANCE, REPO, job_counts, run_snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -138,3 +140,45 @@ def test_result_files_get_the_permissions_of_the_umask(gitt_run):
     os.umask(mask)
     files = list((gitt_run / "results").rglob("*.nc"))
     assert files and {stat.S_IMODE(p.stat().st_mode) for p in files} == {0o666 & ~mask}
+
+
+def _rerun_after_edit(gitt_run, tmp_path, edited):
+    """The rules ``snakemake -n`` schedules on the finished run once ``edited`` (package files) get a line
+    appended in a copy of the package, beyond what it schedules with the unedited copy."""
+    import granflow
+
+    src = tmp_path / "src"
+    shutil.copytree(os.path.dirname(granflow.__file__), src / "granflow",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    targets = [f"results/figures/{s}.png" for s in SCENES]
+
+    def scheduled():
+        result = run_snakemake(gitt_run, "-n", *targets, configfiles=[TEST_CONFIG], env=env)
+        assert result.returncode == 0, result.stderr[-3000:]
+        out = result.stdout + result.stderr
+        return set() if "Nothing to be done" in out else set(job_counts(result.stdout))
+
+    baseline = scheduled()
+    for rel in edited:
+        with open(src / "granflow" / rel, "a") as f:
+            f.write("# edited\n")
+    return scheduled() - baseline
+
+
+GITT_JOBS = {"gitt_bagnold_full", "gitt_bagnold_kernel", "gitt_fixed_pe_full", "gitt_assemble"}
+
+
+def test_editing_the_enskog_stress_reruns_the_gitt_jobs(gitt_run, tmp_path):
+    """gitt/stress.py imports the sheared Enskog stress: an edit there reruns every GITT job."""
+    assert GITT_JOBS <= _rerun_after_edit(gitt_run, tmp_path, ["kinetic/sheared_enskog.py"])
+
+
+def test_editing_the_gitt_stress_reruns_gitt_not_mct_or_gas_models(gitt_run, tmp_path):
+    rerun = _rerun_after_edit(gitt_run, tmp_path, ["gitt/stress.py"])
+    assert GITT_JOBS | {"figure_figPhi", "figure_figPeSto"} <= rerun
+    assert not {"mct_quiescent", "kinetic_model", "figure_quiescent_correlators"} & rerun
+
+
+def test_editing_a_drawing_module_reruns_its_figures_only(gitt_run, tmp_path):
+    assert _rerun_after_edit(gitt_run, tmp_path, ["plotting/mct.py"]) == {"figure_quiescent_correlators"}

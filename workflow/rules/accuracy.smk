@@ -5,8 +5,7 @@ ACCURACY = config.get("accuracy", {})
 ACCURACY_PARTS = ACCURACY.get("parts", {"time_grid": ["points_per_block", "grid_m", "q_cutoff", "pe_max_rtol"],
                                         "tolerances": ["h0", "rtol", "decay_threshold"]})
 ACCURACY_STUDY = {k: v for k, v in ACCURACY.items() if k not in ("parts", "gas", "presets_compared")}
-ACCURACY_CODE = code_hash("accuracy.py", "presets.py", "gitt/rheology.py", "gitt/bagnold.py", "gitt/stress.py",
-                          "gitt/correlators.py", "gitt/kernel.py", "mct/timedoubling.py", "mct/kernels.py")
+ACCURACY_CODE = CODE("accuracy_run.py")
 
 
 rule accuracy:
@@ -104,7 +103,7 @@ rule accuracy_gas:
     params:
         mode="gas",
         gas=ACCURACY.get("gas", {}),
-        code=code_hash("accuracy.py", "transitions.py", *GAS_MODEL_CODE),
+        code=CODE("accuracy_run.py", *GAS_MODEL_MODULES),
     log:
         "results/logs/accuracy/gas.log",
     benchmark:
@@ -125,7 +124,7 @@ rule figure_accuracy_pareto:
         pdf="results/figures/accuracy_pareto.pdf",
     params:
         draw="accuracy.pareto",
-        code=code_hash("plotting/accuracy.py", "plotting/base.py", "plotting/figure.py"),
+        code=CODE("figure.py", draw_module("accuracy")),
     log:
         "results/logs/figures/accuracy_pareto.log",
     localrule: True
@@ -143,7 +142,7 @@ rule figure_accuracy_gas:
         pdf="results/figures/accuracy_gas.pdf",
     params:
         draw="accuracy.gas_scan",
-        code=code_hash("plotting/accuracy.py", "plotting/base.py", "plotting/figure.py"),
+        code=CODE("figure.py", draw_module("accuracy")),
     log:
         "results/logs/figures/accuracy_gas.log",
     localrule: True

@@ -15,7 +15,7 @@ rule master_curve:
     params:
         phi=lambda wc: SCENES[wc.scene].phi.tolist(),
         settings=dict(config.get("master_curve") or {}),
-        code=code_hash(*ANALYSIS_CODE),
+        code=CODE("master_curve.py"),
     log:
         "results/logs/master_curve/{scene}/{stem}.log",
     benchmark:
@@ -37,7 +37,7 @@ rule toy_model_fit:
     params:
         phi=lambda wc: SCENES[wc.scene].phi.tolist(),
         fit=lambda wc: dict(SCENES[wc.scene].fit),
-        code=code_hash(*ANALYSIS_CODE),
+        code=CODE("toy_model_fit.py"),
     log:
         "results/logs/toy_model_fit/{scene}.log",
     benchmark:
@@ -56,7 +56,7 @@ rule liquid_gas_transition:
         gf_scenes.liquid_gas_path(),
     params:
         stems=list(LIQUID_GAS_INPUTS),
-        code=code_hash(*ANALYSIS_CODE),
+        code=CODE("liquid_gas_transition.py"),
     log:
         "results/logs/liquid_gas_transition.log",
     benchmark:

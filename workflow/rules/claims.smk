@@ -20,7 +20,7 @@ rule claims:
         conventions=list((config.get("claims") or {}).get("conventions", ["paper", "consistent"])),
         settings=[k for k in CLAIMS_INPUTS if k.startswith("setting_")],
         reconstructions=LIQUID_GAS_NAMES,
-        code=code_hash("claims.py", "io.py", "gitt/bagnold.py", "analysis/liquid_gas.py"),
+        code=CODE("claims.py"),
     log:
         "results/logs/claims.log",
     benchmark:

@@ -1,27 +1,22 @@
 # Helpers shared by the rules: scene config -> inputs, grids and code hashes.
 # Keep this cheap: it runs at every parse (no model evaluation here).
-import hashlib
-import importlib.util
 from pathlib import Path
 
 from granflow import scenes as gf_scenes
+from granflow.pipeline.hashes import CodeHashes, draw_module, model_module
 
 SCENES = gf_scenes.load_scenes(config)
 GAS_MODELS = [m for m in gf_scenes.GAS_MODELS if m in config["models"]]
-_PKG_DIR = Path(importlib.util.find_spec("granflow").submodule_search_locations[0])
+
+#: The rerun hash of a job (params `code`): the modules its script imports, their import closure, and the
+#: modules it loads by name (granflow.pipeline.hashes; `exclude=` leaves code out on purpose, with a reason).
+CODE = CodeHashes(Path(workflow.basedir) / "workflow" / "scripts")
+GAS_MODEL_MODULES = [model_module(m) for m in GAS_MODELS]
 
 
-#: Package sources the gas-model datasets depend on (an edit reruns their jobs).
-GAS_MODEL_CODE = ("kinetic/*.py", "api.py", "contact.py", "inelasticity.py", "variables.py", "io.py")
-
-
-def code_hash(*relpaths):
-    """SHA-256 of package source files (params: an edit of the code reruns the job)."""
-    digest = hashlib.sha256()
-    for rel in relpaths:
-        for path in sorted(_PKG_DIR.glob(rel)):
-            digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
+def code_hash(*modules):
+    """The hash of a set of modules (e.g. ``CODE.modules(...)``), as a rule param."""
+    return CODE.digest(modules)
 
 
 def model_grid(model):
@@ -49,10 +44,6 @@ def transitions_settings():
 # --- GITT (gitt.smk) ------------------------------------------------------------------------
 
 GITT_DATASETS = gf_scenes.gitt_datasets(config)
-
-#: Package sources the GITT datasets depend on (an edit reruns their jobs).
-GITT_CODE = ("gitt/*.py", "mct/*.py", "bagnold.py", "parallel.py", "contact.py", "inelasticity.py",
-             "variables.py", "api.py", "io.py")
 
 
 def gitt_slab_settings(stem, slab):
@@ -93,7 +84,6 @@ TOY_FIT_SCENES = [s.name for s in SCENES.values() if s.analysis == "toy_model_fi
 CLAIMS_INPUTS = gf_scenes.claims_inputs(config) if config.get("claims") else {}
 #: the Bagnold datasets (full equations) whose maxima of mu are the liquid-gas transitions, by stem
 LIQUID_GAS_INPUTS = gf_scenes.liquid_gas_inputs(config)
-ANALYSIS_CODE = ("analysis/*.py", "io.py")
 
 
 def all_targets():

@@ -5,11 +5,13 @@
 from granflow.dem import study as gf_dem
 
 DEM = config.get("dem", {})
-#: Sources of a simulation (an edit reruns LAMMPS) and of the analysis of its raw series (an edit
-#: reruns only the assembly). The shear-rate estimate (gitt/bagnold.py) is left out on purpose: it
-#: only sets the unit of temperature of a Bagnold state.
-DEM_RUN_CODE = ("dem/engine.py", "dem/contact.py", "dem/shear.py", "mct/dynamics.py")
-DEM_ANALYSIS_CODE = ("dem/sampling.py", "dem/steady_state.py", "dem/comparison.py", "io.py", "variables.py")
+#: Modules of a simulation (an edit reruns LAMMPS) and of the analysis of its raw series (an edit
+#: reruns only the assembly), derived from the scripts' imports. Left out of a run on purpose: the
+#: analysis of the raw series (re-done by dem_assemble) and the shear-rate estimate (gitt/bagnold.py:
+#: it only sets the unit of temperature of a Bagnold state).
+DEM_RUN_EXCLUDED = ("granflow.dem.steady_state", "granflow.gitt.bagnold")
+DEM_RUN_CODE = CODE.modules("dem_run.py", exclude=DEM_RUN_EXCLUDED)
+DEM_ANALYSIS_CODE = CODE.modules("dem_assemble.py", "dem_compare.py")
 
 
 rule dem:
@@ -118,7 +120,7 @@ rule figure_dem_vs_models:
         eps="[0-9.]+",
     params:
         draw="dem.vs_models",
-        code=code_hash("plotting/dem.py", "plotting/base.py", "plotting/figure.py"),
+        code=CODE("figure.py", draw_module("dem.vs_models")),
     log:
         "results/logs/figures/dem_vs_models_eps{eps}.log",
     localrule: True

@@ -19,7 +19,7 @@ for _scene in SCENES.values():
         params:
             scene=_scene.name,
             scene_config=config["scenes"][_scene.name],
-            code=code_hash("plotting/*.py", "scenes.py", "gitt/bagnold.py"),
+            code=CODE("figure.py", draw_module(_scene.draw)),
         log:
             f"results/logs/figures/{_scene.name}.log",
         localrule: True

@@ -16,7 +16,7 @@ for _run, _effect in sorted({(d.run, d.effect) for d in GITT_DATASETS.values()})
             slab=r"\d+",
         params:
             job=_slab_params(_run, _effect),
-            code=code_hash(*GITT_CODE),
+            code=CODE("gitt_slab.py", model_module("gitt")),
         log:
             f"results/logs/gitt_{_run}_{_effect}/{{tail}}/slab{{slab}}.log",
         benchmark:
@@ -39,7 +39,7 @@ rule gitt_assemble:
         stem=r"[^/]+",
     params:
         dataset=lambda wc: gitt_dataset_settings(f"{wc.run}/{wc.stem}"),
-        code=code_hash("io.py", "slabs.py"),
+        code=CODE("gitt_assemble.py"),
     log:
         "results/logs/gitt_assemble/{run}/{stem}.log",
     threads: 1

@@ -7,7 +7,7 @@ rule kinetic_model:
         "results/kinetic/{model}.nc",
     params:
         grid=lambda wc: model_grid(wc.model),
-        code=code_hash(*GAS_MODEL_CODE),
+        code=lambda wc: CODE("kinetic_model.py", model_module(wc.model)),
     log:
         "results/logs/kinetic_model/{model}.log",
     benchmark:
@@ -23,7 +23,7 @@ rule transitions:
         "results/kinetic/transitions.nc",
     params:
         settings=transitions_settings(),
-        code=code_hash("transitions.py", *GAS_MODEL_CODE),
+        code=CODE("transitions.py", *GAS_MODEL_MODULES),
     log:
         "results/logs/transitions.log",
     benchmark:

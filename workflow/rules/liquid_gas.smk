@@ -10,7 +10,6 @@ LIQUID_GAS = config.get("liquid_gas") or {}
 LIQUID_GAS_NAMES = list(LIQUID_GAS.get("reconstructions", []))
 #: extra reconstruction sets with their own accuracy (e.g. the costly two-time kernel), not in `all`
 LIQUID_GAS_EXTRA = dict(LIQUID_GAS.get("extra") or {})
-LIQUID_GAS_CODE = GITT_CODE
 
 
 def liquid_gas_settings(name=None, extra=None):
@@ -41,7 +40,7 @@ rule mu_decomposition:
         "results/gitt/mu_decomposition.nc",
     params:
         job=liquid_gas_settings(),
-        code=code_hash(*LIQUID_GAS_CODE),
+        code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/mu_decomposition.log",
     benchmark:
@@ -59,7 +58,7 @@ rule reconstruction:
         reconstruction="|".join(LIQUID_GAS_NAMES) or "no_reconstruction",
     params:
         job=lambda wc: liquid_gas_settings(wc.reconstruction),
-        code=code_hash(*LIQUID_GAS_CODE),
+        code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/reconstruction_{reconstruction}.log",
     benchmark:
@@ -77,7 +76,7 @@ rule reconstruction_extra:
         extra="|".join(LIQUID_GAS_EXTRA) or "no_extra",
     params:
         job=lambda wc: liquid_gas_settings(wc.reconstruction, wc.extra),
-        code=code_hash(*LIQUID_GAS_CODE),
+        code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/reconstruction_{extra}_{reconstruction}.log",
     benchmark:
@@ -104,7 +103,7 @@ rule reconstructions_extra:
         extra="|".join(LIQUID_GAS_EXTRA) or "no_extra",
     params:
         job={"step": "assemble"},
-        code=code_hash("gitt/reconstructions.py", "analysis/*.py", "io.py"),
+        code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/reconstructions_{extra}.log",
     threads: 1
@@ -131,7 +130,7 @@ rule reconstructions:
         "results/gitt/reconstructions.nc",
     params:
         job={"step": "assemble"},
-        code=code_hash("gitt/reconstructions.py", "analysis/*.py", "io.py"),
+        code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/reconstructions.log",
     threads: 1
@@ -146,7 +145,7 @@ rule liquid_gas_flow_curves:
         "results/gitt/reconstructions_flow.nc",
     params:
         job={"step": "flow", **liquid_gas_flow_settings()} if LIQUID_GAS.get("flow") else {},
-        code=code_hash(*LIQUID_GAS_CODE, "analysis/*.py"),
+        code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/reconstructions_flow.log",
     benchmark:
@@ -180,7 +179,7 @@ for _name, _draw, _inputs in _FIGURES:
             pdf=gf_scenes.figure_path(_name, "pdf"),
         params:
             draw=f"liquid_gas.{_draw}",
-            code=code_hash("plotting/liquid_gas.py", "plotting/base.py", "plotting/figure.py"),
+            code=CODE("figure.py", draw_module("liquid_gas")),
         log:
             f"results/logs/figures/{_name}.log",
         localrule: True

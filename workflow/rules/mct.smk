@@ -1,7 +1,5 @@
 # Quiescent granular MCT correlators (docs/physics.md §4.1): one job for the (eps, phi) of every MCT scene.
 
-MCT_CODE = ("mct/*.py", "api.py", "contact.py", "inelasticity.py", "variables.py", "io.py")
-
 
 rule mct_quiescent:
     """Phi_q(t) of the quiescent granular MCT at every (eps, phi) the MCT scenes ask for."""
@@ -9,7 +7,7 @@ rule mct_quiescent:
         gf_scenes.mct_path(),
     params:
         grid=gf_scenes.mct_grid(config),
-        code=code_hash(*MCT_CODE),
+        code=CODE("mct_quiescent.py", model_module("mct")),
     log:
         "results/logs/mct_quiescent.log",
     benchmark:

@@ -8,7 +8,8 @@ import json
 
 import numpy as np
 
-import granflow
+from granflow.api import evaluate
+from granflow.bagnold import bagnold
 from granflow.io import write_dataset
 from granflow.progress import configure_logging
 
@@ -31,7 +32,7 @@ def main(smk) -> None:
              phi.size, phi.tolist(), scheduler, threads, options)
     common = dict(effect=job["effect"], scheduler=scheduler, num_workers=threads)
     if job["run"] == "bagnold":
-        ds = granflow.bagnold("gitt", phi, [eps], pe_max_rtol=rtol, **common, **options)
+        ds = bagnold("gitt", phi, [eps], pe_max_rtol=rtol, **common, **options)
         title = f"granflow GITT Bagnold points, effect {job['effect']}, eps = {eps:g}"
     elif job["run"] == "flow_curve":
         from granflow.gitt.flowcurve import flow_curves
@@ -46,7 +47,7 @@ def main(smk) -> None:
                          pe_rtol=rtol, scheduler=scheduler, num_workers=threads)
         title = f"granflow GITT flow curves mu(Pe) below the Bagnold point, effect {job['effect']}, eps = {eps:g}"
     else:
-        ds = granflow.evaluate("gitt", phi, [eps], np.asarray(job["pe"]), keep_correlators=job["correlators"],
+        ds = evaluate("gitt", phi, [eps], np.asarray(job["pe"]), keep_correlators=job["correlators"],
                                **common, **options)
         title = f"granflow GITT at fixed Pe {job['pe']}, effect {job['effect']}, eps = {eps:g}"
     ds.attrs.update(title=title, gitt_run=job["run"], gitt_accuracy=json.dumps(job["accuracy"], sort_keys=True),

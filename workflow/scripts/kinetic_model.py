@@ -4,7 +4,7 @@ import time
 
 import numpy as np
 
-import granflow
+from granflow.api import sweep
 from granflow.io import write_dataset
 from granflow.presets import CLOSED_FORM
 from granflow.progress import configure_logging
@@ -15,7 +15,7 @@ grid = snakemake.params.grid  # noqa: F821
 phi, eps = np.asarray(grid["phi"]), np.asarray(grid["eps"])
 log.info("model %s: %d phi x %d eps x conventions %s", model, phi.size, eps.size, grid["conventions"])
 start = time.perf_counter()
-ds = granflow.sweep(model, phi, eps, conventions=grid["conventions"])
+ds = sweep(model, phi, eps, conventions=grid["conventions"])
 ds.attrs["title"] = f"granflow gas model {model}: every convention and variant on the (eps, phi) grid"
 ds.attrs.update(CLOSED_FORM)  # no numerical knob: accuracy_preset none
 log.info("evaluated %s in %.2f s: %s", model, time.perf_counter() - start, dict(ds.sizes))

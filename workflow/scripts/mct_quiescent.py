@@ -2,7 +2,7 @@
 
 import numpy as np
 
-import granflow
+from granflow.api import evaluate
 from granflow.io import write_dataset
 from granflow.mct.model import label_elastic
 from granflow.progress import configure_logging
@@ -14,7 +14,7 @@ if isinstance(accuracy.get("grid"), list):
     accuracy["grid"] = tuple(accuracy["grid"])
 phi, d = np.asarray(grid["phi"]), np.asarray(grid["d"])
 log.info("quiescent MCT: phi %s x d %s, settings %s", phi.tolist(), d.tolist(), accuracy)
-ds = label_elastic(granflow.evaluate("mct", phi=phi, d=d, **accuracy), grid["elastic_d"])
+ds = label_elastic(evaluate("mct", phi=phi, d=d, **accuracy), grid["elastic_d"])
 ds.attrs["title"] = "granflow quiescent granular MCT correlators (scene quiescent_correlators)"
 log.info("statuses %s", dict(zip(*np.unique(ds["status"].values, return_counts=True))))
 write_dataset(ds, snakemake.output[0], config=grid,  # noqa: F821

@@ -17,22 +17,9 @@ import xarray as xr
 from .domain import check_options, check_point
 from .inelasticity import CONVENTIONS, resolve_d
 from .registry import MODELS, evaluator as _evaluator, model_variants, register  # noqa: F401 (public API)
+from .variables import coordinate_attrs  # noqa: F401 (public API)
 
 __all__ = ["evaluate", "sweep", "register", "MODELS", "model_variants", "coordinate_attrs", "label_grid"]
-
-
-def coordinate_attrs() -> dict[str, dict[str, str]]:
-    """CF attributes of the shared coordinates."""
-    return {
-        "phi": {"units": "1", "long_name": "packing fraction", "description": "phi = (pi/6) n sigma^3"},
-        "eps": {"units": "1", "long_name": "restitution coefficient", "description": "normal restitution coefficient epsilon"},
-        "d": {"units": "1", "long_name": "inelasticity 1 - eps", "description": "d = 1 - eps, the near-elastic parameter (1 - eps^2 = d (2 - d))"},
-        "pe": {"units": "1", "long_name": "Peclet number", "description": "Pe = gammadot / omega_c"},
-        "ratio": {"units": "1", "long_name": "Pe / Pe_max",
-                  "description": "Peclet number over the Bagnold Pe_max of the same (phi, eps); 1 is the Bagnold point"},
-        "convention": {"long_name": "gas-model normalisation", "description": "paper: printed formulas with NaN typos fixed; consistent: sqrt(2) normalisation fixed (docs/physics.md §A)"},
-        "variant": {"long_name": "model variant", "description": "model-specific variant (see the variable descriptions)"},
-    }
 
 
 def label_grid(ds: xr.Dataset, phi: np.ndarray, d: np.ndarray) -> xr.Dataset:

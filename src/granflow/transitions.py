@@ -23,9 +23,9 @@ import xarray as xr
 from scipy.optimize import brentq, minimize_scalar
 
 from . import presets
-from .api import MODELS, coordinate_attrs, model_variants
+from .api import MODELS, model_variants
 from .inelasticity import CONVENTIONS, check_convention
-from .variables import Variable
+from .variables import Variable, coordinate_attrs
 
 __all__ = ["GAS_MODELS", "gas_cases", "mu_function", "find_minima", "threshold", "gas_transitions"]
 

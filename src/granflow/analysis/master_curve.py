@@ -40,7 +40,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..api import coordinate_attrs
+from ..variables import coordinate_attrs
 from .fitting import FitResult, log_spacing_weights, weighted_fit
 
 __all__ = [

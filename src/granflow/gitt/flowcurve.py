@@ -11,10 +11,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..api import coordinate_attrs
 from ..inelasticity import one_minus_eps2
 from ..parallel import map_points
-from ..variables import Variable
+from ..variables import Variable, coordinate_attrs
 from .bagnold import bagnold_chain, bagnold_point, pe_max_tolerance, phi_chains
 from .rheology import Accuracy, point
 from .switches import Switches

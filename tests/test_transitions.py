@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from granflow.contact import chi_cs
+from granflow.hard_spheres import chi_cs
 from granflow.kinetic import dilute_elastic as de
 from granflow.transitions import boundary_crossing, find_minima, gas_transitions, mu_function, threshold
 

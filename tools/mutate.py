@@ -120,7 +120,7 @@ MUTATIONS = (
     # ---- statics, contact value, Bagnold balance
     Mutation("sprime_s_power", "mct/statics.py", "return n * dc * s * s", "return n * dc * s", (STRESS, "tests/mct/test_statics.py"),
              "S' = n c' S^2 -> n c' S"),
-    Mutation("chi_cs_power", "contact.py", "return (1.0 - 0.5 * phi) / (1.0 - phi) ** 3", "return (1.0 - 0.5 * phi) / (1.0 - phi) ** 2",
+    Mutation("chi_cs_power", "hard_spheres.py", "return (1.0 - 0.5 * phi) / (1.0 - phi) ** 3", "return (1.0 - 0.5 * phi) / (1.0 - phi) ** 2",
              (DYN,), "Carnahan-Starling chi: (1-phi)^3 -> (1-phi)^2"),
     Mutation("gamma_d_third", "gitt/bagnold.py", "gamma_d = one_minus_eps2(d) / 3.0", "gamma_d = one_minus_eps2(d) / 2.0",
              ("tests/gitt/test_bagnold.py::test_enskog_effect_is_closed_form_and_solves_nothing",),

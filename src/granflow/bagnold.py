@@ -15,7 +15,7 @@ import numpy as np
 import xarray as xr
 
 from .api import evaluate, label_grid
-from .contact import chi_cs
+from .hard_spheres import chi_cs
 from .domain import check_options, check_point
 from .parallel import map_points
 from .presets import PRESETS, resolve

@@ -277,7 +277,7 @@ def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None
     if model in _GAS:
         allowed = {"convention", "variant"}
     elif model == "mct":
-        from .contact import CLOSURES
+        from .hard_spheres import CLOSURES
         from .mct.timedoubling import SolverSettings
 
         allowed = {"grid", "closure", "convention", "preset"} | set(SolverSettings.__dataclass_fields__)

@@ -5,7 +5,7 @@ import pytest
 from scipy import integrate, special
 
 from granflow.analysis import timescale as ts
-from granflow.contact import chi
+from granflow.hard_spheres import chi
 from granflow.mct import statics
 from granflow.mct.dynamics import collision_frequency
 

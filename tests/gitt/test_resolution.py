@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from granflow.contact import chi
+from granflow.hard_spheres import chi
 from granflow.gitt.resolution import Resolution, sound_quality
 from granflow.gitt.rheology import Accuracy, point
 from granflow.mct.statics import grid_from_name

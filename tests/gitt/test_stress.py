@@ -6,7 +6,7 @@ from scipy.integrate import quad
 
 from granflow.mct import statics
 from granflow.gitt.stress import enskog_viscosity, tau_enskog, bare_pressure
-from granflow.contact import chi_cm, chi_cs
+from granflow.hard_spheres import chi_cm, chi_cs
 
 
 def test_dilute_vertex_of_the_stress_integrand():

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import granflow
-from granflow.contact import chi_cs
+from granflow.hard_spheres import chi_cs
 from granflow.kinetic import dilute_elastic as de
 
 SQRT_PI = np.sqrt(np.pi)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import granflow
-from granflow.contact import chi_cs
+from granflow.hard_spheres import chi_cs
 from granflow.kinetic import sheared_enskog as se
 
 PHI = np.linspace(1e-4, 0.6, 61)

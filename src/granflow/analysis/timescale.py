@@ -63,7 +63,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..contact import chi as contact_value
+from ..hard_spheres import chi as contact_value
 from ..gitt.kernel import advection_factor as gitt_advection_factor
 from ..gitt.stress import bare_pressure, enskog_viscosity
 from ..mct import statics
@@ -264,7 +264,7 @@ def inertial_number(pe, phi, pressure, *, chi=None, closure="clisby_mccoy"):
     pressure : array_like
         Reduced pressure ``P-bar = P/(nT)`` (dimensionless).
     chi : array_like, optional
-        Contact value in ``omega_c``; by default ``granflow.contact.chi(phi, closure)``.
+        Contact value in ``omega_c``; by default ``granflow.hard_spheres.chi(phi, closure)``.
     closure : str
         Closure used when ``chi`` is not given.
 

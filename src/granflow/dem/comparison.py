@@ -23,7 +23,7 @@ import numpy as np
 import xarray as xr
 
 from ..analysis.liquid_gas import locate_maximum
-from ..contact import chi_cs
+from ..hard_spheres import chi_cs
 from ..io import read_dataset
 
 __all__ = ["REGIMES", "model_curves", "extrema", "model_distance", "comparison_table"]

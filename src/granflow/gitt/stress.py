@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..contact import chi as contact_value
+from ..hard_spheres import chi as contact_value
 from ..kinetic.sheared_enskog import coefficients
 from ..mct import statics
 from .correlators import ShearedSolve

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..contact import chi_cs
+from ..hard_spheres import chi_cs
 from ..inelasticity import one_minus_eps2
 from ..variables import grid_dataset
 from . import sheared_enskog as see

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..contact import chi_cs
+from ..hard_spheres import chi_cs
 from ..inelasticity import check_convention, one_minus_eps2
 from ..variables import Variable, grid_dataset
 

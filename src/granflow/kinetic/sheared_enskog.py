@@ -35,7 +35,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..contact import chi_cs
+from ..hard_spheres import chi_cs
 from ..inelasticity import check_convention, one_minus_eps2
 from ..variables import Variable, grid_dataset
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import spherical_jn
 
-from ..contact import chi as contact_value
+from ..hard_spheres import chi as contact_value
 
 __all__ = ["collision_frequency", "enskog_damping", "sound_frequency_squared", "solver_coefficients"]
 

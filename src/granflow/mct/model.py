@@ -98,7 +98,7 @@ def evaluate(phi, d, grid=None, closure: str = "carnahan_starling", pe=None, con
     grid : str, statics.Grid or (M, dq)
         Wavenumber grid, default that of the preset (standard: M = 100, dq = 0.4).
     closure : str
-        Contact value chi in omega_c (``granflow.contact.chi``), default Carnahan-Starling.
+        Contact value chi in omega_c (``granflow.hard_spheres.chi``), default Carnahan-Starling.
     pe : ignored unless given
         Shear is not part of this model (quiescent); a Peclet number raises ValueError.
     convention : ignored

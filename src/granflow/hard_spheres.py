@@ -1,4 +1,6 @@
-"""Contact value chi(phi) of the pair correlation function of hard spheres.
+"""Hard-sphere structure: the contact value chi(phi) of the pair correlation function.
+
+(The contact *law* of the simulated soft spheres is :mod:`granflow.dem.contact`.)
 
 Two closures:
 

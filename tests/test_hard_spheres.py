@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from granflow.contact import chi, chi_cm, chi_cs, chi_series_coefficients
+from granflow.hard_spheres import chi, chi_cm, chi_cs, chi_series_coefficients
 
 
 def test_carnahan_starling_closed_form_and_virial_start():
@@ -53,7 +53,7 @@ def test_closure_switch():
 def test_pade_coefficients_agree_with_scipy(m, n):
     from scipy.interpolate import pade
 
-    from granflow.contact import pade_coefficients
+    from granflow.hard_spheres import pade_coefficients
 
     c = chi_series_coefficients()
     p, q = pade_coefficients(c, m, n)
@@ -66,7 +66,7 @@ def test_pade_coefficients_of_the_exponential_series():
     # Pade[1/1] of exp(x) is (1 + x/2)/(1 - x/2), independent of the library
     from math import factorial
 
-    from granflow.contact import pade_coefficients
+    from granflow.hard_spheres import pade_coefficients
 
     p, q = pade_coefficients([1.0 / factorial(j) for j in range(3)], 1, 1)
     np.testing.assert_allclose(p, [1.0, 0.5])

@@ -46,7 +46,6 @@ evaluated in their own Bagnold state and the quiescent MCT has no shear: both re
 
 from __future__ import annotations
 
-import math
 import numbers
 from dataclasses import dataclass
 from typing import Mapping
@@ -54,17 +53,14 @@ from typing import Mapping
 import numpy as np
 
 from .errors import InputError, OptionError, check_choice
+from .hard_spheres import PHI_CLOSE_PACKED, PHI_RCP
 
 __all__ = ["PHI_RCP", "PHI_CLOSE_PACKED", "PHI_MIN_REDUCED", "Domain", "DOMAINS", "InputError", "OptionError", "real_values",
            "check_phi", "check_restitution", "check_pe", "check_point", "check_choice", "check_flag",
            "check_options", "domain_table"]
 
-#: random close packing of monodisperse (frictionless) hard spheres: the densest disordered state.
-PHI_RCP = 0.64
 #: smallest phi of the models reduced by the shear rate (T/(sigma gammadot)^2 ~ phi^-2 stays in float64).
 PHI_MIN_REDUCED = 1e-100
-#: pi / (3 sqrt 2): the densest packing of equal spheres (fcc/hcp).
-PHI_CLOSE_PACKED = math.pi / (3.0 * math.sqrt(2.0))
 
 
 @dataclass(frozen=True)

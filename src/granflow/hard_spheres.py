@@ -14,11 +14,18 @@ Two closures:
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["chi_cs", "chi_cm", "chi", "CLOSURES", "REDUCED_VIRIAL_COEFFICIENTS"]
+__all__ = ["PHI_RCP", "PHI_CLOSE_PACKED", "chi_cs", "chi_cm", "chi", "CLOSURES", "REDUCED_VIRIAL_COEFFICIENTS"]
+
+#: random close packing of monodisperse (frictionless) hard spheres: the densest disordered state
+#: (the limits of every model, docs/domain.md).
+PHI_RCP = 0.64
+#: pi / (3 sqrt 2): the densest packing of equal spheres (fcc/hcp).
+PHI_CLOSE_PACKED = math.pi / (3.0 * math.sqrt(2.0))
 
 #: Reduced virial coefficients B_k / B_2**(k-1) of hard spheres, k = 3..10
 #: (B3, B4 exact; B5..B10 from Clisby & McCoy 2006), as quoted in docs/physics.md §4.8.

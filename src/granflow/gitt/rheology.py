@@ -20,7 +20,7 @@ import numpy as np
 import xarray as xr
 
 from .. import presets
-from ..domain import PHI_RCP
+from ..hard_spheres import PHI_RCP
 from ..mct.dynamics import collision_frequency
 from ..mct.statics import grid_from_name
 from ..mct.timedoubling import SolverSettings, shared_times

@@ -51,10 +51,12 @@ def test_the_import_graph_has_no_cycle_even_through_function_level_imports():
     assert _cycles(graph) == []
 
 
-def test_the_table_of_settings_is_a_leaf():
-    """granflow.presets imports no model code: everything may import it at module level."""
-    deps = import_graph()["granflow.presets"]
-    assert deps <= {"granflow.mct.statics", "granflow.mct"}
+def test_the_table_of_settings_and_the_grids_are_leaves():
+    """granflow.presets imports no model code (only the grids, which import nothing of granflow): everything
+    may import them at module level."""
+    graph = import_graph()
+    assert graph["granflow.presets"] == {"granflow.grids"}
+    assert graph["granflow.grids"] == set()
 
 
 def test_every_module_imports_first_in_a_fresh_interpreter():

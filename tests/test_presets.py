@@ -5,12 +5,12 @@ import inspect
 import numpy as np
 import pytest
 
-from granflow import presets
+from granflow import grids, presets
 from granflow.accuracy import presets_dataset
 from granflow.bagnold import bagnold as bagnold_api
 from granflow.gitt.bagnold import bagnold_point, pe_max_tolerance
 from granflow.gitt.rheology import Accuracy, to_accuracy
-from granflow.mct.statics import grid_from_name
+from granflow.grids import grid_from_name
 from granflow.mct.timedoubling import SolverSettings
 
 
@@ -138,9 +138,9 @@ def test_options_for_evaluate_bagnold_and_config():
 
 def test_scale_grid_and_presets_dataset():
     spec = {"start": 0.002, "stop": 0.6, "num": 300}
-    assert presets.scale_grid(spec, 0.5)["num"] == 150
-    assert presets.scale_grid(spec, 0.001)["num"] == 2
-    assert presets.scale_grid([0.1, 0.2], 2.0) == [0.1, 0.2]
+    assert grids.scale_grid(spec, 0.5)["num"] == 150
+    assert grids.scale_grid(spec, 0.001)["num"] == 2
+    assert grids.scale_grid([0.1, 0.2], 2.0) == [0.1, 0.2]
     ds = presets_dataset()
     assert list(ds.preset.values) == list(presets.PRESET_NAMES)
     for v in ds.data_vars:

@@ -53,7 +53,7 @@ import xarray as xr
 from .gitt.bagnold import bagnold_point
 from .gitt.rheology import point, to_accuracy
 from .presets import KNOBS, PRESETS, q_cutoff, resolve  # noqa: F401 (resolve re-exported for scripts)
-from .scenes import grid_values
+from .grids import grid_values
 from .transitions import gas_transitions
 from .variables import Variable
 

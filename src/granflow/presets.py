@@ -113,11 +113,11 @@ import difflib
 import json
 from typing import Mapping
 
-from .mct.statics import grid_from_name
+from .grids import grid_from_name
 
 __all__ = ["KNOBS", "PRESETS", "PRESET_NAMES", "DEFAULT_PRESET", "MCT_QUIESCENT", "SOLVER_KNOBS", "resolve",
            "solver_knobs", "gitt_options", "config_accuracy", "bagnold_options", "overrides_of", "record",
-           "scale_grid", "q_cutoff", "CLOSED_FORM", "inherited", "RESOLUTION_KNOBS", "resolution_knobs",
+           "q_cutoff", "CLOSED_FORM", "inherited", "RESOLUTION_KNOBS", "resolution_knobs",
            "STATED_ERROR", "stated_error"]
 
 #: knob -> (type, units, long name, description)
@@ -380,14 +380,3 @@ def bagnold_options(resolved: Mapping) -> dict:
     return config_accuracy(resolved)
 
 
-def scale_grid(spec, density: float):
-    """A scene grid specification with its density scaled.
-
-    ``{start, stop, num[, spacing]}`` gets ``num -> max(2, round(num * density))``; an explicit list
-    (or ``{"values": [...]}``) is returned unchanged: its points were chosen by hand.
-    """
-    if not density > 0:
-        raise ValueError("density must be positive")
-    if isinstance(spec, Mapping) and "num" in spec:
-        return {**spec, "num": max(2, int(round(int(spec["num"]) * density)))}
-    return spec

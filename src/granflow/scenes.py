@@ -40,7 +40,8 @@ from typing import Iterator, Mapping
 
 import numpy as np
 
-from .presets import DEFAULT_PRESET, config_accuracy, resolve, scale_grid
+from .grids import DIGITS, grid_values, scale_grid
+from .presets import DEFAULT_PRESET, config_accuracy, resolve
 
 __all__ = [
     "GAS_MODELS",
@@ -91,7 +92,6 @@ SOLVED_EFFECTS = ("full", "kernel")
 #: The non-gas models a scene may list.
 SOLVER_MODELS = ("gitt", "mct")
 
-_DIGITS = 12
 
 
 def model_path(model: str) -> str:
@@ -117,43 +117,6 @@ def mct_path() -> str:
 def liquid_gas_path() -> str:
     """Path of the liquid-gas transitions (maxima of every GITT Bagnold mu(phi) of the full equations)."""
     return "results/analysis/transitions_liquid_gas.nc"
-
-
-def grid_values(spec) -> np.ndarray:
-    """Sorted unique grid values from a grid specification.
-
-    Parameters
-    ----------
-    spec : list of float or mapping
-        Either explicit values, ``{"values": [...]}``, or
-        ``{"start", "stop", "num", "spacing"}`` with ``spacing`` ``linear``
-        (default), ``log`` (geometric in the value) or ``log_d`` (geometric in
-        ``1 - value``, dense towards 1: for ``eps`` grids reaching the elastic
-        limit).
-
-    Returns
-    -------
-    numpy.ndarray
-        Values rounded to 12 significant digits so that grids built from the
-        same decimals compare equal.
-    """
-    if isinstance(spec, Mapping) and "values" in spec:
-        spec = spec["values"]
-    if isinstance(spec, Mapping):
-        start, stop, num = float(spec["start"]), float(spec["stop"]), int(spec["num"])
-        spacing = spec.get("spacing", "linear")
-        if spacing == "linear":
-            values = np.linspace(start, stop, num)
-        elif spacing == "log":
-            values = np.geomspace(start, stop, num)
-        elif spacing == "log_d":
-            values = 1.0 - np.geomspace(1.0 - start, 1.0 - stop, num)
-        else:
-            raise ValueError(f"unknown grid spacing {spacing!r} (linear, log, log_d)")
-    else:
-        values = np.atleast_1d(np.asarray(spec, dtype=float))
-    values = np.array([float(f"{v:.{_DIGITS}g}") for v in values])
-    return np.unique(values)
 
 
 @dataclass(frozen=True)
@@ -380,7 +343,7 @@ def scene_densities(config: Mapping, scene_raw: Mapping) -> dict:
 
     ``{"phi": .., "pe": .., "eps": ..}``: the preset's ``phi_density``, ``pe_density``, ``eps_density``
     (:mod:`granflow.presets`), multipliers of the ``num`` of the scene's ``{start, stop, num}`` grids
-    (:func:`granflow.presets.scale_grid`; explicit lists are kept).  All 1 for a scene that names no
+    (:func:`granflow.grids.scale_grid`; explicit lists are kept).  All 1 for a scene that names no
     preset: the global ``gitt.accuracy`` preset sets the numerics only, never the written grids.
     """
     preset = (((scene_raw or {}).get("gitt") or {}).get("accuracy") or {}).get("preset")
@@ -589,7 +552,7 @@ def mct_grid(config: Mapping) -> dict:
         return {}
     phi = np.unique(np.concatenate([s.phi for s in scenes]))
     d = np.unique([max(1.0 - e, elastic_d) for s in scenes for e in s.eps])
-    return {"phi": phi.tolist(), "d": [float(f"{x:.{_DIGITS}g}") for x in d],
+    return {"phi": phi.tolist(), "d": [float(f"{x:.{DIGITS}g}") for x in d],
             "elastic_d": elastic_d, "accuracy": dict(mct.get("accuracy") or {})}
 
 

@@ -8,7 +8,7 @@ import pytest
 from granflow.hard_spheres import chi
 from granflow.gitt.resolution import Resolution, sound_quality
 from granflow.gitt.rheology import Accuracy, point
-from granflow.mct.statics import grid_from_name
+from granflow.grids import grid_from_name
 
 Q_MAX = float(grid_from_name((100, 0.4)).q[-1])
 

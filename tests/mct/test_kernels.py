@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from granflow.mct.kernels import GranularMCTKernel, granular_vertex_factor, naive_kernel, triangle_sums
-from granflow.mct.statics import Grid
+from granflow.grids import Grid
 
 
 def test_triangle_sums_match_brute_force():

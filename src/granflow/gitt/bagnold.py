@@ -38,7 +38,7 @@ import xarray as xr
 
 from .. import presets
 from ..inelasticity import one_minus_eps2
-from ..mct.statics import grid_from_name
+from ..grids import grid_from_name
 from .rheology import Accuracy, point, to_accuracy
 from .stress import bare_pressure, enskog_viscosity, tau_enskog
 from .switches import Switches

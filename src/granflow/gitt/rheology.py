@@ -22,7 +22,7 @@ import xarray as xr
 from .. import presets
 from ..hard_spheres import PHI_RCP
 from ..mct.dynamics import collision_frequency
-from ..mct.statics import grid_from_name
+from ..grids import grid_from_name
 from ..mct.timedoubling import SolverSettings, shared_times
 from ..parallel import map_points
 from ..variables import Variable

@@ -29,7 +29,7 @@ from . import statics
 from .dynamics import collision_frequency, solver_coefficients
 from .glass import nonergodicity_parameter
 from .kernels import GranularMCTKernel
-from .statics import grid_from_name
+from ..grids import grid_from_name
 from .timedoubling import STATUSES, MemoryEquation, SolverSettings, shared_times, solve
 
 __all__ = ["evaluate", "solve_point", "label_elastic", "VARIANTS"]

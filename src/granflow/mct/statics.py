@@ -25,6 +25,8 @@ from math import factorial
 
 import numpy as np
 
+from ..grids import STANDARD_GRID, Grid, grid_from_name, midpoint_grid  # noqa: F401 (the wavenumber grids of the statics)
+
 __all__ = [
     "number_density", "py_coefficients", "direct_correlation", "direct_correlation_derivative",
     "structure_factor", "structure_factor_derivative", "midpoint_grid", "Grid", "STANDARD_GRID",
@@ -137,41 +139,3 @@ def structure_factor_derivative(q, phi: float) -> np.ndarray:
     n = number_density(phi)
     s = 1.0 / (1.0 - n * c)
     return n * dc * s * s
-
-
-def midpoint_grid(m: int, dq: float) -> np.ndarray:
-    """Midpoint wavenumber grid ``q_i = (i + 1/2) dq``, ``i = 0..m-1`` (docs/physics.md §4.2), units ``1/sigma``."""
-    if m < 1 or not dq > 0:
-        raise ValueError("need m >= 1 and dq > 0")
-    return (np.arange(m) + 0.5) * dq
-
-
-@dataclass(frozen=True)
-class Grid:
-    """A midpoint wavenumber grid: ``m`` points spaced ``dq`` (units ``1/sigma``)."""
-
-    m: int
-    dq: float
-
-    @property
-    def q(self) -> np.ndarray:
-        return midpoint_grid(self.m, self.dq)
-
-
-#: the standard grid of Franosch et al., PRE 55, 7153 (1997): q = 0.2 ... 39.8 (docs/physics.md §4.2).
-STANDARD_GRID = Grid(100, 0.4)
-
-_NAMED_GRIDS = {"standard": STANDARD_GRID, "coarse": Grid(50, 0.8), "fine": Grid(200, 0.2)}
-
-
-def grid_from_name(grid) -> Grid:
-    """Resolve ``"standard"`` / ``"coarse"`` / ``"fine"``, a :class:`Grid`, or ``(m, dq)``."""
-    if isinstance(grid, Grid):
-        return grid
-    if isinstance(grid, str):
-        try:
-            return _NAMED_GRIDS[grid]
-        except KeyError:
-            raise ValueError(f"unknown grid {grid!r}; choose one of {sorted(_NAMED_GRIDS)} or (M, dq)") from None
-    m, dq = grid
-    return Grid(int(m), float(dq))

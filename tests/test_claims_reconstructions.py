@@ -4,7 +4,7 @@ import numpy as np
 import xarray as xr
 
 from granflow.claims import claims_table, reconstruction_claims
-from granflow.gitt.reconstructions import summary
+from granflow.studies.reconstructions import summary
 
 
 def _study(tmp_path):

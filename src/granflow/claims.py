@@ -442,9 +442,9 @@ def _reconstruction_maximum(name):
 
 def reconstruction_claims(names) -> tuple[Claim, ...]:
     """The mu-maximum claim (figMu85, figMu99) once per GITT reconstruction of ``results/gitt/reconstructions.nc``
-    (:mod:`granflow.gitt.reconstructions`): PASS if at every eps of the study the Bagnold mu has an interior maximum
+    (:mod:`granflow.studies.reconstructions`): PASS if at every eps of the study the Bagnold mu has an interior maximum
     within 0.05 of phi = 0.40; ``value`` is its phi at the first eps, the setting column the reconstruction."""
-    from .gitt.reconstructions import RECONSTRUCTIONS
+    from .studies.reconstructions import RECONSTRUCTIONS
 
     return tuple(Claim("gitt_mu_max_reconstructions", "figMu85, figMu99 (reconstruction_map)",
                        "mu_GITT has its maximum near phi = 0.40 at eps = 0.85 and 0.99 and decreases above",

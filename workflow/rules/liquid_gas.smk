@@ -1,7 +1,7 @@
 # The liquid-gas study (docs/liquid_gas.md): what GITT needs for the paper's maximum of the Bagnold mu(phi).
 # * mu_decomposition: per (eps, phi) at the Bagnold point, mu split into tau^E/P, tau^K/P, P^K1/P0, P^K2/P0,
-#   the Weissenberg number and the accumulation strains (granflow.gitt.mechanism), one job;
-# * reconstructions: the Bagnold mu(phi) of every reconstruction of granflow.gitt.reconstructions, one job per
+#   the Weissenberg number and the accumulation strains (granflow.studies.mechanism), one job;
+# * reconstructions: the Bagnold mu(phi) of every reconstruction of granflow.studies.reconstructions, one job per
 #   reconstruction, assembled with the summary (maximum, mu < 1, mu(I) fit) into results/gitt/reconstructions.nc;
 # * liquid_gas_flow (not in `all`): the figMas85 flow curves of every reconstruction and their master-curve x0.
 # Settings: `liquid_gas:` in config.yaml; accuracy defaults to gitt.accuracy.

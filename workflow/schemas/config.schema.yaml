@@ -228,7 +228,7 @@ properties:
   liquid_gas:
     description: >
       The liquid-gas study (docs/liquid_gas.md, workflow/rules/liquid_gas.smk): mechanism dataset and the Bagnold
-      mu(phi) of every reconstruction (granflow.gitt.reconstructions.RECONSTRUCTIONS names).
+      mu(phi) of every reconstruction (granflow.studies.reconstructions.RECONSTRUCTIONS names).
     type: object
     additionalProperties: false
     properties:

@@ -1,4 +1,4 @@
-"""Snakemake adapter of the liquid-gas study (granflow.gitt.mechanism, granflow.gitt.reconstructions).
+"""Snakemake adapter of the liquid-gas study (granflow.studies.mechanism, granflow.studies.reconstructions).
 
 Rules mu_decomposition, reconstruction (one reconstruction), reconstructions (assemble + summary) and
 liquid_gas_flow_curves (figMas85 flow curves and master-curve x0 per reconstruction).
@@ -31,7 +31,7 @@ def _accuracy(job):
 
 
 if rule == "mu_decomposition":
-    from granflow.gitt.mechanism import mechanism_dataset
+    from granflow.studies.mechanism import mechanism_dataset
     from granflow.gitt.switches import Switches
 
     acc, rtol = _accuracy(job)
@@ -43,7 +43,7 @@ if rule == "mu_decomposition":
     write_dataset(ds, snakemake.output[0], config=job, history="snakemake rule mu_decomposition",  # noqa: F821
                   title="granflow GITT mechanism of the Bagnold friction")
 elif rule in ("reconstruction", "reconstruction_extra"):
-    from granflow.gitt.reconstructions import study
+    from granflow.studies.reconstructions import study
 
     acc, rtol = _accuracy(job)
     name = job["reconstruction"]
@@ -55,7 +55,7 @@ elif rule in ("reconstruction", "reconstruction_extra"):
     write_dataset(ds, snakemake.output[0], config=job, history="snakemake rule reconstruction",  # noqa: F821
                   title=f"granflow GITT Bagnold mu(phi), reconstruction {name}")
 elif rule in ("reconstructions", "reconstructions_extra"):
-    from granflow.gitt.reconstructions import summary
+    from granflow.studies.reconstructions import summary
 
     parts = []
     for path in snakemake.input:  # noqa: F821
@@ -76,7 +76,7 @@ elif rule in ("reconstructions", "reconstructions_extra"):
 elif rule == "liquid_gas_flow_curves":
     from granflow.analysis.master_curve import master_curve_dataset
     from granflow.gitt.flowcurve import flow_curves
-    from granflow.gitt.reconstructions import reconstruction_accuracy, reconstruction_switches
+    from granflow.studies.reconstructions import reconstruction_accuracy, reconstruction_switches
 
     if not job:
         raise ValueError("liquid_gas.flow is not set in config.yaml")

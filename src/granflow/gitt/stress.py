@@ -93,7 +93,7 @@ def kernel_integrands(run: ShearedSolve, eps: float, switches: Switches | None =
     """Time-resolved integrands of ``tau-bar^K`` and of the two kernel pressure terms of one sheared solve.
 
     ``kernel_integrals`` is the trapezoid rule over ``t`` of each of them; their cumulative integrals
-    give the strain by which a term has built up (:func:`granflow.gitt.mechanism`).  Switches used:
+    give the strain by which a term has built up (:func:`granflow.studies.mechanism`).  Switches used:
     ``gamma_c_stress`` (``k(t)`` and the ``1/sqrt(1 + (gamma/gamma_c)^2)`` factor), ``stress_vertex``
     (``S'(k(t))`` or ``S'(k)``), ``stress_correlator``, ``pressure_trace`` and ``pressure_sign``.
 

@@ -1,7 +1,7 @@
 """Figures of the liquid-gas study (docs/liquid_gas.md): ``mu_decomposition`` and ``reconstruction_map``.
 
-Drawn from ``results/gitt/mu_decomposition.nc`` (:mod:`granflow.gitt.mechanism`) and
-``results/gitt/reconstructions.nc`` (:mod:`granflow.gitt.reconstructions`) only.
+Drawn from ``results/gitt/mu_decomposition.nc`` (:mod:`granflow.studies.mechanism`) and
+``results/gitt/reconstructions.nc`` (:mod:`granflow.studies.reconstructions`) only.
 """
 
 from __future__ import annotations

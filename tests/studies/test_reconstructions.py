@@ -5,7 +5,7 @@ import pytest
 import xarray as xr
 
 from granflow.analysis.timescale import inertial_number, mu_of_i
-from granflow.gitt.reconstructions import RECONSTRUCTIONS, markdown_table, reconstruction_switches, study, summary
+from granflow.studies.reconstructions import RECONSTRUCTIONS, markdown_table, reconstruction_switches, study, summary
 from granflow.gitt.rheology import Accuracy
 
 #: a coarse wavenumber grid keeps the Bagnold searches of these layout tests to seconds
@@ -73,7 +73,7 @@ def test_markdown_table_names_the_maximum():
 
 
 def test_two_time_runs_with_its_own_points_per_block():
-    from granflow.gitt.reconstructions import reconstruction_accuracy
+    from granflow.studies.reconstructions import reconstruction_accuracy
 
     assert reconstruction_accuracy("two_time", COARSE).solver.points_per_block == 64
     assert reconstruction_accuracy("printed", COARSE) is COARSE

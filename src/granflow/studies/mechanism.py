@@ -36,11 +36,11 @@ from scipy.integrate import cumulative_trapezoid
 
 from ..parallel import map_points
 from ..variables import Variable
-from .bagnold import bagnold_chain, bagnold_point
-from .correlators import solve_sheared
-from .rheology import Accuracy
-from .stress import kernel_integrands
-from .switches import Switches
+from ..gitt.bagnold import bagnold_chain, bagnold_point
+from ..gitt.correlators import solve_sheared
+from ..gitt.rheology import Accuracy
+from ..gitt.stress import kernel_integrands
+from ..gitt.switches import Switches
 
 __all__ = ["Q_RELAX", "PE_RELAX", "ACCUMULATED", "decay_time", "accumulation_strain", "decompose",
            "mechanism_dataset"]
@@ -201,6 +201,6 @@ def mechanism_dataset(phi, eps, switches: Switches | None = None, accuracy: Accu
             arr[it[0], it[1]] = res[name]
         data[name] = (("eps", "phi"), arr, meta.attrs())
     return xr.Dataset(data, coords={"eps": ("eps", eps), "phi": ("phi", phi)},
-                      attrs={"model": "gitt", "source": "granflow.gitt.mechanism (docs/liquid_gas.md §1)",
+                      attrs={"model": "gitt", "source": "granflow.studies.mechanism (docs/liquid_gas.md §1)",
                              "q_relax": Q_RELAX, "pe_relax": PE_RELAX, "accumulated": ACCUMULATED,
                              **switches.as_attrs(), **accuracy.as_attrs()})

@@ -17,9 +17,9 @@ import xarray as xr
 
 from ..parallel import map_points
 from ..variables import Variable
-from .bagnold import bagnold_chain
-from .rheology import Accuracy
-from .switches import Switches
+from ..gitt.bagnold import bagnold_chain
+from ..gitt.rheology import Accuracy
+from ..gitt.switches import Switches
 
 __all__ = ["Reconstruction", "RECONSTRUCTIONS", "reconstruction_switches", "reconstruction_accuracy", "study", "summary", "interior_maximum",
            "markdown_table", "PAPER_PHI_MAX", "LIQUID_PHI_MIN"]
@@ -167,7 +167,7 @@ def study(names, phi, eps, accuracy: Accuracy | None = None, base: dict | None =
               "switches": ("reconstruction", [repr(RECONSTRUCTIONS[n].switches) for n in names]),
               "points_per_block": ("reconstruction", [reconstruction_accuracy(n, accuracy).solver.points_per_block
                                                       for n in names])}
-    return xr.Dataset(data, coords=coords, attrs={"model": "gitt", "source": "granflow.gitt.reconstructions "
+    return xr.Dataset(data, coords=coords, attrs={"model": "gitt", "source": "granflow.studies.reconstructions "
                                                   "(docs/liquid_gas.md)", **accuracy.as_attrs()})
 
 

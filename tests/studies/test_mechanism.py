@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from granflow.gitt.mechanism import accumulation_strain, decay_time, decompose, mechanism_dataset
+from granflow.studies.mechanism import accumulation_strain, decay_time, decompose, mechanism_dataset
 from granflow.gitt.rheology import Accuracy
 
 #: a coarse wavenumber grid keeps the Bagnold searches of these layout tests to seconds

@@ -5,7 +5,7 @@ In the paper (section III, figMu85/figMu99) the gas and the liquid branches of t
 transition ``phi_LG(eps)``.  This module locates it on solved Bagnold grids, as
 :mod:`granflow.transitions` locates the minima of mu(phi) of the gas models (dilute -> dense gas):
 
-* only converged points are used;
+* only converged points are used (the search itself is :func:`granflow.extrema.locate_maximum`);
 * every interior discrete local maximum (a point larger than both neighbours) is refined by the
   parabola through it and its two neighbours (vertex clipped to that interval); the transition is the
   highest refined maximum;
@@ -26,12 +26,11 @@ from typing import Mapping
 import numpy as np
 import xarray as xr
 
+from ..extrema import FALLING, INTERIOR, NO_DATA, RISING, locate_maximum  # noqa: F401 (re-exported)
 from ..variables import Variable
 
 __all__ = ["locate_maximum", "liquid_gas_transition", "transition_of", "INTERIOR", "RISING", "FALLING", "NO_DATA"]
 
-#: ``status`` flag values: an interior maximum, largest mu at the largest / smallest phi, no valid point.
-NO_DATA, INTERIOR, RISING, FALLING = 0, 1, 2, 3
 
 _META = {
     "phi_max": Variable("packing fraction of the liquid-gas transition", "1",
@@ -53,59 +52,6 @@ _META = {
     "phi_lo": Variable("smallest converged packing fraction", "1", "lower end of the searched range", may_be_nan=True),
     "phi_hi": Variable("largest converged packing fraction", "1", "upper end of the searched range", may_be_nan=True),
 }
-
-
-def _refine(phi: np.ndarray, values: np.ndarray, i: int) -> tuple[float, float]:
-    """Vertex of the parabola through points i-1, i, i+1 (clipped to their interval); the point if not concave."""
-    a, b, c = np.polyfit(phi[i - 1:i + 2], values[i - 1:i + 2], 2)
-    if a >= 0:
-        return float(phi[i]), float(values[i])
-    x = float(np.clip(-b / (2 * a), phi[i - 1], phi[i + 1]))
-    return x, float(np.polyval([a, b, c], x))
-
-
-def locate_maximum(phi, values, valid=None) -> dict:
-    """The liquid-gas maximum of ``values(phi)`` over the ``valid`` finite points.
-
-    Parameters
-    ----------
-    phi, values : 1-d array_like
-        Grid (any order) and the Bagnold friction on it.
-    valid : 1-d array_like of bool, optional
-        Points to use (e.g. ``converged``); default all.
-
-    Returns
-    -------
-    dict
-        ``phi_max``, ``mu_max`` (refined), ``phi_max_grid``, ``status`` (:data:`INTERIOR`,
-        :data:`RISING`, :data:`FALLING`, :data:`NO_DATA`), ``interior`` (bool), ``global_maximum`` (bool: no
-        converged point is higher), ``n_local_maxima``,
-        ``n_points``, ``phi_lo``, ``phi_hi``.
-    """
-    phi, values = np.asarray(phi, dtype=float), np.asarray(values, dtype=float)
-    ok = np.isfinite(values) & np.isfinite(phi)
-    if valid is not None:
-        ok &= np.asarray(valid, bool)
-    order = np.argsort(phi[ok])
-    phi, values = phi[ok][order], values[ok][order]
-    nan = float("nan")
-    out = {"phi_max": nan, "mu_max": nan, "phi_max_grid": nan, "status": NO_DATA, "interior": False,
-           "global_maximum": False, "n_local_maxima": 0, "n_points": int(phi.size), "phi_lo": nan, "phi_hi": nan}
-    if phi.size == 0:
-        return out
-    out.update(phi_lo=float(phi[0]), phi_hi=float(phi[-1]))
-    inner = [i for i in range(1, phi.size - 1) if values[i] > values[i - 1] and values[i] >= values[i + 1]]
-    out["n_local_maxima"] = len(inner)
-    if inner:
-        refined = [(_refine(phi, values, i), i) for i in inner]
-        (x, m), i = max(refined, key=lambda r: r[0][1])
-        out.update(phi_max=x, mu_max=m, phi_max_grid=float(phi[i]), status=INTERIOR, interior=True,
-                   global_maximum=bool(values[i] >= values.max()))
-        return out
-    i = int(np.argmax(values))
-    out.update(phi_max=float(phi[i]), mu_max=float(values[i]), phi_max_grid=float(phi[i]), global_maximum=True,
-               status=RISING if i == phi.size - 1 else FALLING)
-    return out
 
 
 def liquid_gas_transition(bagnold: Mapping[str, xr.Dataset]) -> xr.Dataset:

@@ -22,7 +22,7 @@ from collections.abc import Mapping
 import numpy as np
 import xarray as xr
 
-from ..analysis.liquid_gas import locate_maximum
+from ..extrema import locate_maximum
 from ..hard_spheres import chi_cs
 from ..io import read_dataset
 

@@ -175,7 +175,7 @@ def interior_maximum(phi, mu, valid=None) -> tuple[float, float, bool]:
     """``(phi_max, mu_max, interior)`` of ``mu(phi)`` by the project's liquid-gas maximum finder
     (:func:`granflow.analysis.liquid_gas.locate_maximum`: the highest refined interior local maximum, else
     the grid end where mu is largest)."""
-    from ..analysis.liquid_gas import locate_maximum
+    from ..extrema import locate_maximum
 
     found = locate_maximum(phi, mu, valid)
     return found["phi_max"], found["mu_max"], bool(found["interior"])

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from granflow.contact import chi
+from granflow.hard_spheres import chi
 from granflow.gitt.resolution import Resolution, sound_quality
 from granflow.gitt.rheology import Accuracy, point
-from granflow.mct.statics import grid_from_name
+from granflow.grids import grid_from_name
 
 Q_MAX = float(grid_from_name((100, 0.4)).q[-1])
 

@@ -22,8 +22,8 @@ from collections.abc import Mapping
 import numpy as np
 import xarray as xr
 
-from ..analysis.liquid_gas import locate_maximum
-from ..contact import chi_cs
+from ..extrema import locate_maximum
+from ..hard_spheres import chi_cs
 from ..io import read_dataset
 
 __all__ = ["REGIMES", "model_curves", "extrema", "model_distance", "comparison_table"]

@@ -29,7 +29,7 @@ from . import statics
 from .dynamics import collision_frequency, solver_coefficients
 from .glass import nonergodicity_parameter
 from .kernels import GranularMCTKernel
-from .statics import grid_from_name
+from ..grids import grid_from_name
 from .timedoubling import STATUSES, MemoryEquation, SolverSettings, shared_times, solve
 
 __all__ = ["evaluate", "solve_point", "label_elastic", "VARIANTS"]
@@ -98,7 +98,7 @@ def evaluate(phi, d, grid=None, closure: str = "carnahan_starling", pe=None, con
     grid : str, statics.Grid or (M, dq)
         Wavenumber grid, default that of the preset (standard: M = 100, dq = 0.4).
     closure : str
-        Contact value chi in omega_c (``granflow.contact.chi``), default Carnahan-Starling.
+        Contact value chi in omega_c (``granflow.hard_spheres.chi``), default Carnahan-Starling.
     pe : ignored unless given
         Shear is not part of this model (quiescent); a Peclet number raises ValueError.
     convention : ignored

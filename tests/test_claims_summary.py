@@ -54,17 +54,17 @@ def test_summary_verdicts_and_conditions(tmp_path):
                           {"key": "r", "statement": "s", "source": "figMu85", "convention": "-", "result": "FAIL",
                            "setting": "reconstruction=printed"}])[0]
     assert recon.verdicts == (("reconstruction pressure_trace", False), ("reconstruction printed", False))
-    assert cs.markdown([recon]).endswith("| **fails** (reconstruction pressure_trace; reconstruction printed) |")
+    assert cs.markdown([recon]).endswith("| **fails** (reconstruction pressure_trace; reconstruction printed) | - |")
 
 
 def test_markdown_links_scenes_only_and_counts(tmp_path):
     text = cs.markdown(cs.summarise(cs.read_claims(_write(tmp_path / "claims.csv"))), scenes={"figLun1", "figMu85"})
     assert text.startswith("Of 6 checkable statements of the paper, 2 hold and 3 fail; 1 hold")
     assert "[figLun1](results/figures/figLun1.png), figLun2 |" in text
-    assert "| holds (paper convention); **fails** (consistent convention) |" in text
-    assert "| **fails** (pressure_sign = -1) |" in text
-    assert "BGK paragraph | holds |" in text
-    assert "| [docs/physics.md §R](docs/physics.md) | **fails** |" in text
+    assert "| holds (paper convention); **fails** (consistent convention) | - |" in text
+    assert "| **fails** (pressure_sign = -1) | - |" in text
+    assert "BGK paragraph | holds | - |" in text
+    assert "| [docs/physics.md §R](docs/physics.md) | **fails** | - |" in text
 
 
 def test_replace_between_keeps_the_rest_and_needs_markers():

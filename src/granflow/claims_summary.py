@@ -34,13 +34,23 @@ _DEFAULTS = {name: str(values[0]) for name, values in CHOICES.items()}
 
 @dataclass(frozen=True)
 class Statement:
-    """One statement of the paper and how it fared: ``verdicts`` is a list of (condition, passed)."""
+    """One statement of the paper and how it fared: ``verdicts`` is a list of (condition, passed) of the
+    theories, ``grains`` the simulated grains' verdict (PASS, FAIL or ``-``; one per row, usually equal)."""
 
     key: str
     statement: str
     source: str
     figures: tuple[str, ...]
     verdicts: tuple[tuple[str, bool], ...]
+    grains: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def grain_status(self) -> str:
+        """``holds``, ``fails``, ``depends`` or ``not judged`` by the simulated grains."""
+        judged = {r for _, r in self.grains if r in ("PASS", "FAIL")}
+        if not judged:
+            return "not judged"
+        return "holds" if judged == {"PASS"} else "fails" if judged == {"FAIL"} else "depends"
 
     @property
     def status(self) -> str:
@@ -109,7 +119,9 @@ def summarise(rows: Iterable[dict]) -> list[Statement]:
     for key, group in grouped.items():
         first = group[0]
         verdicts = tuple((_condition(r), r["result"] == "PASS") for r in group)
-        out.append(Statement(key, first["statement"], first["source"], figure_names(first["source"], key), verdicts))
+        grains = tuple((_condition(r), r.get("dem_result", "-") or "-") for r in group)
+        out.append(Statement(key, first["statement"], first["source"], figure_names(first["source"], key), verdicts,
+                             grains))
     return out
 
 
@@ -122,11 +134,26 @@ def _verdict(s: Statement, bold) -> str:
     return word(s.status == "holds") + (f" ({'; '.join(conditions)})" if conditions else "")
 
 
+def _grain_verdict(s: Statement, bold) -> str:
+    """The simulated grains' verdict: holds / fails (bold) / not judged, with conditions where they differ."""
+    status = s.grain_status
+    if status == "not judged":
+        return "-"
+    if status == "depends":
+        return "; ".join(f"{'holds' if r == 'PASS' else bold('fails')} ({c})" for c, r in s.grains if r != "-")
+    return "holds" if status == "holds" else bold("fails")
+
+
 def _counts(statements: Sequence[Statement]) -> str:
     n = {k: sum(s.status == k for s in statements) for k in ("holds", "fails", "depends")}
     text = f"Of {len(statements)} checkable statements of the paper, {n['holds']} hold and {n['fails']} fail"
     if n["depends"]:
         text += f"; {n['depends']} {'holds' if n['depends'] == 1 else 'hold'} in one gas-model convention only (docs/physics.md §A)"
+    g = {k: sum(s.grain_status == k for s in statements) for k in ("holds", "fails", "depends")}
+    judged = sum(g.values())
+    if judged:
+        text += (f". The simulated grains (docs/dem.md) judge {judged}: {g['holds']} hold and {g['fails']} fail"
+                 + (f", {g['depends']} depend on the convention" if g["depends"] else ""))
     return text + "."
 
 
@@ -135,23 +162,24 @@ def markdown(statements: Sequence[Statement], scenes: Iterable[str] = (), figure
     """A Markdown table: statement, figures (linked when they are scenes of the config), verdict."""
     scenes = set(scenes)
     lines = [_counts(statements) + (f" Measured at commit `{commit}`." if commit else ""), "",
-             "| statement of the paper | figure | verdict |", "|---|---|---|"]
+             "| statement of the paper | figure | verdict (theory) | simulated grains |", "|---|---|---|---|"]
     for s in statements:
         figs = (", ".join(f"[{f}]({figures_dir}/{f}.png)" if f in scenes else f for f in s.figures)
                 or re.sub(r"(docs/\w+\.md)( §\w+)?", lambda m: f"[{m.group(0)}]({m.group(1)})", s.source))
         statement = s.statement.replace("|", "\\|")
-        lines.append(f"| {statement} | {figs} | {_verdict(s, lambda t: f'**{t}**')} |")
+        lines.append(f"| {statement} | {figs} | {_verdict(s, lambda t: f'**{t}**')} | "
+                     f"{_grain_verdict(s, lambda t: f'**{t}**')} |")
     return "\n".join(lines)
 
 
 def rst(statements: Sequence[Statement], commit: str | None = None) -> str:
     """The same table as an RST ``list-table`` (the report's first page)."""
     lines = [_counts(statements) + (f" Measured at commit ``{commit}``." if commit else ""), "",
-             ".. list-table::", "   :header-rows: 1", "   :widths: 60 20 20", "",
-             "   * - statement of the paper", "     - figure", "     - verdict"]
+             ".. list-table::", "   :header-rows: 1", "   :widths: 50 20 15 15", "",
+             "   * - statement of the paper", "     - figure", "     - verdict (theory)", "     - simulated grains"]
     for s in statements:
         lines += [f"   * - {_rst_text(s.statement)}", f"     - {', '.join(s.figures) or _rst_text(s.source)}",
-                  f"     - {_verdict(s, lambda t: f'**{t}**')}"]
+                  f"     - {_verdict(s, lambda t: f'**{t}**')}", f"     - {_grain_verdict(s, lambda t: f'**{t}**')}"]
     return "\n".join(lines)
 
 

@@ -85,3 +85,15 @@ def test_netcdf_contract(tiny, tmp_path):
     assert both.phi.values.tolist() == [0.2, 0.3] and "strain" not in both.dims and "run_n" not in both.attrs
     with pytest.raises(ValueError, match="lammps_version"):
         assemble_states([back, state_dataset(s, 0.2, 0.7, {"lammps_version": "y", **PROTOCOL.as_attrs()})])
+
+
+def test_sampled_strain_knob_truncates_the_analysis(tiny, tmp_path):
+    """The sampled-strain knob reanalyses the first part of the run: less strain, a larger error, less time."""
+    from granflow.dem.knobs import truncated_sample
+
+    run, s = tiny
+    state = state_dataset(s, 0.3, 0.7, {"lammps_version": "x", **PROTOCOL.as_attrs()}, run)
+    half = truncated_sample(state, 0.5)
+    whole = truncated_sample(state, 1.0)
+    assert whole["mu"] == pytest.approx(s["mu"]) and whole["wall_time"] == pytest.approx(run.wall_time)
+    assert half["sampled_strain"] < whole["sampled_strain"] and half["wall_time"] < whole["wall_time"]

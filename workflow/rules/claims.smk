@@ -21,6 +21,7 @@ rule claims:
         settings=[k for k in CLAIMS_INPUTS if k.startswith("setting_")],
         reconstructions=LIQUID_GAS_NAMES,
         code=CODE("claims.py"),
+        grains=GRAINS_DATA,
     log:
         "results/logs/claims.log",
     benchmark:

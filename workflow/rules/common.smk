@@ -14,6 +14,18 @@ CODE = CodeHashes(Path(workflow.basedir) / "workflow" / "scripts")
 GAS_MODEL_MODULES = [model_module(m) for m in GAS_MODELS]
 
 
+def _file_digest(path):
+    """SHA-256 (16 hex digits) of a data file, or "absent"."""
+    import hashlib
+
+    p = Path(workflow.basedir) / path
+    return hashlib.sha256(p.read_bytes()).hexdigest()[:16] if p.exists() else "absent"
+
+
+#: The versioned DEM reference the figures and the claims draw (params `grains`: a new reference redraws them).
+GRAINS_DATA = _file_digest("src/granflow/data/dem_reference.nc")
+
+
 def code_hash(*modules):
     """The hash of a set of modules (e.g. ``CODE.modules(...)``), as a rule param."""
     return CODE.digest(modules)

@@ -25,6 +25,8 @@ rule dem:
         [f"results/dem/comparison_eps{eps:g}.nc" for eps in DEM.get("eps", [])],
         [f"results/figures/dem_vs_models_eps{eps:g}.png" for eps in DEM.get("eps", [])],
         [gf_dem.REFERENCE_PATH] if DEM else [],
+        [f"results/figures/dem_size_eps{DEM['size_study']['eps']:g}.png"] if DEM.get("size_study") else [],
+        ["results/figures/dem_accuracy.png"] if DEM.get("knobs") else [],
 
 
 rule dem_size:
@@ -151,6 +153,11 @@ def dem_model_inputs(wildcards):
     stem = f"bagnold/full_eps{eps:g}"                 # the reproduction setting (no override tag)
     if stem in GITT_DATASETS:
         inputs["gitt"] = GITT_DATASETS[stem].path
+        default = GITT_DATASETS[stem]
+        for other in GITT_DATASETS.values():           # the consistent power balance (kappa = 3/2), same accuracy
+            if (other.stem.startswith(stem + "_s") and other.accuracy == default.accuracy
+                    and other.switches == {**default.switches, "kappa": 1.5}):
+                inputs["gitt_consistent"] = other.path
     if config.get("liquid_gas", {}).get("reconstructions"):
         inputs["reconstructions"] = "results/gitt/reconstructions.nc"
     return inputs
@@ -189,6 +196,42 @@ rule figure_dem_vs_models:
         code=CODE("figure.py", draw_module("dem.vs_models")),
     log:
         "results/logs/figures/dem_vs_models_eps{eps}.log",
+    localrule: True
+    script:
+        "../scripts/figure.py"
+
+
+rule figure_dem_size:
+    """The size study: mu and Pe_max per box with the 1/N extrapolation."""
+    input:
+        size_study="results/dem/size_eps{eps}.nc",
+    output:
+        png="results/figures/dem_size_eps{eps}.png",
+        pdf="results/figures/dem_size_eps{eps}.pdf",
+    wildcard_constraints:
+        eps="[0-9.]+",
+    params:
+        draw="dem.size",
+        code=CODE("figure.py", draw_module("dem.size")),
+    log:
+        "results/logs/figures/dem_size_eps{eps}.log",
+    localrule: True
+    script:
+        "../scripts/figure.py"
+
+
+rule figure_dem_accuracy:
+    """Error against wall time per protocol knob (beside the solvers' accuracy_pareto)."""
+    input:
+        knobs=gf_dem.knobs_path(),
+    output:
+        png="results/figures/dem_accuracy.png",
+        pdf="results/figures/dem_accuracy.pdf",
+    params:
+        draw="dem.accuracy",
+        code=CODE("figure.py", draw_module("dem.accuracy")),
+    log:
+        "results/logs/figures/dem_accuracy.log",
     localrule: True
     script:
         "../scripts/figure.py"

@@ -20,6 +20,7 @@ for _scene in SCENES.values():
             scene=_scene.name,
             scene_config=config["scenes"][_scene.name],
             code=CODE("figure.py", draw_module(_scene.draw)),
+            grains=GRAINS_DATA,
         log:
             f"results/logs/figures/{_scene.name}.log",
         localrule: True

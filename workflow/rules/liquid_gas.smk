@@ -180,6 +180,7 @@ for _name, _draw, _inputs in _FIGURES:
         params:
             draw=f"liquid_gas.{_draw}",
             code=CODE("figure.py", draw_module("liquid_gas")),
+            grains=GRAINS_DATA,
         log:
             f"results/logs/figures/{_name}.log",
         localrule: True

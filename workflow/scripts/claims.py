@@ -6,7 +6,9 @@ import xarray as xr
 
 from granflow.claims import (ANALYSIS_CLAIMS, GAS_CLAIMS, GITT_CLAIMS, claims_table, reconstruction_claims, setting_claims,
                              write_claims_csv)
-from granflow.io import write_dataset
+from granflow.claims_grains import judge_with_grains
+from granflow.dem.reference import load as load_grains
+from granflow.io import read_dataset, write_dataset
 from granflow.progress import configure_logging
 
 log = configure_logging(snakemake.log[0], "claims")  # noqa: F821 (injected by Snakemake)
@@ -14,6 +16,9 @@ paths = dict(snakemake.input.items())  # noqa: F821
 claims = (GAS_CLAIMS + GITT_CLAIMS + ANALYSIS_CLAIMS + setting_claims(snakemake.params.settings)  # noqa: F821
           + reconstruction_claims(snakemake.params.reconstructions))  # noqa: F821
 table = claims_table(paths, claims, conventions=tuple(snakemake.params.conventions))  # noqa: F821 (raises MissingInput)
+table = judge_with_grains(table, load_grains(), {"sheared_enskog": read_dataset(paths["sheared_enskog"])})
+judged = [r for r in table["dem_result"].values.tolist() if r != "-"]
+log.info("simulated grains judge %d rows: %d PASS, %d FAIL", len(judged), judged.count("PASS"), judged.count("FAIL"))
 results = table["result"].values.tolist()
 log.info("%d rows: %d PASS, %d FAIL", len(results), results.count("PASS"), results.count("FAIL"))
 for i in range(table.sizes["claim"]):

@@ -52,7 +52,8 @@ def _at_eps(ds: xr.Dataset, eps: float) -> xr.Dataset | None:
 def model_curves(paths: Mapping[str, str], eps: float) -> dict[str, xr.Dataset]:
     """``name -> Dataset(mu(phi), pe(phi))`` of every model whose file is in ``paths``.
 
-    ``paths`` keys: the gas-model names, ``gitt`` (a Bagnold dataset, effect full) and optionally
+    ``paths`` keys: the gas-model names, ``gitt`` (a Bagnold dataset, effect full), ``gitt_consistent`` (the
+    same with the consistent power balance kappa = 3/2, docs/physics.md §4.6) and optionally
     ``reconstructions`` (a dataset with a ``reconstruction`` dimension holding ``mu`` and ``pe_max``).
     A dataset that does not hold this eps (to 1e-9) is left out, never replaced by its nearest eps.
     """
@@ -67,9 +68,10 @@ def model_curves(paths: Mapping[str, str], eps: float) -> dict[str, xr.Dataset]:
         for convention in ds.convention.values:
             one = ds.sel(convention=convention)
             curves[f"{model} ({convention})"] = xr.Dataset({"mu": one["mu"], "pe": _gas_pe(model, one)})
-    if "gitt" in paths and (ds := _at_eps(read_dataset(paths["gitt"]), eps)) is not None:
-        ok = ds["converged"].astype(bool)
-        curves["GITT (reproduction)"] = xr.Dataset({"mu": ds["mu"].where(ok), "pe": ds["pe_max"].where(ok)})
+    for key, name in (("gitt", "GITT (reproduction)"), ("gitt_consistent", "GITT (consistent, kappa = 3/2)")):
+        if key in paths and (ds := _at_eps(read_dataset(paths[key]), eps)) is not None:
+            ok = ds["converged"].astype(bool)
+            curves[name] = xr.Dataset({"mu": ds["mu"].where(ok), "pe": ds["pe_max"].where(ok)})
     if "reconstructions" in paths and (ds := _at_eps(read_dataset(paths["reconstructions"]), eps)) is not None:
         for name in ds["reconstruction"].values:
             if name == "printed" and "gitt" in paths:

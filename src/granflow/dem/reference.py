@@ -60,9 +60,10 @@ def build(production: Sequence[xr.Dataset], size: xr.Dataset | None) -> xr.Datas
                 out[f"{name}{suffix}_by_box"] = by_box
             out[f"{name}_inf"] = size[f"{name}_inf"].rename(phi="phi_size")
             out[f"{name}_inf_err"] = size[f"{name}_inf_err"].rename(phi="phi_size")
-        out["homogeneous_by_box"] = size["homogeneous"].rename(phi="phi_size")
-        out["n_particles_by_box"] = size["n_particles"].rename(phi="phi_size")
-        out.attrs["size_study_eps"] = float(size.attrs.get("title", "").split("=")[-1] or np.nan)
+        out["homogeneous_by_box"] = size["homogeneous"].fillna(False).astype(bool).rename(phi="phi_size")
+        out["n_particles_by_box"] = size["n_particles"].fillna(0).astype(np.int64).rename(phi="phi_size")
+        out["phi_size"].attrs = {"long_name": "packing fraction of the size study", "units": "1"}
+        out.attrs["size_study_eps"] = float(size["eps"])
     else:
         out["size_converged"] = xr.zeros_like(out["mu"], dtype=bool)
     out["size_converged"].attrs = {"long_name": "production box within 2 errors of the 1/N extrapolation",

@@ -12,7 +12,7 @@ from matplotlib import cm
 
 from .base import PHI_LABEL, VARIABLE_LABELS, eps_text, legend_outside, new_figure
 
-__all__ = ["draw_vs_models"]
+__all__ = ["draw_vs_models", "draw_size", "draw_accuracy"]
 
 _STYLE = {"paper": ":", "consistent": "-"}
 _GAS_COLOURS = {"dilute_elastic": "tab:blue", "sheared_enskog": "tab:red", "maxwell": "tab:brown"}
@@ -23,6 +23,8 @@ def _model_style(name: str, index: int, count: int) -> dict:
     a sequential colour map for the reconstructions."""
     if name == "GITT (reproduction)":
         return {"ls": "-", "lw": 2.2, "marker": "s", "ms": 3, "color": "m"}
+    if name.startswith("GITT (consistent"):
+        return {"ls": "--", "lw": 2.2, "marker": "s", "ms": 3, "color": "darkorange"}
     if name.startswith("GITT"):
         return {"ls": "-", "lw": 1.0, "color": cm.viridis(index / max(count - 1, 1))}
     model, _, convention = name.partition(" (")
@@ -42,7 +44,8 @@ def draw_vs_models(datasets) -> "Figure":
     rows = dict(zip(comp["key"].values, comp["result"].values))
     values = dict(zip(comp["key"].values, comp["value"].values))
     names = [str(n) for n in comp["model"].values]
-    reconstructions = [n for n in names if n.startswith("GITT (") and n != "GITT (reproduction)"]
+    reconstructions = [n for n in names if n.startswith("GITT (") and n != "GITT (reproduction)"
+                       and not n.startswith("GITT (consistent")]
     for ax, var, label in ((axes[0], "mu", VARIABLE_LABELS["mu_bagnold"]), (axes[1], "pe", VARIABLE_LABELS["pe_max"])):
         for name in names:
             curve = comp[var].sel(model=name).dropna("phi")
@@ -84,4 +87,68 @@ def draw_vs_models(datasets) -> "Figure":
     zoom.grid(alpha=0.3)
     zoom.legend(fontsize=7, loc="lower left")
     legend_outside(axes[1], fontsize=7)
+    return fig
+
+
+def draw_size(datasets) -> "Figure":
+    """The size study: mu(phi) and Pe_max(phi) per box with the 1/N extrapolation (docs/dem.md §9).
+
+    ``datasets``: ``{"size_study": size_eps<eps>.nc}``; boxes flagged inhomogeneous or not steady are open markers.
+    """
+    size = datasets["size_study"]
+    fig = new_figure((12.5, 4.6))
+    axes = fig.subplots(1, 2)
+    for ax, name, label in zip(axes, ("mu", "pe"), (VARIABLE_LABELS["mu_bagnold"], VARIABLE_LABELS["pe_max"])):
+        for k, box in enumerate(size["box"].values):
+            one = size.sel(box=box)
+            good = (one["homogeneous"].astype(bool) & one["steady"].astype(bool)).values
+            shift = 0.004 * (k - 1)
+            for mask, face, suffix in ((good, f"C{k}", ""), (~good, "none", ", flagged")):
+                if mask.any():
+                    ax.errorbar(one.phi.values[mask] + shift, one[name].values[mask], yerr=one[f"{name}_err"].values[mask],
+                                fmt="o", ms=4, capsize=2, color=f"C{k}", mfc=face,
+                                label=f"L = {box:g} sigma{suffix}")
+        ax.errorbar(size.phi.values, size[f"{name}_inf"].values, yerr=size[f"{name}_inf_err"].values, fmt="k_", ms=12,
+                    capsize=0, lw=2.0, label=r"extrapolated $N \to \infty$ (fit in $1/N$)")
+        ax.set_xlabel(PHI_LABEL)
+        ax.set_ylabel(label)
+        if name == "pe":
+            ax.set_yscale("log")
+        ax.grid(alpha=0.3, which="both")
+    legend_outside(axes[1])
+    fig.suptitle(f"Simulated grains: finite-size study at {eps_text(float(size.eps))} "
+                 f"(production box L = {size.attrs.get('production_box', 10):g})", fontsize=10)
+    return fig
+
+
+def draw_accuracy(datasets) -> "Figure":
+    """What the simulation's accuracy costs: relative error of mu and Pe_max against wall time, one colour per
+    knob, one marker per state (docs/dem.md §10); error bars are the combined standard errors.
+
+    ``datasets``: ``{"knobs": knobs.nc}``.
+    """
+    ds = datasets["knobs"]
+    fig = new_figure((12.5, 4.6))
+    axes = fig.subplots(1, 2)
+    knobs = list(dict.fromkeys(ds["knob"].values.tolist()))
+    markers = ("o", "s", "D", "^")
+    for ax, q in zip(axes, ("mu", "pe")):
+        for i, knob in enumerate(knobs):
+            rows = np.flatnonzero(ds["knob"].values == knob)
+            for j, phi in enumerate(ds.phi.values):
+                wall = ds["wall_time"].values[rows, j]
+                if not np.isfinite(wall).any():
+                    wall = np.full(rows.size, np.nan)
+                err = ds[f"{q}_error"].values[rows, j]
+                ax.errorbar(wall if np.isfinite(wall).any() else ds["value"].values[rows], np.maximum(err, 1e-5),
+                            yerr=ds[f"{q}_error_err"].values[rows, j], fmt=markers[j % 4] + "-", color=f"C{i}", ms=5,
+                            capsize=2, label=f"{knob}, phi = {phi:g}" if q == "mu" else None)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of the run (s)")
+        ax.set_ylabel(f"relative error of {'mu' if q == 'mu' else 'Pe_max'} (vs the converged setting)")
+        ax.grid(alpha=0.3, which="both")
+    legend_outside(axes[0], fontsize=7)
+    fig.suptitle("Simulated grains: error against cost per protocol knob (box: values on the x axis are box edges)",
+                 fontsize=10)
     return fig

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import colormaps
 
+from .grains import draw_grains
 from .base import (EFFECT_LABELS, PHI_LABEL, PHI_TOL, VARIABLE_LABELS, SceneData, bagnold_points, eps_text,
                    legend_outside, mark_failed, near, new_figure, wrap)
 
@@ -65,6 +66,8 @@ def draw_bagnold(data: SceneData):
             da = near(see[name].sel(convention=scene.conventions[0]), "eps", eps).sel(phi=slice(lo - 1e-9, hi + 1e-9))
             ax.plot(da["phi"], da, color="k", ls=("--", "-.", ":")[j % 3], lw=1.4,
                     label=_GAS_OUTPUT_LABELS.get(name, da.attrs.get("long_name", name)))
+        if scene.gitt.run == "bagnold" and variable in ("mu", "pe_max"):
+            draw_grains(ax, eps, variable, color="k" if len(scene.eps) == 1 else color, phi_range=(lo, hi))
     if variable == "pe_max":
         ax.set_yscale("log")
     ax.set_xlabel(PHI_LABEL)
@@ -101,6 +104,7 @@ def draw_switch(data: SceneData):
         ax.plot(phi[conv], mu[conv], "D--", color=f"C{k + 3}", ms=5, lw=1.8,
                 label="switched: " + (changed or "settings as the defaults"))
         mark_failed(ax, phi, conv)
+        draw_grains(ax, eps, "mu", color="k" if len(scene.eps) == 1 else f"C{k + 3}", phi_range=(lo, hi))
     ax.set_xlabel(PHI_LABEL)
     ax.set_ylabel(VARIABLE_LABELS["mu_bagnold"])
     pad = 0.02 * (hi - lo)

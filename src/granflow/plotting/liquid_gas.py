@@ -10,6 +10,7 @@ import numpy as np
 import xarray as xr
 from matplotlib import rcParams
 
+from .grains import draw_grains
 from .base import PHI_LABEL, legend_outside, new_figure
 
 __all__ = ["draw_mu_decomposition", "draw_reconstruction_map", "mu_decomposition_figure", "reconstruction_map_figure"]
@@ -96,6 +97,7 @@ def reconstruction_map_figure(ds: xr.Dataset):
                 ax.plot(sub.phi.values[bad], np.ones(bad.sum()), "x", color="red", ms=5)
             if "interior_maximum" in sub and bool(sub.interior_maximum):
                 ax.plot(float(sub.phi_max), float(sub.mu_max), "*", color=color, ms=12, mec="k")
+        draw_grains(ax, float(e), "mu", phi_range=(float(ds.phi.min()), float(ds.phi.max())))
         ax.set_yscale("log")
         ax.set_xlabel(PHI_LABEL)
         ax.set_title(f"ε = {e:g}")

@@ -13,6 +13,7 @@ from ..scenes import Curve
 from .base import (EFFECT_LABELS, INELASTICITY_LABEL, MODEL_LABELS, PHI_LABEL, VARIABLE_LABELS, SceneData,
                    bagnold_points, curve_data, eps_text, legend_outside, mark_failed, new_figure, wrap)
 from .gas import minimum_branches, transition_points
+from .grains import draw_grain_transitions, draw_grains
 
 __all__ = ["liquid_gas_rows", "draw_liquid_gas", "draw_recap", "draw_regime_map"]
 
@@ -52,6 +53,7 @@ def draw_liquid_gas(data: SceneData):
         log.info("eps=%g: max of mu at phi=%.4f (mu=%.4f), status %d", eps, row["phi_max"], row["mu_max"], row["status"])
         left.plot([row["phi_max"]], [row["mu_max"]], "*" if row["interior"] else "^", ms=11, color=color,
                   mfc=color if row["interior"] else "none")
+        draw_grains(left, eps, "mu", color=color, label=rf"simulated grains, $\varepsilon$ = {eps:g}")
     left.plot([], [], "k*", ms=9, label="interior maximum")
     left.plot([], [], "k^", ms=8, mfc="none", label="largest at the grid edge")
     left.set_xlabel(PHI_LABEL)
@@ -70,6 +72,7 @@ def draw_liquid_gas(data: SceneData):
             right.annotate(f"{r['phi_max']:.3f}", (x, r["phi_max"]), textcoords="offset points", xytext=(5, 6),
                            fontsize=8)
     lo, hi = float(scene.phi.min()), float(scene.phi.max())
+    draw_grain_transitions(right, kinds=("maximum",))
     right.axhspan(lo, hi, color="0.92", zorder=0, label=r"$\varphi$ range computed")
     right.set_ylim(lo - 0.03, hi + 0.03)
     right.set_xscale("log")
@@ -108,6 +111,7 @@ def draw_recap(data: SceneData):
     ax.plot(phi[conv_ok], mu[conv_ok], "D-", color="C3", ms=4, lw=1.6,
             label=EFFECT_LABELS["full"] + r" at $\mathrm{Pe}_{\max}$")
     mark_failed(ax, phi, conv_ok)
+    draw_grains(ax, eps, "mu", phi_range=(0.0, hi))
     row = liquid_gas_rows(data)[0]
     if row["interior"]:
         ax.axvline(row["phi_max"], color="C3", ls=":", lw=1.4)
@@ -148,6 +152,7 @@ def draw_regime_map(data: SceneData):
     ax.plot(x[inner], pm[inner], "k*-", ms=12, label=r"liquid-gas: max of GITT $\mu$ (interior)")
     ax.plot(x[~inner], pm[~inner], "^", ms=10, color="k", mfc="none", mew=1.6,
             label=rf"liquid-gas: no interior maximum ($\mu$ largest at $\varphi$ = {float(scene.phi.max()):g})")
+    draw_grain_transitions(ax)
     ax.axhspan(float(scene.phi.min()), float(scene.phi.max()), color="0.92", zorder=0,
                label=r"$\varphi$ range of the GITT grid")
     ax.set_xscale("log")

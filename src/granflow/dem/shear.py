@@ -46,6 +46,7 @@ from ..mct.dynamics import collision_frequency
 from .contact import HookeanContact
 from .engine import open_lammps
 from .sampling import mser_truncation
+from .validity import check_protocol
 
 __all__ = ["ShearProtocol", "ShearRun", "Contacts", "run_shear", "find_contacts", "dissipation_rate",
            "integrator_dissipation_rate", "mechanical_energy", "n_particles", "shear_heating"]
@@ -435,8 +436,7 @@ def run_shear(phi: float, eps: float, protocol: ShearProtocol | None = None, pro
         Log a line per 10 % of the run with elapsed time and ETA.
     """
     protocol = protocol or ShearProtocol()
-    if not 0.0 < phi < 0.64:
-        raise ValueError(f"phi must lie in (0, 0.64) for a sheared fluid of spheres, got phi={phi!r}")
+    check_protocol(protocol, phi, eps)  # the hard-sphere Bagnold problem only (granflow.dem.validity)
     contact = HookeanContact(eps, protocol.kn)
     dt = contact.contact_time / protocol.steps_per_contact
     gammadot = target_shear_rate(phi, eps)

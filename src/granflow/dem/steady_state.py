@@ -34,6 +34,7 @@ from ..mct.dynamics import collision_frequency
 from ..variables import Variable
 from .sampling import block_average, block_means, homogeneity, integrated_autocorrelation, mser_truncation
 from .shear import GRAIN_DENSITY, ShearProtocol, ShearRun, shear_heating
+from .validity import state_is_valid
 
 __all__ = ["summarise", "state_dataset", "resummarise", "assemble_states", "stiffness_check", "METADATA", "MEASURED"]
 
@@ -144,6 +145,7 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
         homogeneous=flags.homogeneous, wall_time=run.wall_time,
         particle_steps_per_second=run.particle_steps_per_second,
     )
+    out["steady"] = bool(steady and state_is_valid(out, protocol, run))  # granflow.dem.validity
     return out
 
 

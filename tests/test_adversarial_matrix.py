@@ -20,8 +20,196 @@ import numpy as np
 import pytest
 
 import granflow
+from granflow.workflow_config import load_config
 
 REPO = Path(__file__).resolve().parents[1]
+
+# --- 1. config sections ---------------------------------------------------------------------------
+
+#: (id, YAML merged over config.yaml, strings the refusal must contain: the key and the value)
+CONFIG_REFUSED = [
+    # liquid_gas
+    ("liquid_gas phi past rcp", "liquid_gas: {phi: [0.3, 0.7]}", ["liquid_gas.phi", "phi = [0.7]", "0.64"]),
+    ("liquid_gas phi 0", "liquid_gas: {phi: [0.0, 0.3]}", ["liquid_gas.phi", "phi = [0.0]"]),
+    ("liquid_gas eps 1.5", "liquid_gas: {eps: [0.85, 1.5]}", ["liquid_gas.eps", "eps = [1.5]"]),
+    ("liquid_gas eps 1", "liquid_gas: {eps: [1.0]}", ["liquid_gas.eps", "eps = [1.0]"]),
+    ("liquid_gas eps negative", "liquid_gas: {eps: [-0.2]}", ["liquid_gas.eps", "eps = [-0.2]"]),
+    ("liquid_gas unknown reconstruction", "liquid_gas: {reconstructions: [printed, printd]}",
+     ["liquid_gas.reconstructions", "printd"]),
+    ("liquid_gas preset typo", "liquid_gas: {accuracy: {preset: standrad}}", ["liquid_gas.accuracy", "standrad"]),
+    ("liquid_gas h0 above t_max", "liquid_gas: {accuracy: {h0: 1.0e+11}}", ["liquid_gas.accuracy", "h0 = 1e+11", "t_max"]),
+    ("liquid_gas N_min above N_max", "liquid_gas: {accuracy: {min_points_per_block: 2048, max_points_per_block: 1024}}",
+     ["liquid_gas.accuracy", "min_points_per_block = 2048", "max_points_per_block = 1024"]),
+    ("liquid_gas pe_max_rtol 0.5", "liquid_gas: {accuracy: {pe_max_rtol: 0.5}}", ["liquid_gas.accuracy", "pe_max_rtol = 0.5"]),
+    ("liquid_gas extra reconstruction", "liquid_gas: {extra: {two_time: {reconstructions: [nope]}}}",
+     ["liquid_gas.extra.two_time.reconstructions", "nope"]),
+    ("liquid_gas extra phi", "liquid_gas: {extra: {angles: {reconstructions: [printed], phi: [0.2, 0.9]}}}",
+     ["liquid_gas.extra.angles.phi", "0.9"]),
+    ("liquid_gas extra accuracy", "liquid_gas: {extra: {angles: {reconstructions: [printed], accuracy: {points_per_block: 18}}}}",
+     ["points_per_block", "18"]),
+    ("liquid_gas flow phi", "liquid_gas: {flow: {phi: [0.3, 0.65]}}", ["liquid_gas.flow.phi", "0.65"]),
+    ("liquid_gas flow ratios", "liquid_gas: {flow: {ratios: [0.1, 0.5]}}", ["liquid_gas.flow.ratios", "0.5"]),
+    ("liquid_gas flow eps 1", "liquid_gas: {flow: {eps: 1.0}}", ["liquid_gas.flow.eps", "1.0"]),
+    ("liquid_gas flow reconstruction", "liquid_gas: {flow: {reconstructions: [bogus]}}",
+     ["liquid_gas.flow.reconstructions", "bogus"]),
+    # transitions
+    ("transitions eps to 1.5", "transitions: {eps: {start: 0.5, stop: 1.5, num: 5}}", ["transitions.eps", "1.5"]),
+    ("transitions eps 1", "transitions: {eps: [0.5, 1.0]}", ["transitions.eps", "eps = [1.0]"]),
+    ("transitions eps negative", "transitions: {eps: [-0.1]}", ["transitions.eps", "-0.1"]),
+    ("transitions reversed phi_range", "transitions: {phi_range: [0.5, 0.1]}", ["transitions.phi_range", "[0.5, 0.1]"]),
+    ("transitions empty phi_range", "transitions: {phi_range: [0.3, 0.3]}", ["transitions.phi_range", "[0.3, 0.3]"]),
+    ("transitions phi_range past rcp", "transitions: {phi_range: [0.001, 0.9]}", ["phi_range", "0.9"]),
+    ("transitions n_scan", "transitions: {n_scan: 5}", ["n_scan", "5"]),
+    # accuracy
+    ("accuracy phi 0.9", "accuracy: {phi: [0.3, 0.9]}", ["accuracy.phi", "0.9"]),
+    ("accuracy eps 1", "accuracy: {eps: [0.85, 1.0]}", ["accuracy.eps", "eps = [1.0]"]),
+    ("accuracy eps 1.2", "accuracy: {eps: [1.2]}", ["accuracy.eps", "1.2"]),
+    ("accuracy knob typo", "accuracy: {knobs: {points_per_blok: [64]}}", ["accuracy.knobs.points_per_blok", "points_per_block"]),
+    ("accuracy knob value", "accuracy: {knobs: {points_per_block: [18]}}", ["accuracy.knobs.points_per_block", "18"]),
+    ("accuracy knob h0", "accuracy: {knobs: {h0: [1.0e+11]}}", ["accuracy.knobs.h0", "t_max"]),
+    ("accuracy knob empty", "accuracy: {knobs: {h0: []}}", ["accuracy.knobs.h0", "non-empty"]),
+    ("accuracy q_cutoff", "accuracy: {knobs: {q_cutoff: [-1]}}", ["accuracy.knobs.q_cutoff", "-1"]),
+    ("accuracy low_pe negative", "accuracy: {low_pe: -1.0}", ["accuracy.low_pe", "-1.0"]),
+    ("accuracy low_pe zero", "accuracy: {low_pe: 0.0}", ["accuracy.low_pe", "0.0"]),
+    ("accuracy reference typo", "accuracy: {reference: referense}", ["accuracy.reference", "referense"]),
+    ("accuracy parts", "accuracy: {parts: {time_grid: [bogus]}}", ["accuracy.parts.time_grid", "bogus"]),
+    ("accuracy presets_compared name", "accuracy: {presets_compared: [drafty]}", ["presets_compared", "drafty"]),
+    ("accuracy presets_compared knob", "accuracy: {presets_compared: [{x: {preset: standard, h0: -1.0}}]}",
+     ["presets_compared.x", "h0", "-1.0"]),
+    ("accuracy unknown key", "accuracy: {phii: [0.3]}", ["accuracy", "phii"]),
+    ("accuracy gas key", "accuracy: {gas: {nscan: [40]}}", ["accuracy.gas", "nscan"]),
+    ("accuracy gas n_scan", "accuracy: {gas: {n_scan: [5]}}", ["accuracy.gas.n_scan", "5"]),
+    ("accuracy effect", "accuracy: {effect: enskog}", ["accuracy.effect", "enskog"]),
+    ("accuracy repeats", "accuracy: {repeats: 0}", ["accuracy.repeats", "0"]),
+    # mct
+    ("mct elastic_d 5", "mct: {elastic_d: 5}", ["mct.elastic_d", "5"]),
+    ("mct elastic_d 0.01", "mct: {elastic_d: 0.01}", ["mct.elastic_d", "0.01"]),
+    ("mct elastic_d 0", "mct: {elastic_d: 0}", ["elastic_d", "0"]),
+    ("mct preset typo", "mct: {accuracy: {preset: standrad}}", ["mct.accuracy", "standrad"]),
+    ("mct h0 above t_max", "mct: {accuracy: {h0: 1.0e+11}}", ["mct.accuracy", "h0 = 1e+11", "t_max"]),
+    ("mct rtol", "mct: {accuracy: {rtol: 0.5}}", ["mct.accuracy", "rtol = 0.5"]),
+    ("mct decay threshold", "mct: {accuracy: {decay_threshold: 2.0}}", ["mct.accuracy", "decay_threshold = 2.0"]),
+    ("mct points per block", "mct: {accuracy: {points_per_block: 18}}", ["points_per_block", "18"]),
+    # dem
+    ("dem steps_per_contact 2", "dem: {protocol: {steps_per_contact: 2}}", ["steps_per_contact", "2"]),
+    ("dem steps_per_contact 12", "dem: {protocol: {steps_per_contact: 12}}", ["dem.protocol", "steps_per_contact = 12"]),
+    ("dem kn 10", "dem: {protocol: {kn: 10}}", ["dem.protocol", "kn = 10"]),
+    ("dem kn 100", "dem: {protocol: {kn: 100}}", ["dem.protocol", "kn = 100"]),
+    ("dem box 3", "dem: {protocol: {box: 3}}", ["dem.protocol", "box = 3"]),
+    ("dem box 4.9", "dem: {protocol: {box: 4.9}}", ["dem.protocol", "box = 4.9"]),
+    ("dem box 5 dilute", "dem: {protocol: {box: 5.0}, phi: [0.05, 0.3]}", ["dem.protocol", "box = 5.0", "12 spheres"]),
+    ("dem eps 1", "dem: {eps: [1.0]}", ["eps", "1.0"]),
+    ("dem phi 0.7", "dem: {phi: [0.7]}", ["phi", "0.7"]),
+    ("dem insert_phi 0", "dem: {protocol: {insert_phi: 0}}", ["insert_phi", "0"]),
+    ("dem n_blocks 0", "dem: {protocol: {n_blocks: 0}}", ["n_blocks", "0"]),
+    ("dem seed 0", "dem: {protocol: {seed: 0}}", ["seed", "0"]),
+    ("dem short run", "dem: {protocol: {sample_strain: 1.0}}", ["dem.protocol", "chunk_strain", "chunks"]),
+    ("dem stiffness factor 1", "dem: {stiffness_factors: [1.0]}", ["stiffness_factors", "1.0"]),
+    # gitt
+    ("gitt h0 above t_max", "gitt: {accuracy: {h0: 1.0e+11}}", ["h0 = 1e+11", "t_max"]),
+    ("gitt preset typo", "gitt: {accuracy: {preset: standrad}}", ["standrad", "standard"]),
+    ("gitt N_min above N_max", "gitt: {accuracy: {min_points_per_block: 512, max_points_per_block: 256}}",
+     ["min_points_per_block = 512", "max_points_per_block = 256"]),
+    ("gitt pe_max_rtol 0.5", "gitt: {accuracy: {pe_max_rtol: 0.5}}", ["pe_max_rtol = 0.5"]),
+    ("gitt rtol", "gitt: {accuracy: {rtol: 0.2}}", ["rtol = 0.2"]),
+    ("gitt fine_grid_phi", "gitt: {accuracy: {fine_grid_phi: 0.9}}", ["fine_grid_phi = 0.9"]),
+    ("gitt kappa", "gitt: {switches: {kappa: 2.0}}", ["kappa", "2.0"]),
+    ("gitt pipeline preset typo", "preset: standrad", ["standrad"]),
+    # presets and models
+    ("extra preset h0", "presets: {mine: {h0: 1.0e+11}}", ["presets.mine", "h0 = 1e+11"]),
+    ("extra preset redefines standard", "presets: {standard: {h0: 1.0e-4}}", ["standard", "built in"]),
+    ("extra preset knob typo", "presets: {mine: {hzero: 1.0e-4}}", ["presets.mine", "hzero"]),
+    ("models eps 1", "models: {sheared_enskog: {eps: [1.0]}}", ["eps", "1.0"]),
+    # scenes
+    ("fixed_pe scene without pe", "scenes: {figNew: {figure: figNew, draw: gitt.correlators, models: [gitt], "
+     "eps: [0.85], phi: [0.3], gitt: {run: fixed_pe, correlators: true}}}", ["figNew", "gitt.pe"]),
+    ("gas scene eps 1", "scenes: {figMuS1: {eps: [0.85, 1.0]}}", ["figMuS1", "eps = 1"]),
+    ("gitt scene phi 0.7", "scenes: {figMu85: {phi: [0.3, 0.7]}}", ["figMu85", "phi = [0.7]"]),
+]
+
+#: (id, the whole text of a second config file, strings of the refusal)
+DUPLICATES = [
+    ("duplicate scene", "scenes:\n  figMuS1: {eps: [0.85]}\n  figMuS1: {eps: [0.9]}\n", ["duplicate key 'figMuS1'", "line 3", "line 2"]),
+    ("duplicate top-level key", "preset: draft\npreset: precise\n", ["duplicate key 'preset'", "line 2"]),
+    ("duplicate nested key", "dem:\n  protocol:\n    kn: 4.0e+5\n    kn: 10\n", ["duplicate key 'kn'", "line 4"]),
+]
+
+#: configs that are valid: the outcome is acceptance (the checks refuse nothing that is right)
+CONFIG_ACCEPTED = [
+    ("nothing changed", ""),
+    ("liquid_gas inside the domain", "liquid_gas: {phi: [0.1, 0.63], eps: [0.5, 0.999]}"),
+    ("points_per_block below the preset's N_min fixes N", "gitt: {accuracy: {points_per_block: 64}}"),
+    ("dem at the smallest valid box", "dem: {protocol: {box: 6.0}, phi: [0.3]}"),
+    ("mct elastic_d 1e-6", "mct: {elastic_d: 1.0e-6}"),
+]
+
+
+@functools.lru_cache(maxsize=1)
+def _base_config() -> dict:
+    return load_config([REPO / "config.yaml"], REPO / "workflow")
+
+
+def _load(tmp_path, text, whole=False):
+    """The config.yaml + ``text`` as Snakemake parses it: the files (repeated keys), the schema, the scenes
+    and the other sections.  config.yaml itself is read and validated once (the YAML parse is the slow
+    part); a text the schema refuses goes through the whole :func:`load_config`."""
+    import yaml
+    from snakemake.utils import update_config
+
+    from granflow.config_checks import check_config, check_config_files
+    from granflow.scenes import load_scenes
+
+    path = tmp_path / "override.yaml"
+    path.write_text(text if whole else (text + "\n" if text else "{}\n"))
+    check_config_files([path])
+    config = copy.deepcopy(_base_config())
+    update_config(config, yaml.safe_load(path.read_text()) or {})
+    try:
+        _validate_schema(config)
+    except ValueError:
+        return load_config([REPO / "config.yaml", path], REPO / "workflow")  # the schema's own message
+    load_scenes(config)
+    check_config(config)
+    return config
+
+
+def _validate_schema(config):
+    import jsonschema
+    import yaml
+
+    schema = _schema()
+    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(config), key=str)
+    if errors:
+        raise ValueError(errors[0].message)
+
+
+@functools.lru_cache(maxsize=1)
+def _schema():
+    import yaml
+
+    return yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
+
+
+@pytest.mark.parametrize("case, text, expected", CONFIG_REFUSED, ids=[c[0] for c in CONFIG_REFUSED])
+def test_config_section_refused(tmp_path, case, text, expected):
+    with pytest.raises(ValueError) as info:
+        _load(tmp_path, text)
+    for word in expected:
+        assert word in str(info.value), f"{case}: {word!r} not in {info.value}"
+
+
+@pytest.mark.parametrize("case, text, expected", DUPLICATES, ids=[c[0] for c in DUPLICATES])
+def test_duplicate_config_key_refused(tmp_path, case, text, expected):
+    with pytest.raises(ValueError) as info:
+        _load(tmp_path, text, whole=True)
+    for word in expected:
+        assert word in str(info.value), f"{case}: {word!r} not in {info.value}"
+
+
+@pytest.mark.parametrize("case, text", CONFIG_ACCEPTED, ids=[c[0] for c in CONFIG_ACCEPTED])
+def test_config_accepted(tmp_path, case, text):
+    assert "scenes" in _load(tmp_path, text)
+
 
 # --- 2. the DEM protocol: refused before LAMMPS starts, naming the knob and its value --------------
 

@@ -42,6 +42,18 @@ Peclet number
 -------------
 GITT at fixed shear rate needs ``Pe = gammadot/omega_c``, finite and ``> 0``.  The gas models are
 evaluated in their own Bagnold state and the quiescent MCT has no shear: both refuse ``pe``.
+
+Numerical knobs (:func:`check_knobs`)
+-------------------------------------
+A knob can be positive and still not describe a solve: the first step must lie below the last time
+(``h0 < t_max``), the smallest adaptive N below the largest given (``min_points_per_block <=
+max_points_per_block``; without a maximum N_max is ``points_per_block``, and a smaller one fixes N), the refined grid must start inside
+the packing-fraction domain (``fine_grid_phi < 0.64``), the early-stop threshold of ``|Phi_q|`` below 1
+(the correlators start at 1).  The Bagnold tolerance ``pe_max_rtol`` is the last step in log Pe; the
+outputs at the root are interpolated between the two solves nearest to it, which is exact to
+``O(rtol^2)`` only for a small step: :data:`PE_MAX_RTOL_RANGE` (at most 0.05, 5 % in Pe; at least 1e-12,
+below which log Pe has no more digits).  The solver tolerances ``rtol``/``atol`` lie in ``[0, 0.1]``
+(``rtol + atol > 0``): a point whose iteration stops at a 10 % change is no solution.
 """
 
 from __future__ import annotations
@@ -55,12 +67,14 @@ import numpy as np
 from .errors import InputError, OptionError, check_choice
 from .hard_spheres import PHI_CLOSE_PACKED, PHI_RCP
 
-__all__ = ["PHI_RCP", "PHI_CLOSE_PACKED", "PHI_MIN_REDUCED", "Domain", "DOMAINS", "InputError", "OptionError", "real_values",
+__all__ = ["PE_MAX_RTOL_RANGE", "check_knobs", "check_in_range", "PHI_RCP", "PHI_CLOSE_PACKED", "PHI_MIN_REDUCED", "Domain", "DOMAINS", "InputError", "OptionError", "real_values",
            "check_phi", "check_restitution", "check_pe", "check_point", "check_choice", "check_flag",
            "check_options", "domain_table"]
 
 #: smallest phi of the models reduced by the shear rate (T/(sigma gammadot)^2 ~ phi^-2 stays in float64).
 PHI_MIN_REDUCED = 1e-100
+#: the sane range of the Bagnold tolerance on Pe_max (module docstring, "Numerical knobs").
+PE_MAX_RTOL_RANGE = (1e-12, 0.05)
 
 
 @dataclass(frozen=True)
@@ -309,9 +323,57 @@ def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None
         if n is not None and (isinstance(n, (bool, np.bool_)) or not isinstance(n, numbers.Integral) or n < 1):
             raise InputError(f"{count} must be a positive integer, got {n!r}")
     if options.get("pe_max_rtol") is not None:
-        r = real_values("pe_max_rtol", options["pe_max_rtol"])
-        if r.ndim or not 0.0 < float(r) < 1.0:
-            raise InputError(f"pe_max_rtol must be one number in (0, 1), got {options['pe_max_rtol']!r}")
+        check_in_range("pe_max_rtol", options["pe_max_rtol"], *PE_MAX_RTOL_RANGE,
+                       why="the Bagnold outputs are interpolated between solves at most this far apart in log Pe")
+
+
+def check_in_range(name: str, value, low: float, high: float, *, low_open: bool = False, high_open: bool = False,
+                   why: str = "") -> float:
+    """One finite number ``low <= value <= high`` (``<`` at an open end), else :class:`InputError` naming it."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise InputError(f"{name} must be one number, got {value!r}")
+    v = float(value)
+    ok = math.isfinite(v) and (v > low if low_open else v >= low) and (v < high if high_open else v <= high)
+    if not ok:
+        interval = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+        raise InputError(f"{name} = {value!r} outside {interval}" + (f": {why}" if why else ""))
+    return v
+
+
+def check_knobs(knobs: Mapping, where: str = "") -> None:
+    """Refuse accuracy knobs (:data:`granflow.presets.KNOBS` names) that are each valid but do not describe
+    a solve together, or a tolerance outside its sane range (module docstring, "Numerical knobs").
+
+    ``where`` prefixes the message (e.g. ``"mct.accuracy: "``); the message names the knob and its value.
+    """
+    def has(name):
+        return knobs.get(name) is not None
+
+    if has("h0") and has("t_max") and not float(knobs["h0"]) < float(knobs["t_max"]):
+        raise InputError(f"{where}h0 = {float(knobs['h0']):g} must be below t_max = {float(knobs['t_max']):g} "
+                         "(the first step of the time-doubling grid lies before its last time)")
+    for name in ("points_per_block", "min_points_per_block", "dense_min_points_per_block", "max_points_per_block"):
+        n = knobs.get(name)
+        if n is not None and (int(n) < 16 or int(n) % 4):
+            raise InputError(f"{where}{name} = {n!r} must be a multiple of 4 and at least 16 (the block layout "
+                             "of the time-doubling solver, granflow.mct.timedoubling)")
+    for low in ("min_points_per_block", "dense_min_points_per_block"):
+        if has(low) and has("max_points_per_block") and int(knobs[low]) > int(knobs["max_points_per_block"]):
+            raise InputError(f"{where}{low} = {knobs[low]!r} is above max_points_per_block = "
+                             f"{knobs['max_points_per_block']!r}: the adaptive N is clipped to [N_min, N_max]")
+    if has("pe_max_rtol"):
+        check_in_range(f"{where}pe_max_rtol", knobs["pe_max_rtol"], *PE_MAX_RTOL_RANGE,
+                       why="the Bagnold outputs are interpolated between solves at most this far apart in log Pe")
+    for name in ("rtol", "atol"):
+        if has(name):
+            check_in_range(f"{where}{name}", knobs[name], 0.0, 0.1, why="a solver iteration stopped at a larger "
+                           "change is no solution")
+    if has("decay_threshold"):
+        check_in_range(f"{where}decay_threshold", knobs["decay_threshold"], 0.0, 1.0, low_open=True, high_open=True,
+                       why="the early stop fires once every |Phi_q| is below it, and Phi_q starts at 1")
+    if has("fine_grid_phi"):
+        check_in_range(f"{where}fine_grid_phi", knobs["fine_grid_phi"], 0.0, PHI_RCP, low_open=True, high_open=True,
+                       why="the refined grid starts at a packing fraction of the domain")
 
 
 def domain_table() -> list[dict]:

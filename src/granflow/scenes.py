@@ -371,9 +371,9 @@ def _gitt_request(config: Mapping, name: str, raw: Mapping | None, models, pe_de
     bad = set(effects) - set(GITT_EFFECTS)
     if bad:
         raise ValueError(f"scene {name}: unknown GITT effects {sorted(bad)} (choose from {GITT_EFFECTS})")
+    if run == "fixed_pe" and raw.get("pe") is None:
+        raise ValueError(f"scene {name}: gitt.run fixed_pe needs gitt.pe (the Peclet numbers), none given")
     pe = tuple(float(p) for p in grid_values(_scaled(raw["pe"], pe_density))) if run == "fixed_pe" else ()
-    if run == "fixed_pe" and not pe:
-        raise ValueError(f"scene {name}: run fixed_pe needs pe values")
     if run == "fixed_pe":
         _check_values(name, "gitt.pe", "gitt", pe)
     ratios = tuple(float(r) for r in grid_values(_scaled(raw["ratios"], pe_density))) \

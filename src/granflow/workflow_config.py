@@ -3,7 +3,9 @@
 :func:`load_config` reads the config files with Snakemake's own loader, merges them in order with
 Snakemake's ``update_config`` (later files win, as ``--configfile a b``) and validates the result
 against ``workflow/schemas/config.schema.yaml`` with ``snakemake.utils.validate``, which also fills
-the schema defaults: the same config a rule's script receives.
+the schema defaults: the same config a rule's script receives.  It refuses what the Snakefile refuses:
+a repeated key, a scene (:func:`granflow.scenes.load_scenes`) or another section
+(:func:`granflow.config_checks.check_config`) outside the domain rules.
 """
 
 from __future__ import annotations
@@ -30,12 +32,17 @@ def load_config(configfiles: Sequence[str | Path] = ("config.yaml",), workflow_d
     Raises
     ------
     ValueError
-        If the merged config does not satisfy the schema (the message names the offending key).
+        If a file repeats a key, or the merged config does not satisfy the schema or the domain rules
+        (the message names the offending key).
     """
     from snakemake.common.configfile import load_configfile
     from snakemake.exceptions import WorkflowError
     from snakemake.utils import update_config, validate
 
+    from .config_checks import check_config, check_config_files
+    from .scenes import load_scenes
+
+    check_config_files(configfiles)
     config: dict = {}
     for path in configfiles:
         update_config(config, load_configfile(str(path)))
@@ -43,6 +50,8 @@ def load_config(configfiles: Sequence[str | Path] = ("config.yaml",), workflow_d
         validate(config, str(Path(workflow_dir) / SCHEMA), set_default=True)
     except WorkflowError as exc:
         raise ValueError(f"invalid config {', '.join(map(str, configfiles))}: {exc}") from None
+    load_scenes(config)
+    check_config(config)
     return config
 
 

@@ -32,6 +32,17 @@ BROKEN = [
     ("pressure_sign as a float", "gitt:\n  switches: {pressure_sign: 1.0}\n", ["pressure_sign", "1.0", "float"]),
     ("points per block not a multiple of 4", "gitt:\n  accuracy: {points_per_block: 18}\n", ["points_per_block", "18"]),
     ("transition scan past random close packing", "transitions:\n  phi_range: [0.001, 0.9]\n", ["phi_range", "0.9"]),
+    # one per section checked by granflow.config_checks (the in-process matrix: tests/test_adversarial_matrix.py)
+    ("liquid_gas phi past random close packing", "liquid_gas:\n  phi: [0.3, 0.7]\n", ["liquid_gas.phi", "0.7"]),
+    ("transitions eps past 1", "transitions:\n  eps: {start: 0.5, stop: 1.5, num: 5}\n", ["transitions.eps", "1.5"]),
+    ("accuracy phi past random close packing", "accuracy:\n  phi: [0.9]\n", ["accuracy.phi", "0.9"]),
+    ("mct elastic_d 5", "mct:\n  elastic_d: 5\n", ["mct.elastic_d", "5"]),
+    ("dem soft spheres", "dem:\n  protocol: {kn: 10}\n", ["dem.protocol", "kn = 10"]),
+    ("gitt h0 above t_max", "gitt:\n  accuracy: {h0: 1.0e+11}\n", ["h0 = 1e+11", "t_max"]),
+    ("models eps past 1", "models:\n  maxwell: {eps: [0.5, 1.2]}\n", ["eps", "1.2"]),
+    ("presets: an extra preset with h0 above t_max", "presets:\n  mine: {h0: 1.0e+11}\n", ["presets.mine", "h0"]),
+    ("a scene given twice", "scenes:\n  figMuS1: {eps: [0.85]}\n  figMuS1: {eps: [0.9]}\n",
+     ["duplicate key 'figMuS1'", "line 3"]),
 ]
 
 

@@ -2,10 +2,13 @@
 # Keep this cheap: it runs at every parse (no model evaluation here).
 from pathlib import Path
 
+from granflow import config_checks as gf_config_checks
 from granflow import scenes as gf_scenes
 from granflow.pipeline.hashes import CodeHashes, draw_module, model_module
 
+gf_config_checks.check_config_files(workflow.configfiles)  # a repeated key is refused, not overwritten
 SCENES = gf_scenes.load_scenes(config)
+gf_config_checks.check_config(config)  # every other section, by the rules of granflow.domain
 GAS_MODELS = [m for m in gf_scenes.GAS_MODELS if m in config["models"]]
 
 #: The rerun hash of a job (params `code`): the modules its script imports, their import closure, and the

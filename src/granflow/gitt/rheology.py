@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from .. import presets
+from ..domain import check_knobs
 from ..hard_spheres import PHI_RCP
 from ..mct.dynamics import collision_frequency
 from ..grids import grid_from_name
@@ -99,6 +100,7 @@ class Accuracy:
         complete = set(presets.SOLVER_KNOBS) | set(_GRID_KNOBS) | set(presets.RESOLUTION_KNOBS) <= set(given)
         if name not in presets.PRESETS and complete:
             knobs = {**presets.resolve(), **given}
+            check_knobs(knobs)
         else:
             knobs = {**presets.resolve(name, {k: v for k, v in given.items() if k in presets.KNOBS}),
                      **{k: v for k, v in given.items() if k not in presets.KNOBS}}

@@ -18,7 +18,8 @@ def test_eval_json_matches_evaluate(capsys):
     ds = granflow.evaluate("sheared_enskog", 0.2, 0.85)
     assert record["phi"] == 0.2 and record["eps"] == 0.85
     for name in ds.data_vars:
-        assert record[name] == pytest.approx(float(ds[name]), rel=1e-14), name
+        value = ds[name].item()
+        assert record[name] == (value if isinstance(value, str) else pytest.approx(value, rel=1e-14)), name
     assert record["mu"] == pytest.approx(record["tau"] / record["pressure"], rel=1e-12)
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .domain import check_options, check_point
+from .domain import _GAS, InputError, OptionError, check_options, check_point
 from .inelasticity import CONVENTIONS, resolve_d
 from .registry import MODELS, evaluator as _evaluator, model_variants, register  # noqa: F401 (public API)
 from .variables import coordinate_attrs  # noqa: F401 (public API)
@@ -76,6 +76,10 @@ def evaluate(model: str, phi, eps=None, pe=None, *, d=None, extrapolate: bool = 
     if pe_in is not None:
         kwargs["pe"] = np.atleast_1d(pe_in)
     ds = label_grid(_evaluator(model)(np.atleast_1d(phi_in), np.atleast_1d(d_in), **kwargs), phi_in, d_in)
+    if model in _GAS:  # a closed form returns numbers everywhere: say where they mean something
+        from .kinetic.status import closed_form_status
+
+        ds["status"] = closed_form_status(ds, nt_reduced=model != "dilute_elastic")
     if pe is not None and np.ndim(pe) == 0 and "pe" in ds.dims:
         ds = ds.squeeze("pe")
     ds.attrs.setdefault("model", model)
@@ -94,12 +98,27 @@ def sweep(model: str, phi, eps=None, *, d=None, conventions=None, variants=None,
     variants : sequence of str, optional
         Default: every variant of the model.
 
+    Raises
+    ------
+    ValueError
+        A model that is not a gas model (GITT and MCT have no variants), empty ``conventions`` or
+        ``variants``, or what :func:`evaluate` refuses.
+
     Returns
     -------
     xarray.Dataset
         Dimensions ``(convention, variant, eps, phi)``; variables that do not
         depend on the variant keep no ``variant`` dimension.
     """
+    from .domain import _domain
+
+    _domain(model)
+    if model not in _GAS:
+        raise OptionError(f"sweep stacks the conventions and variants of a gas model {list(_GAS)}; model {model} has no "
+                          "variants: call granflow.evaluate (GITT switches: granflow.gitt.switches)")
+    for name, given in (("conventions", conventions), ("variants", variants)):
+        if given is not None and (isinstance(given, str) or len(given) == 0):
+            raise InputError(f"sweep {name} must be a non-empty list of names, got {name} = {given!r}")
     conventions = list(conventions or CONVENTIONS)
     variants = list(variants or model_variants(model))
     per_convention = []

@@ -17,6 +17,7 @@ import xarray as xr
 from .api import evaluate, label_grid
 from .hard_spheres import chi_cs
 from .domain import check_options, check_point
+from .kinetic.status import closed_form_status, meaningful
 from .parallel import map_points
 from .presets import PRESETS, resolve
 from .variables import Variable, reduction_of
@@ -31,8 +32,8 @@ _META = {
     "n_solves": Variable("number of GITT solves", "1", "correlator solves used by the root finder (0: closed form)",
                          dtype="int64"),
     "wall_time": Variable("wall time", "s", "wall-clock seconds for the point"),
-    "converged": Variable("Bagnold point found", "1", "root bracketed and converged with converged solves (or closed form)",
-                          dtype="bool"),
+    "converged": Variable("Bagnold point found", "1", "root bracketed and converged with converged solves, its outputs "
+                          "finite and at the returned Pe_max (or a closed form with status closed_form)", dtype="bool"),
 }
 _GITT_REDUCED = {
     "tau": Variable("shear stress tau/(nT) at the Bagnold point", "1", "tau-bar at Pe_max (GITT, eqTauGITT); NaN where the search failed",
@@ -69,15 +70,18 @@ def _gas_bagnold(model, phi, d, options):
     out = xr.Dataset({"pe_max": pe, "mu": ds.mu, "tau": ds.tau, "pressure": ds.pressure, **extra})
     out["n_solves"] = xr.zeros_like(ds.mu, dtype=np.int64)
     out["wall_time"] = xr.zeros_like(ds.mu)
-    defined = np.isfinite(out["pe_max"]) & np.isfinite(out["mu"])  # e.g. virial2 defines mu but no temperature
-    out["converged"] = defined
-    out["status"] = xr.where(defined, "closed_form", "undefined").astype(str)
+    out["status"] = closed_form_status(out, nt_reduced=model != "dilute_elastic", extra_positive=("pe_max",))
+    out["status"] = xr.where(ds["status"] == "undefined", "undefined", out["status"]).astype(str)  # virial2: no Pe_max
+    out["converged"] = meaningful(out["status"])
     for name, meta in _META.items():
         out[name].attrs = {**out[name].attrs, **meta.attrs()}
     out["pe_max"].attrs["description"] += {"sheared_enskog": "; Pe(1) = (4/5) a*", "maxwell": "; (4/5) gammadot/nu_0",
                                            "bgk": "; (4/5) gammadot/nu_0",
                                            "dilute_elastic": "; sqrt(pi)/(24 phi chi sqrt(T-bar))"}[model]
-    out["status"].attrs = {"long_name": "status", "units": "1", "description": "closed_form: the gas models' own Bagnold state; undefined: the variant does not define Pe_max (NaN)"}
+    out["status"].attrs = {"long_name": "status", "units": "1", "description": "closed_form: the gas models' own Bagnold "
+                           "state, finite with P > 0 and Pe_max > 0; undefined: the variant does not define Pe_max (NaN); "
+                           "non_finite, non_positive_pressure, pressure_cancelled: see granflow.kinetic.status "
+                           "(converged = False)"}
     for name in ("tau", "pressure"):  # keep the model's reduction (P/(nT) or P/(rho sigma^2 gammadot^2))
         model_name = ds[name].attrs["long_name"]
         out[name].attrs.update(long_name=f"{model_name} at the Bagnold point", description=ds[name].attrs["description"])
@@ -172,7 +176,8 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str | None = None, pe_
             arr[it] = (res["bagnold_status"] in ("converged", "closed_form") and res["converged"]) \
                 if name == "converged" else res[name]
         data[name] = (("eps", "phi"), arr, meta.attrs())
-    for name, key, desc in (("status", "bagnold_status", "converged, closed_form, not_bracketed, max_solves or solver_failed"),
+    for name, key, desc in (("status", "bagnold_status", "converged, closed_form, not_bracketed, max_solves, solver_failed, "
+                             "non_finite or non_positive_pressure (a root whose outputs mean nothing)"),
                             ("solver_status", "status", "status of the correlator solve at Pe_max")):
         arr = np.empty(shape, dtype=object)
         for it, res in zip(items, results):

@@ -18,8 +18,9 @@ CASES = [(m, v, c) for m in GAS_MODELS for v in model_variants(m) for c in ("pap
 @pytest.mark.parametrize("model,variant,convention", CASES)
 def test_no_nan_or_inf(model, variant, convention, log_phi, log_d):
     ds = granflow.evaluate(model, 10**log_phi, d=10**log_d, convention=convention, variant=variant)
+    assert str(ds["status"].values) == ("undefined" if variant == "virial2" else "closed_form")
     for name, var in ds.data_vars.items():
-        if "undefined" in var.attrs["description"] and variant == "virial2":
+        if ("undefined" in var.attrs["description"] and variant == "virial2") or name == "status":
             continue
         assert np.isfinite(var.values).all(), (name, float(var))
     assert float(ds.mu) > 0

@@ -10,7 +10,8 @@ bracket of the signs seen so far (regula falsi, Illinois variant, when a secant 
 converged once the step is below ``rtol`` in log Pe, i.e. the last solve lies within ``rtol`` of the
 root.  The outputs at the root are interpolated linearly in x between the two solves closest to it
 (error of order the product of their distances to the root, far below ``rtol``), except the Enskog
-stress, which is closed form.  The start:
+stress, which is closed form; a search that converged after one solve reports that solve (its Pe is
+within ``rtol`` of the root), so every output belongs to the returned Pe_max.  The start:
 
 * alone: the Enskog closed form ``Pe_max^E = sqrt(4 kappa Gamma_d / (5 eta*_E))`` and the Newtonian
   slope 2;
@@ -134,7 +135,8 @@ def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switch
     dict
         The :func:`~granflow.gitt.rheology.point` outputs at Pe_max plus ``pe_max``, ``n_solves``,
         ``bagnold_status`` (``converged``, ``closed_form``, ``not_bracketed``, ``max_solves``,
-        ``solver_failed``), ``slope`` (last secant slope of h, for the next point), ``solve_pe``
+        ``solver_failed``; ``non_finite`` or ``non_positive_pressure`` for a root whose outputs are not finite
+        or whose pressure is <= 0, kept as computed), ``slope`` (last secant slope of h, for the next point), ``solve_pe``
         (the Pe of every solve, in order) and ``wall_time`` for the whole search.  A failed search
         has NaN in :data:`FAILED_NAN`.
     """
@@ -208,9 +210,18 @@ def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switch
         x = x_new
 
     n = len(solves)
+    if status == "converged" and len({s[0] for s in solves}) < 2:
+        x_root = solves[-1][0]  # one solve: report it (within rtol of the root), no outputs taken at another Pe
     if status == "converged":
         res = _at_root(solves, x_root, phi, effect)
         pe_max = math.exp(x_root)
+        if not all(math.isfinite(res[k]) for k in ("mu", "tau", "pressure")) or not math.isfinite(pe_max):
+            status = "non_finite"
+        elif not res["pressure"] > 0:
+            status = "non_positive_pressure"
+        if status != "converged":
+            log.warning("bagnold phi=%g eps=%g effect=%s: root found but %s (P = %.4g, mu = %.4g): not converged",
+                        phi, eps, effect, status, res["pressure"], res["mu"])
     else:
         res = dict(solves[-1][2]) if solves else point(phi, eps, math.exp(x), "enskog", switches, accuracy)
         res.update({k: math.nan for k in FAILED_NAN})

@@ -100,10 +100,10 @@ class Accuracy:
         complete = set(presets.SOLVER_KNOBS) | set(_GRID_KNOBS) | set(presets.RESOLUTION_KNOBS) <= set(given)
         if name not in presets.PRESETS and complete:
             knobs = {**presets.resolve(), **given}
-            check_knobs(knobs)
         else:
             knobs = {**presets.resolve(name, {k: v for k, v in given.items() if k in presets.KNOBS}),
                      **{k: v for k, v in given.items() if k not in presets.KNOBS}}
+        check_knobs(knobs)
         solver = {k: knobs[k] for k in SolverSettings.__dataclass_fields__ if k in knobs}
         resolution = Resolution(**{k: knobs[k] for k in presets.RESOLUTION_KNOBS if k in knobs})
         rest = {k: v for k, v in options.items() if k not in names and k not in ("grid", "preset")}
@@ -135,6 +135,7 @@ def to_accuracy(resolved, preset: str | None = None) -> tuple[Accuracy, float]:
     differ from it then count as overrides).  Raises ValueError for settings the solver rejects (e.g.
     points_per_block not a multiple of 4).
     """
+    check_knobs(resolved)
     solver = SolverSettings(**presets.solver_knobs(resolved))
     resolution = Resolution(**presets.resolution_knobs(resolved))
     grid = (int(resolved["grid_m"]), float(resolved["grid_dq"]))

@@ -25,6 +25,7 @@ import numpy as np
 import xarray as xr
 
 from .. import presets
+from ..domain import check_knobs
 from . import statics
 from .dynamics import collision_frequency, solver_coefficients
 from .glass import nonergodicity_parameter
@@ -83,6 +84,7 @@ def _settings(preset, grid, settings) -> tuple[statics.Grid, SolverSettings, dic
     changed = {k: v for k, v in knobs.items() if v != base[k]}
     record = {"accuracy_preset": (preset or "mct_quiescent") + ("+overrides" if changed else ""),
               "accuracy_knobs": json.dumps(knobs, sort_keys=True), "accuracy_overrides": json.dumps(changed, sort_keys=True)}
+    check_knobs(knobs)
     cfg = SolverSettings(**{**presets.solver_knobs(knobs), **{k: v for k, v in settings.items() if k not in knobs}})
     return statics.Grid(int(knobs["grid_m"]), float(knobs["grid_dq"])), cfg, record
 

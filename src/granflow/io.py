@@ -7,8 +7,11 @@ attaches CF-style global attributes (``Conventions``, ``title``, ``source``,
 encodes coordinates without ``_FillValue`` and writes to a temporary file in
 the destination directory before renaming it into place, so a reader never
 sees a half-written file; the file gets the permissions of the umask
-(``0666 & ~umask``), as files written by any other tool.  :func:`read_dataset` loads a file fully into memory
-and closes it (safe before a rerun overwrites it).
+(``0666 & ~umask``), as files written by any other tool; every float variable carries a Fletcher-32
+checksum per chunk.  :func:`read_dataset` loads a file fully into memory and closes it (safe before a
+rerun overwrites it), and refuses a corrupt or truncated one by name (:class:`CorruptResultError`);
+:func:`check_inputs` does so for the inputs of a job before it starts, moving a corrupt file aside so that
+the next run rebuilds it.
 """
 
 from __future__ import annotations
@@ -36,6 +39,8 @@ __all__ = [
     "provenance_attrs",
     "write_dataset",
     "read_dataset",
+    "check_inputs",
+    "CorruptResultError",
 ]
 
 #: The one netCDF engine used for reading and writing (docs/pipeline.md §2).
@@ -144,8 +149,8 @@ def _encoding(ds: xr.Dataset) -> dict[str, dict]:
     for name, var in ds.variables.items():
         if name in ds.coords:
             encoding[name] = {"_FillValue": None}
-        elif var.dtype.kind == "f":
-            encoding[name] = {"zlib": True, "complevel": 4, "shuffle": True}
+        elif var.dtype.kind == "f":  # fletcher32: a checksum per chunk, so a flipped byte fails the read
+            encoding[name] = {"zlib": True, "complevel": 4, "shuffle": True, "fletcher32": True}
     return encoding
 
 
@@ -190,6 +195,49 @@ def write_dataset(ds: xr.Dataset, path, config=None, *, title: str | None = None
     return path
 
 
+class CorruptResultError(ValueError):
+    """A result file that cannot be read whole: truncated, overwritten or not netCDF at all."""
+
+
 def read_dataset(path) -> xr.Dataset:
-    """Load a result file fully into memory (the file is closed on return)."""
-    return xr.load_dataset(path, engine=ENGINE)
+    """Load a result file fully into memory (the file is closed on return).
+
+    Raises
+    ------
+    FileNotFoundError
+        If there is no such file.
+    CorruptResultError
+        If the file is not a readable netCDF file (truncated, random bytes, a failed chunk checksum); the
+        message names the file and how to rebuild it.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(2, "No such result file", str(path))
+    try:
+        return xr.load_dataset(path, engine=ENGINE)
+    except (OSError, RuntimeError, ValueError, KeyError, AttributeError, IndexError) as exc:
+        raise CorruptResultError(f"result file {path} is corrupt or truncated ({type(exc).__name__}: {exc}); delete it "
+                                 f"and rebuild it with `snakemake {path}`") from None
+
+
+def check_inputs(paths, quarantine: bool = True) -> None:
+    """Read every netCDF file of ``paths`` whole at the start of the job that consumes them.
+
+    A file that cannot be read (:class:`CorruptResultError`) is moved aside to ``<file>.corrupt``
+    (``quarantine``), so that the next ``snakemake`` run finds it missing and rebuilds it; the error names
+    the file, where it went and the command that rebuilds it.
+    """
+    for path in paths:
+        path = Path(path)
+        if path.suffix != ".nc":
+            continue
+        try:
+            read_dataset(path)
+        except CorruptResultError as exc:
+            if not quarantine:
+                raise
+            aside = path.with_name(path.name + ".corrupt")
+            os.replace(path, aside)
+            raise CorruptResultError(f"input {path} is corrupt or truncated, detected before the job used it; it was "
+                                     f"moved to {aside}, so running `snakemake {path}` (or the same snakemake command "
+                                     f"again) rebuilds it. {str(exc).split('; delete it')[0]}") from None

@@ -92,3 +92,23 @@ def test_cli_redraws_one_figure_without_snakemake(workflow_run):
                             cwd=workflow_run, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     assert png.exists() and png.stat().st_size > 5000
+
+
+def test_a_corrupt_input_is_named_and_rebuilt_by_the_next_run(workflow_run):
+    """A truncated model dataset stops the figure job that reads it (the message names the file and how it
+    is rebuilt); the file was moved aside, so the next run rebuilds it and the figure."""
+    path = workflow_run / "results/kinetic/sheared_enskog.nc"
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2])
+    target = "results/figures/figMuS1.png"
+    first = run_snakemake(workflow_run, "--cores", "1", target, configfiles=[REPO / "tests/workflow/config.test.yaml"])
+    out = first.stderr + first.stdout
+    assert first.returncode != 0
+    assert "input results/kinetic/sheared_enskog.nc is corrupt or truncated" in out, out[-3000:]
+    assert "sheared_enskog.nc.corrupt" in out and "rebuilds it" in out
+    assert not path.exists() and (workflow_run / "results/kinetic/sheared_enskog.nc.corrupt").exists()
+    second = run_snakemake(workflow_run, "--cores", "1", target, configfiles=[REPO / "tests/workflow/config.test.yaml"])
+    assert second.returncode == 0, second.stderr[-3000:]
+    assert "kinetic_model" in second.stdout + second.stderr  # the dataset was rebuilt, then the figure
+    with xr.open_dataset(path) as ds:
+        assert ds.sizes["phi"] == 41 and set(np.unique(ds["status"].values)) <= {"closed_form", "undefined"}

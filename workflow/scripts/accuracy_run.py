@@ -3,13 +3,14 @@
 import xarray as xr
 
 from granflow import accuracy
-from granflow.io import write_dataset
+from granflow.io import check_inputs, write_dataset
 from granflow.presets import record, resolve
 from granflow.progress import configure_logging
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 mode = smk.params.mode
 log = configure_logging(smk.log[0], f"accuracy.{mode}")
+check_inputs(smk.input)  # a corrupt input is named and moved aside: the next run rebuilds it
 table = getattr(smk.params, "presets", None)
 if mode == "reference":
     ds = accuracy.reference_run(smk.params.study, table=table)

@@ -6,10 +6,11 @@ import xarray as xr
 
 from granflow.claims import (ANALYSIS_CLAIMS, GAS_CLAIMS, GITT_CLAIMS, claims_table, reconstruction_claims, setting_claims,
                              write_claims_csv)
-from granflow.io import write_dataset
+from granflow.io import check_inputs, write_dataset
 from granflow.progress import configure_logging
 
 log = configure_logging(snakemake.log[0], "claims")  # noqa: F821 (injected by Snakemake)
+check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 paths = dict(snakemake.input.items())  # noqa: F821
 claims = (GAS_CLAIMS + GITT_CLAIMS + ANALYSIS_CLAIMS + setting_claims(snakemake.params.settings)  # noqa: F821
           + reconstruction_claims(snakemake.params.reconstructions))  # noqa: F821

@@ -1,10 +1,11 @@
 """Snakemake adapter: DEM states -> results/dem/bagnold_eps<eps>.nc (along phi) or stiffness_eps<eps>.nc."""
 
 from granflow.dem.steady_state import assemble_states, resummarise, stiffness_check
-from granflow.io import read_dataset, write_dataset
+from granflow.io import check_inputs, read_dataset, write_dataset
 from granflow.progress import configure_logging
 
 log = configure_logging(snakemake.log[0], "dem_assemble")  # noqa: F821 (injected by Snakemake)
+check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 output = snakemake.output[0]  # noqa: F821
 if "nominal" in snakemake.input.keys():  # noqa: F821
     ds = stiffness_check(resummarise(read_dataset(snakemake.input.nominal)),  # noqa: F821

@@ -4,10 +4,11 @@ import xarray as xr
 
 from granflow.claims import write_claims_csv
 from granflow.dem.comparison import comparison_table, model_curves
-from granflow.io import read_dataset, write_dataset
+from granflow.io import check_inputs, read_dataset, write_dataset
 from granflow.progress import configure_logging
 
 log = configure_logging(snakemake.log[0], "dem_compare")  # noqa: F821 (injected by Snakemake)
+check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 eps = float(snakemake.wildcards.eps)  # noqa: F821
 paths = {k: v for k, v in snakemake.input.items() if k != "dem"}  # noqa: F821
 dem = read_dataset(snakemake.input.dem)  # noqa: F821

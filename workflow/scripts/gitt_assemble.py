@@ -1,10 +1,11 @@
 """Snakemake adapter: concatenate the phi slabs of one GITT dataset -> results/gitt/<run>/<stem>.nc."""
 
-from granflow.io import write_dataset
+from granflow.io import check_inputs, write_dataset
 from granflow.progress import configure_logging
 from granflow.slabs import combine_slabs
 
 log = configure_logging(snakemake.log[0], "gitt_assemble")  # noqa: F821 (injected by Snakemake)
+check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 dataset = snakemake.params.dataset  # noqa: F821
 paths = list(snakemake.input)  # noqa: F821
 ds = combine_slabs(paths)

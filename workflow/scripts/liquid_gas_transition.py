@@ -1,12 +1,13 @@
 """Snakemake adapter: the liquid-gas transitions (maxima of the GITT Bagnold mu) -> results/analysis/transitions_liquid_gas.nc."""
 
 from granflow.analysis.liquid_gas import liquid_gas_transition
-from granflow.io import read_dataset, write_dataset
+from granflow.io import check_inputs, read_dataset, write_dataset
 from granflow.presets import inherited
 from granflow.progress import configure_logging
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 log = configure_logging(smk.log[0], "liquid_gas_transition")
+check_inputs(smk.input)  # a corrupt input is named and moved aside: the next run rebuilds it
 inputs = dict(zip(smk.params.stems, smk.input))  # dataset stem -> path
 datasets = {stem: read_dataset(path) for stem, path in inputs.items()}
 out = liquid_gas_transition(datasets)

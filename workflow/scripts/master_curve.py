@@ -1,10 +1,11 @@
 """Snakemake adapter: master-curve analysis of one flow-curve dataset -> results/analysis/master_curve/<stem>.nc."""
 
 from granflow.analysis.master_curve import master_curve_dataset
-from granflow.io import read_dataset, write_dataset
+from granflow.io import check_inputs, read_dataset, write_dataset
 from granflow.progress import configure_logging
 
 log = configure_logging(snakemake.log[0], "master_curve")  # noqa: F821 (injected by Snakemake)
+check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 settings = snakemake.params.settings  # noqa: F821
 flow = read_dataset(snakemake.input[0])  # noqa: F821
 flow = flow.sel(phi=snakemake.params.phi, method="nearest", tolerance=1e-9)  # noqa: F821 (the scene's phi only)

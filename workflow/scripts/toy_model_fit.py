@@ -12,10 +12,11 @@ import numpy as np
 import xarray as xr
 
 from granflow.analysis.timescale import fit_dataset, fit_mu_of_i_dataset, fit_mu_pade, inertial_number, mu_of_i, mu_pade
-from granflow.io import read_dataset, write_dataset
+from granflow.io import check_inputs, read_dataset, write_dataset
 from granflow.progress import configure_logging
 
 log = configure_logging(snakemake.log[0], "toy_model_fit")  # noqa: F821 (injected by Snakemake)
+check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 fit = dict(snakemake.params.fit)  # noqa: F821
 q = float(fit.get("q", 7.0))
 liquid = float(fit.get("liquid_phi_min", 0.42))

@@ -168,8 +168,7 @@ def _load(tmp_path, text, whole=False):
         _validate_schema(config)
     except ValueError:
         return load_config([REPO / "config.yaml", path], REPO / "workflow")  # the schema's own message
-    load_scenes(config)
-    check_config(config)
+    check_config(config, load_scenes(config))
     return config
 
 

@@ -67,12 +67,15 @@ def _eps(section: str, spec) -> np.ndarray:
 
 
 def _resolve(section: str, preset, overrides=None, table=None) -> dict:
+    from .domain import check_knobs
     from .presets import resolve
 
     try:
-        return resolve(preset, overrides, table=table)
+        knobs = resolve(preset, overrides, table=table)
+        check_knobs(knobs)
     except (ValueError, TypeError) as exc:
         raise _refuse(section, exc) from None
+    return knobs
 
 
 def _reconstructions(section: str, names) -> None:
@@ -84,13 +87,16 @@ def _reconstructions(section: str, names) -> None:
         raise ValueError(f"config {section} = {bad}: unknown reconstruction(s); known: {sorted(known)}")
 
 
-def _gitt_accuracy(config: Mapping, section: str, accuracy: Mapping | None) -> None:
+def _gitt_accuracy(config: Mapping, section: str, accuracy: Mapping | None) -> dict:
+    from .domain import check_knobs
     from .scenes import gitt_settings
 
     try:
-        gitt_settings(config, {"accuracy": dict(accuracy or {})})
+        resolved, switches = gitt_settings(config, {"accuracy": dict(accuracy or {})})
+        check_knobs(resolved)
     except (ValueError, TypeError) as exc:
         raise _refuse(section, exc) from None
+    return switches
 
 
 def _check_presets(config: Mapping) -> None:
@@ -105,18 +111,21 @@ def _check_models(config: Mapping) -> None:
             _eps(f"models.{model}.eps", entry["eps"])
 
 
-def _check_gitt(config: Mapping) -> None:
+def _check_gitt(config: Mapping, scenes: Mapping) -> None:
+    from .domain import check_knobs
     from .gitt.switches import Switches
-    from .scenes import gitt_settings
 
-    try:
-        _, switches = gitt_settings(config)
-    except (ValueError, TypeError) as exc:
-        raise _refuse("gitt.accuracy", exc) from None
+    switches = _gitt_accuracy(config, "gitt.accuracy", None)
     try:
         Switches(**switches)
     except (ValueError, TypeError) as exc:
         raise _refuse("gitt.switches", exc) from None
+    for name, scene in scenes.items():
+        if scene.gitt is not None:
+            try:
+                check_knobs(scene.gitt.accuracy)
+            except ValueError as exc:
+                raise _refuse(f"scenes.{name}.gitt.accuracy", exc) from None
 
 
 def _check_transitions(config: Mapping) -> None:
@@ -266,16 +275,24 @@ def _check_dem(config: Mapping) -> None:
                     raise _refuse(where, exc) from None
 
 
-def check_config(config: Mapping) -> None:
+def check_config(config: Mapping, scenes: Mapping | None = None) -> None:
     """Every section's phi, eps, Pe, presets, knobs, reconstructions and DEM protocol (module docstring).
+
+    ``scenes`` are the parsed scenes (:func:`granflow.scenes.load_scenes`; parsed here when not given),
+    whose GITT accuracies are checked too.
 
     Raises
     ------
     ValueError
         ``config <section>[.<key>]: ...`` with the value.
     """
-    for check in (_check_presets, _check_models, _check_gitt, _check_transitions, _check_liquid_gas,
-                  _check_accuracy, _check_mct, _check_dem):
+    if scenes is None:
+        from .scenes import load_scenes
+
+        scenes = load_scenes(config)
+    _check_gitt(config, scenes)
+    for check in (_check_presets, _check_models, _check_transitions, _check_liquid_gas, _check_accuracy,
+                  _check_mct, _check_dem):
         check(config)
 
 

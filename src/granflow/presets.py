@@ -304,9 +304,6 @@ def resolve(preset: str | Mapping | None = None, overrides: Mapping | None = Non
             if name not in KNOBS:
                 raise _unknown(name, KNOBS, "accuracy knob")
             knobs[name] = _coerce(name, value)
-    from .domain import check_knobs
-
-    check_knobs(knobs, f"preset {preset!r}: " if isinstance(preset, str) else "")
     return knobs
 
 

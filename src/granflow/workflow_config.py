@@ -50,8 +50,7 @@ def load_config(configfiles: Sequence[str | Path] = ("config.yaml",), workflow_d
         validate(config, str(Path(workflow_dir) / SCHEMA), set_default=True)
     except WorkflowError as exc:
         raise ValueError(f"invalid config {', '.join(map(str, configfiles))}: {exc}") from None
-    load_scenes(config)
-    check_config(config)
+    check_config(config, load_scenes(config))
     return config
 
 

@@ -8,7 +8,7 @@ from granflow.pipeline.hashes import CodeHashes, draw_module, model_module
 
 gf_config_checks.check_config_files(workflow.configfiles)  # a repeated key is refused, not overwritten
 SCENES = gf_scenes.load_scenes(config)
-gf_config_checks.check_config(config)  # every other section, by the rules of granflow.domain
+gf_config_checks.check_config(config, SCENES)  # every other section, by the rules of granflow.domain
 GAS_MODELS = [m for m in gf_scenes.GAS_MODELS if m in config["models"]]
 
 #: The rerun hash of a job (params `code`): the modules its script imports, their import closure, and the

@@ -81,7 +81,7 @@ def _resolve(section: str, preset, overrides=None, table=None) -> dict:
 def _reconstructions(section: str, names) -> None:
     from .scenes import _module_names
 
-    known = _module_names("granflow.gitt.reconstructions", "RECONSTRUCTIONS")
+    known = _module_names("granflow.studies.reconstructions", "RECONSTRUCTIONS")
     bad = [n for n in names if known is not None and n not in known]
     if bad:
         raise ValueError(f"config {section} = {bad}: unknown reconstruction(s); known: {sorted(known)}")

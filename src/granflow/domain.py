@@ -58,6 +58,7 @@ below which log Pe has no more digits).  The solver tolerances ``rtol``/``atol``
 
 from __future__ import annotations
 
+import math
 import numbers
 from dataclasses import dataclass
 from typing import Mapping

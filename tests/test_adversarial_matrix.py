@@ -95,9 +95,11 @@ CONFIG_REFUSED = [
     ("dem steps_per_contact 12", "dem: {protocol: {steps_per_contact: 12}}", ["dem.protocol", "steps_per_contact = 12"]),
     ("dem kn 10", "dem: {protocol: {kn: 10}}", ["dem.protocol", "kn = 10"]),
     ("dem kn 100", "dem: {protocol: {kn: 100}}", ["dem.protocol", "kn = 100"]),
-    ("dem box 3", "dem: {protocol: {box: 3}}", ["dem.protocol", "box = 3"]),
-    ("dem box 4.9", "dem: {protocol: {box: 4.9}}", ["dem.protocol", "box = 4.9"]),
-    ("dem box 5 dilute", "dem: {protocol: {box: 5.0}, phi: [0.05, 0.3]}", ["dem.protocol", "box = 5.0", "12 spheres"]),
+    ("dem box 3", "dem: {box: 3}", ["dem.protocol", "box = 3"]),
+    ("dem box 4.9", "dem: {box: 4.9}", ["dem.protocol", "box = 4.9"]),
+    ("dem box 5 dilute", "dem: {box: 5.0, phi: [0.05, 0.3]}", ["dem.protocol", "box = 5.0", "12 spheres"]),
+    ("dem size-study box 4", "dem: {size_study: {eps: 0.85, boxes: [4, 10]}}", ["dem.protocol (box 4)", "box = 4"]),
+    ("dem protocol box", "dem: {protocol: {box: 12}}", ["box"]),
     ("dem eps 1", "dem: {eps: [1.0]}", ["eps", "1.0"]),
     ("dem phi 0.7", "dem: {phi: [0.7]}", ["phi", "0.7"]),
     ("dem insert_phi 0", "dem: {protocol: {insert_phi: 0}}", ["insert_phi", "0"]),
@@ -139,7 +141,8 @@ CONFIG_ACCEPTED = [
     ("nothing changed", ""),
     ("liquid_gas inside the domain", "liquid_gas: {phi: [0.1, 0.63], eps: [0.5, 0.999]}"),
     ("points_per_block below the preset's N_min fixes N", "gitt: {accuracy: {points_per_block: 64}}"),
-    ("dem at the smallest valid box", "dem: {protocol: {box: 6.0}, phi: [0.3]}"),
+    ("dem at the smallest valid box", "dem: {box: 6.0, phi: [0.3], size_study: {eps: 0.85, boxes: [6, 10]}, "
+                                      "knobs: {eps: 0.85, phi: [0.3], variants: {kn2: {kn_factor: 2.0}}}}"),
     ("mct elastic_d 1e-6", "mct: {elastic_d: 1.0e-6}"),
 ]
 
@@ -301,7 +304,7 @@ def test_dem_state_judged(case, changes, problem, steady):
 
 
 def test_dem_summary_of_a_broken_run_is_not_steady():
-    """summarise() on a synthetic stationary run whose dissipation is 5662 x the shear heating."""
+    """summarise() on a synthetic stationary run that loses 5662 x its shear heating (energy balance)."""
     from granflow.dem.shear import ShearProtocol, ShearRun
     from granflow.dem.steady_state import summarise
 
@@ -312,6 +315,8 @@ def test_dem_summary_of_a_broken_run_is_not_steady():
     run = ShearRun(phi=0.3, eps=0.85, gammadot=0.5, n=573, volume=1000.0, strain=np.arange(1, n_chunks + 1) * 0.1,
                    temperature=0.5 + 0.005 * rng.standard_normal(n_chunks), pressure_kinetic=kinetic,
                    pressure_contact=np.zeros((n_chunks, 6)), dissipation=np.full(n_chunks, 5662 * 0.25),
+                   dissipation_integrator=np.full(n_chunks, 5662 * 0.25), overlap_max=np.full(n_chunks, 1e-3),
+                   energy=-5661 * 0.25 * np.arange(1, n_chunks + 1) * 0.1 / 0.5,      # dE/dt = W - D, D = 5662 W
                    density_profile=np.full((n_chunks, bins), 100.0),
                    y_profile=np.tile((np.arange(bins) + 0.5) * 2.0 * 100.0, (n_chunks, 1)),
                    velocity_profile=np.tile(0.5 * (np.arange(bins) + 0.5) * 2.0 * 100.0, (n_chunks, 1)),
@@ -319,7 +324,8 @@ def test_dem_summary_of_a_broken_run_is_not_steady():
     protocol = ShearProtocol(kn=4e5)
     broken = summarise(run, protocol)
     assert broken["power_balance"] == pytest.approx(5662, rel=0.01) and broken["steady"] is False
-    run.dissipation = np.full(n_chunks, 0.25)
+    run.dissipation = run.dissipation_integrator = np.full(n_chunks, 0.25)
+    run.energy = np.zeros(n_chunks)
     assert summarise(run, protocol)["steady"] is True
 
 

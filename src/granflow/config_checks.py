@@ -261,18 +261,22 @@ def _check_dem(config: Mapping) -> None:
     dem = config.get("dem")
     if not dem:
         return
-    from .dem.study import protocol_options
+    from .dem.study import kn_variant, knob_states, phi_values, production_box, protocol_options
     from .dem.validity import check_protocol
 
-    for factor in [1.0, *dem.get("stiffness_factors", [2.0])]:
-        options = protocol_options(dem, factor)
-        for eps in dem["eps"]:
-            for phi in dem["phi"]:
-                try:
-                    check_protocol(options, phi, eps)
-                except ValueError as exc:
-                    where = "dem.protocol" + (f" (stiffness factor {factor:g})" if factor != 1.0 else "")
-                    raise _refuse(where, exc) from None
+    box = production_box(dem)
+    states = [(eps, phi, box, "") for eps in dem["eps"] for phi in phi_values(dem, eps)]
+    states += [(eps, max(dem["phi"]), box, kn_variant(f)) for eps in dem["eps"] for f in dem.get("stiffness_factors", [2.0])]
+    size = dem.get("size_study")
+    if size:
+        states += [(size["eps"], phi, b, "") for b in size["boxes"] for phi in dem["phi"]]
+    states += [(eps, phi, box, variant) for eps, phi, variant in knob_states(dem)]
+    for eps, phi, b, variant in states:
+        try:
+            check_protocol(protocol_options(dem, eps, b, variant), phi, eps)
+        except ValueError as exc:
+            where = "dem.protocol" + (f" (variant {variant})" if variant else "") + (f" (box {b:g})" if b != box else "")
+            raise _refuse(where, exc) from None
 
 
 def check_config(config: Mapping, scenes: Mapping | None = None) -> None:

@@ -7,11 +7,12 @@ additionalProperties: false
 
 $defs:
   dem_protocol:
-    description: overrides of granflow.dem.shear.ShearProtocol (box, kn, steps_per_contact, ...)
+    description: >
+      overrides of granflow.dem.shear.ShearProtocol (kn, steps_per_contact, ...); the box edge is `dem.box`
+      (production) and `dem.size_study.boxes`, never a protocol override
     type: object
     additionalProperties: false
     properties:
-      box: {type: number, minimum: 3}
       kn: {type: number, exclusiveMinimum: 0}
       steps_per_contact: {type: integer, minimum: 10}
       transient_strain: {type: number, exclusiveMinimum: 0}
@@ -227,6 +228,10 @@ properties:
       box: {type: number, minimum: 3, description: production box edge in sigma}
       mpi_min_particles: {type: number, minimum: 1, description: spheres from which a state runs on 2 MPI ranks}
       ranks: {type: integer, minimum: 1, description: MPI ranks of a large state (default 2)}
+      extra_phi:
+        description: finer phi per eps (keys are eps values) around the extrema of mu(phi), production box only
+        type: object
+        additionalProperties: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}}
       by_eps:
         description: protocol overrides per eps (keys are eps values)
         type: object

@@ -39,6 +39,22 @@ def load() -> xr.Dataset:
         return ds.load()
 
 
+def _size_converged(size: xr.Dataset, phi: np.ndarray) -> np.ndarray:
+    """The size study's verdict at each phi; a phi between two studied ones (a finer point around an
+    extremum) is converged when both neighbours are."""
+    studied = size["phi"].values
+    verdict = size["size_converged"].values.astype(bool)
+    out = np.zeros(phi.size, dtype=bool)
+    for k, p in enumerate(phi):
+        match = np.flatnonzero(np.abs(studied - p) < 1e-9)
+        if match.size:
+            out[k] = verdict[match[0]]
+        elif studied.min() < p < studied.max():
+            hi = int(np.searchsorted(studied, p))
+            out[k] = bool(verdict[hi - 1] and verdict[hi])
+    return out
+
+
 def build(production: Sequence[xr.Dataset], size: xr.Dataset | None) -> xr.Dataset:
     """The reference from the assembled production datasets (one per eps) and the size study.
 
@@ -52,8 +68,7 @@ def build(production: Sequence[xr.Dataset], size: xr.Dataset | None) -> xr.Datas
         parts.append(ds[[k for k in keep if k in ds]])
     out = xr.concat(parts, dim="eps", join="outer", combine_attrs="drop_conflicts").sortby("eps")
     if size is not None:
-        converged = size["size_converged"].reindex(phi=out.phi, fill_value=False)
-        out["size_converged"] = converged.astype(bool)
+        out["size_converged"] = ("phi", _size_converged(size, out.phi.values))
         for name in ("mu", "pe"):
             for suffix in ("", "_err"):
                 by_box = size[f"{name}{suffix}"].rename(phi="phi_size")

@@ -110,9 +110,8 @@ def test_eval_gitt_and_mct_from_the_command_line(capsys):
 
 
 def test_entry_points_stay_callable_whatever_was_imported_first():
-    # the package imports its entry points lazily; importing the submodule granflow.bagnold (as the CLI
-    # and the claims do) rebinds the package attribute to the module, which must still be callable
-    code = ("import granflow.bagnold, granflow; "
+    # the package imports its entry points lazily, whether or not their modules were imported first
+    code = ("import granflow.bagnold_state, granflow; "
             "a = granflow.bagnold('sheared_enskog', 0.3, 0.85); b = granflow.bagnold('sheared_enskog', 0.3, 0.85); "
             "print(float(a.pe_max) == float(b.pe_max), callable(granflow.evaluate), callable(granflow.sweep))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

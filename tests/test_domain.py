@@ -201,6 +201,6 @@ def test_subnormal_d_is_refused_with_its_value():
 def test_granflow_bagnold_stays_the_function_after_its_module_is_imported():
     import importlib
 
-    importlib.import_module("granflow.bagnold")  # e.g. by the scene checks, or `from granflow.bagnold import ...`
+    importlib.import_module("granflow.bagnold_state")  # e.g. by the CLI
     assert callable(granflow.bagnold) and granflow.bagnold.__name__ == "bagnold"
     assert callable(granflow.bagnold)  # a second access too

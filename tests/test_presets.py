@@ -7,7 +7,7 @@ import pytest
 
 from granflow import grids, presets
 from granflow.accuracy import presets_dataset
-from granflow.bagnold import bagnold as bagnold_api
+from granflow.bagnold_state import bagnold as bagnold_api
 from granflow.gitt.bagnold import bagnold_point, pe_max_tolerance
 from granflow.gitt.rheology import Accuracy, to_accuracy
 from granflow.grids import grid_from_name

@@ -95,7 +95,7 @@ def _print_point(ds, as_json: bool) -> int:
 
 
 def _cmd_bagnold(args) -> int:
-    from .bagnold import bagnold
+    from .bagnold_state import bagnold
 
     options = _options(args, ("convention", "variant", "preset", "extrapolate"))
     if args.model == "gitt":

@@ -714,7 +714,7 @@ def _dataset_variables(scene: Scene) -> set[str] | None:
     extra: set[str] = set()
     if scene.gitt is not None:
         extra = {"status", "converged"}
-        tables += {"bagnold": [("granflow.bagnold", "_META"), ("granflow.bagnold", "_GITT_EXTRA")],
+        tables += {"bagnold": [("granflow.bagnold_state", "_META"), ("granflow.bagnold_state", "_GITT_EXTRA")],
                    "fixed_pe": [("granflow.gitt.rheology", "_META")]}.get(scene.gitt.run,
                                                                           [("granflow.gitt.flowcurve", "_META")])
         extra |= {"phi_q"} if scene.gitt.run == "fixed_pe" else set()

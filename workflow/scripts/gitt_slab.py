@@ -9,7 +9,7 @@ import json
 import numpy as np
 
 from granflow.api import evaluate
-from granflow.bagnold import bagnold
+from granflow.bagnold_state import bagnold
 from granflow.io import write_dataset
 from granflow.progress import configure_logging
 

@@ -34,7 +34,7 @@ PACKAGE = Path(__file__).resolve().parents[1]
 #: Modules that import by name at run time, and how a job's hash covers what they load.
 DYNAMIC_IMPORTS = {
     "granflow": "the lazy entry points granflow.evaluate / sweep / bagnold: its edges are not followed, "
-                "workflow scripts import granflow.api and the Bagnold module directly",
+                "workflow scripts import granflow.api and granflow.bagnold_state directly",
     "granflow.registry": "the evaluator of a model: the rule names the model (model_module)",
     "granflow.transitions": "the gas models scanned: the rule names them (model_module)",
     "granflow.plotting.figure": "the drawing module of a scene: the rule names it (draw_module)",

@@ -20,6 +20,7 @@ import xarray as xr
 from .analysis.liquid_gas import INTERIOR, transition_of
 from .gitt.bagnold import pe_max_enskog
 from .presets import stated_error
+from .registry import GAS_MODELS
 
 __all__ = ["Claim", "GAS_CLAIMS", "GITT_CLAIMS", "ANALYSIS_CLAIMS", "setting_claims", "reconstruction_claims",
            "claims_table", "write_claims_csv", "MissingInput"]
@@ -192,7 +193,7 @@ def _dilute_limit(data, c):
     return v, bool(abs(v / target - 1) < 0.02), f"mu_sEe/sqrt(1-eps^2) at the smallest phi and eps = {eps} (kinetic theory: sqrt(5/8); paper normalisation sqrt(5/4))"
 
 
-_K = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk", "transitions")
+_K = (*GAS_MODELS, "transitions")
 
 GAS_CLAIMS = (
     Claim("lun_minimum", "figLun1/2", "mu_de has a dilute-gas minimum around phi ~ 0.2", _K, _lun_minimum),

@@ -54,6 +54,7 @@ import numpy as np
 
 from .errors import InputError, OptionError, check_choice
 from .hard_spheres import PHI_CLOSE_PACKED, PHI_RCP
+from .registry import GAS_MODELS
 
 __all__ = ["PHI_RCP", "PHI_CLOSE_PACKED", "PHI_MIN_REDUCED", "Domain", "DOMAINS", "InputError", "OptionError", "real_values",
            "check_phi", "check_restitution", "check_pe", "check_point", "check_choice", "check_flag",
@@ -211,7 +212,7 @@ def check_pe(model: str, pe) -> np.ndarray | None:
     dom = _domain(model)
     if dom.pe == "none":
         if pe is not None:
-            why = ("it is evaluated in its own Bagnold state (see granflow.bagnold)" if model in _GAS
+            why = ("it is evaluated in its own Bagnold state (see granflow.bagnold)" if model in GAS_MODELS
                    else "the quiescent model has no shear")
             raise OptionError(f"model {model} takes no Peclet number: {why}; got pe = {pe!r}")
         return None
@@ -222,9 +223,6 @@ def check_pe(model: str, pe) -> np.ndarray | None:
     if bad.any():
         raise InputError(f"Peclet number {_show('pe', arr, bad)} must be > 0")
     return arr
-
-
-_GAS = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")
 
 
 def _check_closure_pressure(model: str, phi: np.ndarray, d: np.ndarray, options: Mapping) -> None:
@@ -270,7 +268,7 @@ def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None
     from .parallel import SCHEDULERS
 
     _domain(model)
-    if model in _GAS:
+    if model in GAS_MODELS:
         allowed = {"convention", "variant"}
     elif model == "mct":
         from .hard_spheres import CLOSURES

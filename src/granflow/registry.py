@@ -9,7 +9,7 @@ from __future__ import annotations
 import importlib
 from typing import Callable
 
-__all__ = ["MODELS", "register", "evaluator", "model_variants"]
+__all__ = ["MODELS", "GAS_MODELS", "register", "evaluator", "model_variants"]
 
 #: name -> "module:function" of its evaluator, imported lazily so that
 #: ``import granflow`` stays light (the MCT solver may compile on import).
@@ -21,6 +21,9 @@ MODELS: dict[str, str] = {
     "mct": "granflow.mct.model:evaluate",
     "gitt": "granflow.gitt.rheology:evaluate",
 }
+
+#: The closed-form gas models of the paper's section II (the kinetic models above), in plotting order.
+GAS_MODELS: tuple[str, ...] = tuple(m for m, target in MODELS.items() if target.startswith("granflow.kinetic."))
 
 
 def register(name: str, target: str) -> None:

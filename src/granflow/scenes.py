@@ -42,6 +42,7 @@ import numpy as np
 
 from .grids import DIGITS, grid_values, scale_grid
 from .presets import DEFAULT_PRESET, config_accuracy, resolve
+from .registry import GAS_MODELS
 
 __all__ = [
     "GAS_MODELS",
@@ -82,8 +83,6 @@ __all__ = [
 #: Analyses a scene may request (``analysis:``).
 ANALYSES = ("master_curve", "toy_model_fit")
 
-#: The closed-form gas models of the paper's section II, in plotting order.
-GAS_MODELS = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")
 
 #: GITT stress contributions (figMuSto); Bagnold ``enskog`` is closed form, the others need solves.
 GITT_EFFECTS = ("full", "kernel", "enskog")

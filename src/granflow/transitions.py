@@ -24,14 +24,13 @@ from scipy.optimize import brentq, minimize_scalar
 
 from . import presets
 from .api import MODELS, model_variants
+from .registry import GAS_MODELS
 from .inelasticity import CONVENTIONS, check_convention
 from .variables import Variable, coordinate_attrs
 
 __all__ = ["GAS_MODELS", "gas_cases", "mu_function", "find_minima", "threshold", "gas_transitions"]
 
 log = logging.getLogger(__name__)
-
-GAS_MODELS = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")
 
 
 def gas_cases() -> list[tuple[str, str]]:

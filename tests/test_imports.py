@@ -1,4 +1,5 @@
-"""No import cycles: the static import graph (function-level imports included) and a fresh import of every module."""
+"""The import graph (static, function-level imports included): the layers in order, no cycle, and a fresh
+import of every module."""
 
 import subprocess
 import sys
@@ -57,6 +58,54 @@ def test_the_table_of_settings_and_the_grids_are_leaves():
     graph = import_graph()
     assert graph["granflow.presets"] == {"granflow.grids"}
     assert graph["granflow.grids"] == set()
+
+
+#: The layers of the package, lowest first: a module imports only modules of its own layer or below.
+#: Leaves (numerics and tables shared by everyone), the solver packages in dependency order, the
+#: entry points, the analyses, the studies, the workflow side, the figures, the command line.
+LAYERS = (
+    ("granflow", "granflow.errors", "granflow.variables", "granflow.hard_spheres", "granflow.inelasticity",
+     "granflow.io", "granflow.progress", "granflow.parallel", "granflow.registry", "granflow.grids",
+     "granflow.presets", "granflow.extrema"),
+    ("granflow.kinetic",),
+    ("granflow.mct",),
+    ("granflow.gitt",),
+    ("granflow.dem",),
+    ("granflow.domain", "granflow.api", "granflow.bagnold_state", "granflow.transitions"),
+    ("granflow.analysis",),
+    ("granflow.studies", "granflow.accuracy", "granflow.claims", "granflow.claims_summary"),
+    ("granflow.pipeline", "granflow.scenes", "granflow.slabs", "granflow.workflow_config"),
+    ("granflow.plotting",),
+    ("granflow.cli", "granflow.__main__"),
+)
+
+
+def _layer(module: str) -> int:
+    """Index in LAYERS of the longest prefix naming the module or a package holding it."""
+    best = None
+    for i, layer in enumerate(LAYERS):
+        for prefix in layer:
+            if module == prefix or module.startswith(prefix + ".") and prefix != "granflow":
+                if best is None or len(prefix) > best[1]:
+                    best = (i, len(prefix))
+    if best is None:
+        raise KeyError(f"{module} has no layer: add it to LAYERS")
+    return best[0]
+
+
+def test_layer_checker_finds_an_upward_edge():
+    assert _layer("granflow.gitt.stress") == 3 and _layer("granflow") == 0
+    graph = {"granflow.gitt.stress": {"granflow.analysis.timescale"}, "granflow.analysis.timescale": set()}
+    assert [(a, b) for a, deps in graph.items() for b in deps if _layer(b) > _layer(a)] == [
+        ("granflow.gitt.stress", "granflow.analysis.timescale")]
+
+
+def test_every_import_goes_down_the_layers():
+    """No package-level back-edge: the solvers (kinetic, mct, gitt, dem) import no entry point, domain check,
+    analysis, study, workflow or plotting module; presets and grids are leaves."""
+    graph = import_graph()
+    upward = sorted((a, b) for a, deps in graph.items() for b in deps if _layer(b) > _layer(a))
+    assert upward == []
 
 
 def test_every_module_imports_first_in_a_fresh_interpreter():

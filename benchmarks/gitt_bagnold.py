@@ -14,7 +14,7 @@ import time
 
 from granflow.gitt.bagnold import bagnold_point
 from granflow.gitt.rheology import Accuracy, point
-from granflow.gitt.rheology import to_accuracy
+from granflow.gitt.rheology import Accuracy
 from granflow.presets import resolve
 
 POINTS = [(0.05, 0.99), (0.3, 0.85), (0.45, 0.85), (0.55, 0.85)]
@@ -27,7 +27,8 @@ def main() -> None:
     args = parser.parse_args()
     accuracy, rtol = Accuracy(), 1e-4
     if args.preset:
-        accuracy, rtol = to_accuracy(resolve(args.preset))
+        accuracy = Accuracy.from_knobs(resolve(args.preset))
+        rtol = accuracy.pe_max_rtol
     point(0.3, 0.85, 0.05)  # warm-up (numba cache, imports)
     print(f"{'phi':>5} {'eps':>5} {'effect':>7} {'Pe_max':>10} {'solves':>6} {'bagnold s':>10} {'solve s':>8} {'ratio':>6}")
     for phi, eps in POINTS:

@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from granflow.gitt.rheology import point, to_accuracy
+from granflow.gitt.rheology import Accuracy, point
 from granflow.presets import resolve
 
 PHI = np.array([0.04, 0.02, 0.01])
@@ -26,7 +26,7 @@ def main() -> None:
     args = parser.parse_args()
     print(f"{'N':>6} {'tau^K(0.04)':>12} {'tau^K(0.02)':>12} {'tau^K(0.01)':>12} {'exponent':>9} {'time s':>8}")
     for n in args.n:
-        acc = to_accuracy(resolve("draft", {"points_per_block": n}), "draft")[0]
+        acc = Accuracy.from_knobs(resolve("draft", {"points_per_block": n}), "draft")
         start = time.perf_counter()
         tau = np.array([point(p, 0.99, 0.05, "kernel", accuracy=acc)["tau_kernel"] for p in PHI])
         wall = time.perf_counter() - start

@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from granflow.gitt.rheology import point, to_accuracy
+from granflow.gitt.rheology import Accuracy, point
 from granflow.mct import timedoubling
 from granflow.presets import PRESET_NAMES, resolve
 
@@ -67,7 +67,7 @@ def main() -> None:
     print(f"{'preset':>9} {'phi':>5} {'eps':>5} {'Pe':>7} {'solve s':>8} {'kcalls':>7} {'us/kcall':>9} "
           f"{'kernel %':>8}")
     for name in args.presets:
-        acc = to_accuracy(resolve(name))[0]
+        acc = Accuracy.from_knobs(resolve(name))
         for phi, eps, pe in POINTS:
             runs = [timed_kernel_run(lambda: point(phi, eps, pe, accuracy=acc)) for _ in range(args.repeats)]
             wall = statistics.median(r[0] for r in runs)

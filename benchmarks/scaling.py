@@ -25,7 +25,7 @@ import numpy as np
 
 import granflow
 from granflow.gitt.rheology import point
-from granflow.gitt.rheology import to_accuracy
+from granflow.gitt.rheology import Accuracy
 from granflow.presets import gitt_options, resolve
 
 PHI, EPS, PE = 0.40, 0.85, 0.0234
@@ -64,18 +64,18 @@ def main() -> None:
     ms = [25, 50, 100, 200] if args.quick else [25, 50, 100, 200, 400]
     ns = [16, 32, 64, 128, 256] if args.quick else [16, 32, 64, 128, 256, 512, 1024]
     counts = [1, 2, 4] if args.quick else [1, 2, 4, 8]
-    point(0.3, 0.85, 0.05, accuracy=to_accuracy(resolve("draft", {"grid": (20, 2.0), "points_per_block": 16}))[0])
+    point(0.3, 0.85, 0.05, accuracy=Accuracy.from_knobs(resolve("draft", {"grid": (20, 2.0), "points_per_block": 16})))
     print(f"point phi={PHI} eps={EPS} Pe={PE}; preset {BASE} otherwise; medians of {args.repeats}")
 
     times = []
     for m in ms:
-        acc = to_accuracy(resolve(BASE, {"grid": (m, 40.0 / m)}))[0]
+        acc = Accuracy.from_knobs(resolve(BASE, {"grid": (m, 40.0 / m)}))
         times.append(median_time(lambda: point(PHI, EPS, PE, accuracy=acc), args.repeats))
     report("M", ms, times)
 
     times = []
     for n in ns:
-        acc = to_accuracy(resolve(BASE, {"points_per_block": n}))[0]
+        acc = Accuracy.from_knobs(resolve(BASE, {"points_per_block": n}))
         times.append(median_time(lambda: point(PHI, EPS, PE, accuracy=acc), args.repeats))
     report("N", ns, times)
 

@@ -22,7 +22,7 @@ import numpy as np
 from granflow.gitt.kernel import ShearedGranularKernel
 from granflow.gitt.rheology import point
 from granflow.mct import timedoubling
-from granflow.gitt.rheology import to_accuracy
+from granflow.gitt.rheology import Accuracy
 from granflow.presets import resolve
 
 POINTS = [(0.05, 0.99, 0.062), (0.40, 0.85, 0.0234), (0.55, 0.85, 0.0019)]
@@ -71,7 +71,7 @@ def main() -> None:
           f"{'x rows':>6} {'x both':>6} bitwise")
     try:
         for preset in args.presets:
-            acc = to_accuracy(resolve(preset))[0]
+            acc = Accuracy.from_knobs(resolve(preset))
             for phi, eps, pe in POINTS:
                 walls = {n: [] for n in variants}
                 res = {}

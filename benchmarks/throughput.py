@@ -28,7 +28,7 @@ import numpy as np
 from granflow.gitt.kernel import ShearedGranularKernel
 from granflow.gitt.rheology import point
 from granflow.mct import timedoubling
-from granflow.gitt.rheology import to_accuracy
+from granflow.gitt.rheology import Accuracy
 from granflow.presets import resolve
 
 #: (phi, eps, Pe): gas, near the transition and liquid at their default-preset Bagnold Pe_max, and liquid at low Pe
@@ -72,10 +72,10 @@ def main() -> None:
     args = parser.parse_args()
     repeats = 3 if args.quick else args.repeats
     names = ["draft", "standard", "precise"] if args.quick else ["draft", "standard", "precise", "reference"]
-    accs = {n: to_accuracy(resolve(n))[0] for n in names}
+    accs = {n: Accuracy.from_knobs(resolve(n)) for n in names}
 
     start = time.perf_counter()
-    point(0.3, 0.85, 0.05, accuracy=to_accuracy(resolve("draft", {"grid": (20, 2.0), "points_per_block": 16}))[0])
+    point(0.3, 0.85, 0.05, accuracy=Accuracy.from_knobs(resolve("draft", {"grid": (20, 2.0), "points_per_block": 16})))
     print(f"warm-up (numba compile or cache load): {time.perf_counter() - start:.2f} s")
     print(f"repeats: {repeats}; baseline: preset draft at the same point (same run)\n")
     print(f"{'phi':>5} {'eps':>5} {'Pe':>8} {'preset':>9} {'median s':>9} {'solves/s':>9} {'kcalls/s':>10} "

@@ -5,7 +5,7 @@ import pytest
 import xarray as xr
 
 from granflow import accuracy, presets
-from granflow.gitt.rheology import to_accuracy
+from granflow.gitt.rheology import Accuracy
 
 CHEAP = {**accuracy.CHEAP_STUDY, "knobs": {"points_per_block": [16, 32], "pe_max_rtol": [1e-2]}}
 
@@ -69,7 +69,7 @@ def test_knob_settings():
     r = accuracy.knob_setting(ref, "rtol", 1e-6)
     assert r["atol"] == pytest.approx(1e-9)
     n = accuracy.knob_setting(presets.resolve("reference"), "points_per_block", 64)   # adaptive in the gas
-    acc = to_accuracy(n, "n64")[0]
+    acc = Accuracy.from_knobs(n, "n64")
     assert n["points_per_quality"] is None and acc.solver_at(0.01, 0.99).points_per_block == 64
     with pytest.raises(ValueError, match="unknown"):
         accuracy.knob_setting(ref, "nope", 1)

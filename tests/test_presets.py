@@ -8,8 +8,8 @@ import pytest
 from granflow import grids, presets
 from granflow.accuracy import presets_dataset
 from granflow.bagnold_state import bagnold as bagnold_api
-from granflow.gitt.bagnold import bagnold_point, pe_max_tolerance
-from granflow.gitt.rheology import Accuracy, to_accuracy
+from granflow.gitt.bagnold import bagnold_point
+from granflow.gitt.rheology import Accuracy
 from granflow.grids import grid_from_name
 from granflow.mct.timedoubling import SolverSettings
 
@@ -26,13 +26,14 @@ def test_the_default_preset_is_standard_everywhere():
     assert presets.DEFAULT_PRESET == "standard"
     std = presets.resolve()
     assert std == presets.PRESETS["standard"]
-    acc, pe_rtol = to_accuracy(std)
+    acc = Accuracy.from_knobs(std)
+    pe_rtol = acc.pe_max_rtol
     ref = Accuracy()
     assert grid_from_name(acc.grid) == grid_from_name(ref.grid) == grid_from_name((std["grid_m"], std["grid_dq"]))
     assert acc.solver == ref.solver == SolverSettings(**presets.solver_knobs(std))
     api_rtol = bagnold_api("gitt", 0.3, 0.85, effect="enskog").attrs["pe_max_rtol"]
     assert inspect.signature(bagnold_point).parameters["rtol"].default is None
-    assert pe_rtol == api_rtol == pe_max_tolerance(Accuracy()) == std["pe_max_rtol"]
+    assert pe_rtol == api_rtol == Accuracy().pe_max_rtol == std["pe_max_rtol"]
     assert ref.as_attrs()["accuracy_preset"] == "standard"
 
 
@@ -69,7 +70,7 @@ def test_every_preset_keeps_the_model_cutoff_and_builds_solver_settings():
     for name in presets.PRESET_NAMES:
         r = presets.resolve(name)
         assert presets.q_cutoff(r) == pytest.approx(40.0), name
-        acc, _ = to_accuracy(r, name)
+        acc = Accuracy.from_knobs(r, name)
         assert isinstance(acc.solver, SolverSettings) and acc.as_attrs()["accuracy_preset"] == name
 
 
@@ -108,7 +109,7 @@ def test_unknown_preset_and_bad_values():
     with pytest.raises(ValueError, match="integer"):
         presets.resolve("standard", {"grid_m": 10.5})
     with pytest.raises(ValueError, match="multiple of 4"):
-        to_accuracy(presets.resolve("standard", {"points_per_block": 30}))
+        Accuracy.from_knobs(presets.resolve("standard", {"points_per_block": 30}))
 
 
 def test_extra_presets_complete_from_the_default_and_cannot_redefine_the_table():
@@ -127,13 +128,35 @@ def test_options_for_evaluate_bagnold_and_config():
     r = presets.resolve("draft")
     opts = presets.gitt_options(r)
     acc, rest = Accuracy.from_options({"preset": "draft", **opts})
-    assert not rest and acc.solver == to_accuracy(r)[0].solver and acc.preset == "draft"
+    assert not rest and acc.solver == Accuracy.from_knobs(r).solver and acc.preset == "draft"
     cfg = presets.config_accuracy(r)
     assert {"grid", "points_per_block", "h0", "t_max", "decay_threshold", "pe_max_rtol"} <= set(cfg)
-    b = presets.bagnold_options(presets.resolve("standard", {"rtol": 1e-6}))
+    b = presets.config_accuracy(presets.resolve("standard", {"rtol": 1e-6}))
     assert b["pe_max_rtol"] == 1e-3 and b["rtol"] == 1e-6
     params = inspect.signature(bagnold_api).parameters
     assert "pe_max_rtol" in params and "rtol" not in params   # the solver rtol travels in **options
+
+
+def test_one_accuracy_from_a_preset_to_a_dict_and_back():
+    """Accuracy is frozen, carries pe_max_rtol, and survives the plain dict of a rule param unchanged."""
+    import dataclasses
+    import json
+
+    precise = Accuracy.from_preset("precise", {"h0": 1e-6})
+    assert precise.pe_max_rtol == presets.PRESETS["precise"]["pe_max_rtol"] and precise.solver.h0 == 1e-6
+    data = json.loads(json.dumps(precise.to_dict()))          # as a Snakemake param travels
+    assert Accuracy.from_dict(data) == precise
+    assert Accuracy.from_options({"accuracy": data, "kappa": 1.0}) == (precise, {"kappa": 1.0})
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        precise.pe_max_rtol = 1.0
+    with pytest.raises(ValueError, match="not both"):
+        Accuracy.from_options({"accuracy": precise, "h0": 1e-3})
+    with pytest.raises(ValueError, match="unknown accuracy knobs"):
+        Accuracy.from_dict({**data, "bogus": 1})
+    attrs = precise.as_attrs()
+    assert attrs["pe_max_rtol"] == precise.pe_max_rtol and attrs["accuracy_preset"] == "precise+overrides"
+    assert json.loads(attrs["accuracy_overrides"]) == {"h0": 1e-6}
+    assert Accuracy() == Accuracy.from_preset() == Accuracy.from_knobs(presets.resolve())
 
 
 def test_scale_grid_and_presets_dataset():
@@ -148,13 +171,14 @@ def test_scale_grid_and_presets_dataset():
     assert np.allclose(ds.q_cutoff, 40.0)
 
 
-def test_options_drive_granflow_bagnold_and_evaluate_like_to_accuracy():
+def test_options_drive_granflow_bagnold_and_evaluate_like_from_knobs():
     import granflow
 
     r = presets.resolve("draft", {"grid": (30, 40.0 / 30), "points_per_block": 32, "rtol": 1e-8})
-    acc, pe_rtol = to_accuracy(r)
+    acc = Accuracy.from_knobs(r)
+    pe_rtol = acc.pe_max_rtol
     direct = bagnold_point(0.4, 0.85, "full", None, acc, pe_rtol)
-    ds = bagnold_api("gitt", 0.4, 0.85, **presets.bagnold_options(r))
+    ds = bagnold_api("gitt", 0.4, 0.85, **presets.config_accuracy(r))
     assert float(ds.pe_max) == direct["pe_max"] and ds.attrs["solver_rtol"] == 1e-8
     ev = granflow.evaluate("gitt", 0.4, 0.85, direct["pe_max"], **presets.gitt_options(r))
     assert float(ev.mu) == pytest.approx(direct["mu"], rel=1e-6)   # the Bagnold outputs are interpolated at the root

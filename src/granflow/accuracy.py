@@ -51,7 +51,7 @@ import numpy as np
 import xarray as xr
 
 from .gitt.bagnold import bagnold_point
-from .gitt.rheology import point, to_accuracy
+from .gitt.rheology import Accuracy, point
 from .presets import KNOBS, PRESETS, q_cutoff, resolve  # noqa: F401 (resolve re-exported for scripts)
 from .grids import grid_values
 from .transitions import gas_transitions
@@ -161,7 +161,8 @@ def _timed(fn, repeats: int):
 
 def _measure(resolved: Mapping, cfg: Mapping, bagnold: bool = True, low_pe: bool = True, switches=None) -> dict:
     """Measurements of one complete setting at every hard point: arrays (regime, phi, eps) and scalars."""
-    acc, pe_rtol = to_accuracy(resolved)
+    acc = Accuracy.from_knobs(resolved)
+    pe_rtol = acc.pe_max_rtol
     phis, epss = list(map(float, cfg["phi"])), list(map(float, cfg["eps"]))
     shape = (len(REGIMES), len(phis), len(epss))
     out = {k: np.full(shape, np.nan) for k in ("mu", "pressure", "wall_time", "iterations", "blocks")}
@@ -230,7 +231,7 @@ def _attrs(name: str, ref: bool = False) -> dict:
 
 def _warm_up() -> None:
     """One cheap solve so that numba's compile / cache load is not timed."""
-    acc, _ = to_accuracy(resolve("draft", {"grid_m": 20, "grid_dq": 2.0, "points_per_block": 16}))
+    acc = Accuracy.from_knobs(resolve("draft", {"grid_m": 20, "grid_dq": 2.0, "points_per_block": 16}))
     point(0.3, 0.85, 0.05, accuracy=acc)
 
 

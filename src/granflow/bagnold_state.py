@@ -18,7 +18,6 @@ from .api import evaluate, label_grid
 from .hard_spheres import chi_cs
 from .domain import check_options, check_point
 from .parallel import map_points
-from .presets import PRESETS, resolve
 from .variables import Variable, reduction_of
 
 __all__ = ["bagnold"]
@@ -143,10 +142,9 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str | None = None, pe_
     from .gitt.rheology import Accuracy
     from .gitt.switches import Switches
 
-    if pe_max_rtol is None:
-        pe_max_rtol = float(resolve(options.get("preset") if options.get("preset") in PRESETS else None)["pe_max_rtol"])
     switches, rest = Switches.from_options(options)
-    accuracy, rest = Accuracy.from_options(rest)
+    accuracy, rest = Accuracy.from_options({**rest, **({} if pe_max_rtol is None else {"pe_max_rtol": pe_max_rtol})})
+    pe_max_rtol = accuracy.pe_max_rtol
     rest.pop("convention", None)
     if rest:
         raise TypeError(f"unknown GITT options: {sorted(rest)}")
@@ -178,8 +176,7 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str | None = None, pe_
         for it, res in zip(items, results):
             arr[it] = res[key]
         data[name] = (("eps", "phi"), arr.astype(str), {"long_name": name.replace("_", " "), "units": "1", "description": desc})
-    out = xr.Dataset(data, attrs={"model": "gitt", "effect": effect, "pe_max_rtol": pe_max_rtol,
-                                  **switches.as_attrs(), **accuracy.as_attrs(pe_max_rtol=pe_max_rtol)})
+    out = xr.Dataset(data, attrs={"model": "gitt", "effect": effect, **switches.as_attrs(), **accuracy.as_attrs()})
     out = label_grid(out, phi_in, d_in)
     return out
 

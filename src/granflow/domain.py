@@ -258,7 +258,7 @@ def _gitt_option_names() -> set[str]:
     from .presets import RESOLUTION_KNOBS
 
     return ({f.name for f in fields(Switches)} | set(SolverSettings.__dataclass_fields__) | set(RESOLUTION_KNOBS)
-            | {"preset", "grid", "convention"})
+            | {"preset", "grid", "convention", "accuracy"})
 
 
 def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None:

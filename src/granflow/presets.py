@@ -10,9 +10,10 @@ knobs; it never copies the table.
 A preset is a plain dict of knobs (below).  :func:`resolve` picks one by name (from :data:`PRESETS`,
 or a table of extra presets, e.g. a test config) and applies overrides; :func:`solver_knobs` gives the
 :class:`~granflow.mct.timedoubling.SolverSettings` fields, :func:`gitt_options` the keyword options of
-``granflow.evaluate("gitt", ...)`` / ``granflow.bagnold("gitt", ...)``;
-:func:`granflow.gitt.rheology.to_accuracy` turns resolved knobs into the GITT ``Accuracy``;
-:func:`scale_grid` applies a scene grid density to a grid specification; :func:`record` is what every
+``granflow.evaluate("gitt", ...)``, :func:`config_accuracy` the plain ``gitt.accuracy`` dict (with
+``pe_max_rtol``: the keyword options of ``granflow.bagnold("gitt", ...)`` and the layout of
+:meth:`granflow.gitt.rheology.Accuracy.to_dict`); :class:`granflow.gitt.rheology.Accuracy` is the one
+type the GITT solvers take (``Accuracy.from_knobs`` of resolved knobs); :func:`record` is what every
 result file stores (``accuracy_preset`` and ``accuracy_knobs``).
 
 Knobs
@@ -40,7 +41,7 @@ Knobs
     Relative tolerance on the Bagnold ``Pe_max`` (Brent's ``xtol`` in log Pe).
 ``phi_density``, ``pe_density``, ``eps_density``
     Scene grid densities, *multipliers* of the ``num`` of a ``{start, stop, num}`` grid
-    specification of ``config.yaml`` (``num -> max(2, round(num * density))``, :func:`scale_grid`);
+    specification of ``config.yaml`` (``num -> max(2, round(num * density))``, :func:`granflow.grids.scale_grid`);
     explicit value lists are left as they are.  ``eps_density`` also scales the eps grid of the
     gas-model transitions.  Applied only where a scene names a preset itself.
 ``n_scan``
@@ -116,7 +117,7 @@ from typing import Mapping
 from .grids import grid_from_name
 
 __all__ = ["KNOBS", "PRESETS", "PRESET_NAMES", "DEFAULT_PRESET", "MCT_QUIESCENT", "SOLVER_KNOBS", "resolve",
-           "solver_knobs", "gitt_options", "config_accuracy", "bagnold_options", "overrides_of", "record",
+           "solver_knobs", "gitt_options", "config_accuracy", "overrides_of", "record",
            "q_cutoff", "CLOSED_FORM", "inherited", "RESOLUTION_KNOBS", "resolution_knobs",
            "STATED_ERROR", "stated_error"]
 
@@ -369,14 +370,5 @@ def gitt_options(resolved: Mapping) -> dict:
 def config_accuracy(resolved: Mapping) -> dict:
     """The ``config.yaml`` ``gitt.accuracy`` mapping of resolved knobs (:func:`gitt_options` plus ``pe_max_rtol``)."""
     return {**gitt_options(resolved), "pe_max_rtol": float(resolved["pe_max_rtol"])}
-
-
-def bagnold_options(resolved: Mapping) -> dict:
-    """Keyword options of ``granflow.bagnold("gitt", ...)``: :func:`gitt_options` plus ``pe_max_rtol``.
-
-    The same mapping as :func:`config_accuracy` (``granflow.bagnold`` names the Pe_max tolerance
-    ``pe_max_rtol``, so the solver ``rtol`` passes through as an accuracy option).
-    """
-    return config_accuracy(resolved)
 
 

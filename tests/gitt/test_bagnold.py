@@ -9,11 +9,11 @@ import pytest
 
 import granflow
 from granflow.gitt.bagnold import bagnold_point, pe_max_enskog
-from granflow.gitt.rheology import to_accuracy
+from granflow.gitt.rheology import Accuracy
 from granflow.gitt.switches import Switches
 from granflow.presets import resolve
 
-DRAFT = to_accuracy(resolve("draft"), "draft")[0]   # seconds, not minutes
+DRAFT = Accuracy.from_knobs(resolve("draft"), "draft")   # seconds, not minutes
 
 
 @pytest.mark.parametrize("effect", ["full", "kernel"])

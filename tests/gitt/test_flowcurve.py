@@ -5,10 +5,10 @@ import pytest
 
 from granflow.gitt.bagnold import bagnold_point
 from granflow.gitt.flowcurve import flow_curves
-from granflow.gitt.rheology import to_accuracy
+from granflow.gitt.rheology import Accuracy
 from granflow.presets import resolve
 
-DRAFT = to_accuracy(resolve("draft"), "draft")[0]   # seconds, not minutes
+DRAFT = Accuracy.from_knobs(resolve("draft"), "draft")   # seconds, not minutes
 
 
 def test_flow_curve_ends_at_the_bagnold_point_with_nonnegative_fluidisation_power():
@@ -31,7 +31,7 @@ def test_flow_curve_files_keep_coordinate_attributes_status_and_reduction(tmp_pa
     from granflow import io
     from granflow.slabs import combine_slabs
 
-    tiny = to_accuracy(resolve("draft", {"grid": (20, 2.0), "points_per_block": 16}), "draft")[0]
+    tiny = Accuracy.from_knobs(resolve("draft", {"grid": (20, 2.0), "points_per_block": 16}), "draft")
     slabs = [io.write_dataset(flow_curves([p], 0.85, [0.1, 1.0], accuracy=tiny), tmp_path / f"s{i}.nc")
              for i, p in enumerate((0.2, 0.3))]
     ds = io.read_dataset(io.write_dataset(combine_slabs(slabs), tmp_path / "all.nc"))

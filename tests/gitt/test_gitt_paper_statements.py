@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 
 from granflow.gitt.bagnold import bagnold_point, pe_max_enskog
-from granflow.gitt.rheology import point, to_accuracy
+from granflow.gitt.rheology import Accuracy, point
 from granflow.presets import resolve
 
-DRAFT = to_accuracy(resolve("draft"), "draft")[0]
+DRAFT = Accuracy.from_knobs(resolve("draft"), "draft")
 
 
 @lru_cache(maxsize=None)
@@ -44,7 +44,7 @@ def test_kernel_only_pe_max_grows_without_bound_as_phi_to_0():
 def test_enskog_and_full_pe_max_meet_as_phi_to_0():
     """The kernel's share of Pe_max vanishes about linearly in phi (measured at standard, printed with -s:
     -16 %, -5.4 %, -1.8 %, -0.42 % at phi = 0.1, 0.03, 0.01, 0.003)."""
-    standard = to_accuracy(resolve("standard"), "standard")[0]
+    standard = Accuracy.from_knobs(resolve("standard"), "standard")
     phis = (0.1, 0.03, 0.01, 0.003)
     dev = {p: bagnold_point(p, 0.99, "full", accuracy=standard)["pe_max"] / float(pe_max_enskog(p, 0.01)) - 1
            for p in phis}

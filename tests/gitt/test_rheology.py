@@ -5,12 +5,12 @@ import pytest
 
 import granflow
 from granflow.gitt.kernel import ShearedGranularKernel
-from granflow.gitt.rheology import point, to_accuracy
+from granflow.gitt.rheology import Accuracy, point
 from granflow.gitt.switches import CHOICES, Switches
 from granflow.mct.kernels import GranularMCTKernel
 from granflow.presets import resolve
 
-DRAFT = to_accuracy(resolve("draft"), "draft")[0]   # seconds, not minutes
+DRAFT = Accuracy.from_knobs(resolve("draft"), "draft")   # seconds, not minutes
 
 
 def test_sheared_kernel_reduces_to_quiescent_at_t0_and_zero_shear():

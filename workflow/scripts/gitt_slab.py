@@ -10,6 +10,8 @@ import numpy as np
 
 from granflow.api import evaluate
 from granflow.bagnold_state import bagnold
+from granflow.gitt.rheology import Accuracy
+from granflow.gitt.switches import Switches
 from granflow.io import write_dataset
 from granflow.progress import configure_logging
 
@@ -23,32 +25,22 @@ def main(smk) -> None:
     scheduler = gitt_cfg.get("scheduler", "synchronous")  # execution only: deliberately not a rule param
     threads = int(smk.threads)
     phi, eps = np.asarray(job["phi"]), float(job["eps"])
-    accuracy = dict(job["accuracy"])
-    rtol = float(accuracy.pop("pe_max_rtol"))
-    if isinstance(accuracy.get("grid"), list):
-        accuracy["grid"] = tuple(accuracy["grid"])
-    options = {**accuracy, **job["switches"]}
-    log.info("%s %s eps=%g: %d phi %s, scheduler %s (%d thread(s)), options %s", job["run"], job["effect"], eps,
-             phi.size, phi.tolist(), scheduler, threads, options)
+    accuracy = Accuracy.from_dict(job["accuracy"])
+    log.info("%s %s eps=%g: %d phi %s, scheduler %s (%d thread(s)), accuracy %s, switches %s", job["run"],
+             job["effect"], eps, phi.size, phi.tolist(), scheduler, threads, accuracy.to_dict(), job["switches"])
     common = dict(effect=job["effect"], scheduler=scheduler, num_workers=threads)
     if job["run"] == "bagnold":
-        ds = bagnold("gitt", phi, [eps], pe_max_rtol=rtol, **common, **options)
+        ds = bagnold("gitt", phi, [eps], accuracy=accuracy, **common, **job["switches"])
         title = f"granflow GITT Bagnold points, effect {job['effect']}, eps = {eps:g}"
     elif job["run"] == "flow_curve":
         from granflow.gitt.flowcurve import flow_curves
-        from granflow.gitt.rheology import Accuracy
-        from granflow.gitt.switches import Switches
 
-        switches, rest = Switches.from_options(options)
-        acc, rest = Accuracy.from_options(rest)
-        if rest:
-            raise ValueError(f"unknown GITT options {sorted(rest)}")
-        ds = flow_curves(phi, eps, np.asarray(job["ratios"]), effect=job["effect"], switches=switches, accuracy=acc,
-                         pe_rtol=rtol, scheduler=scheduler, num_workers=threads)
+        ds = flow_curves(phi, eps, np.asarray(job["ratios"]), effect=job["effect"], switches=Switches(**job["switches"]),
+                         accuracy=accuracy, scheduler=scheduler, num_workers=threads)
         title = f"granflow GITT flow curves mu(Pe) below the Bagnold point, effect {job['effect']}, eps = {eps:g}"
     else:
-        ds = evaluate("gitt", phi, [eps], np.asarray(job["pe"]), keep_correlators=job["correlators"],
-                               **common, **options)
+        ds = evaluate("gitt", phi, [eps], np.asarray(job["pe"]), keep_correlators=job["correlators"], accuracy=accuracy,
+                      **common, **job["switches"])
         title = f"granflow GITT at fixed Pe {job['pe']}, effect {job['effect']}, eps = {eps:g}"
     ds.attrs.update(title=title, gitt_run=job["run"], gitt_accuracy=json.dumps(job["accuracy"], sort_keys=True),
                     gitt_switches=json.dumps(job["switches"], sort_keys=True), dask_scheduler=scheduler)

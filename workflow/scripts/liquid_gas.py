@@ -20,14 +20,8 @@ scheduler = "synchronous" if threads == 1 else "threads"
 def _accuracy(job):
     from granflow.gitt.rheology import Accuracy
 
-    knobs = dict(job["accuracy"])
-    rtol = float(knobs.pop("pe_max_rtol", 1e-4))
-    if isinstance(knobs.get("grid"), list):
-        knobs["grid"] = tuple(knobs["grid"])
-    acc, rest = Accuracy.from_options(knobs)
-    if rest:
-        raise ValueError(f"unknown accuracy knobs {sorted(rest)}")
-    return acc, rtol
+    acc = Accuracy.from_dict(job["accuracy"])
+    return acc, acc.pe_max_rtol
 
 
 if rule == "mu_decomposition":

@@ -9,9 +9,7 @@ from granflow.progress import configure_logging
 
 log = configure_logging(snakemake.log[0], "mct_quiescent")  # noqa: F821 (injected by Snakemake)
 grid = snakemake.params.grid  # noqa: F821
-accuracy = dict(grid["accuracy"])
-if isinstance(accuracy.get("grid"), list):
-    accuracy["grid"] = tuple(accuracy["grid"])
+accuracy = grid["accuracy"]
 phi, d = np.asarray(grid["phi"]), np.asarray(grid["d"])
 log.info("quiescent MCT: phi %s x d %s, settings %s", phi.tolist(), d.tolist(), accuracy)
 ds = label_elastic(evaluate("mct", phi=phi, d=d, **accuracy), grid["elastic_d"])

@@ -39,12 +39,12 @@ import xarray as xr
 from .. import presets
 from ..inelasticity import one_minus_eps2
 from ..grids import grid_from_name
-from .rheology import Accuracy, point, to_accuracy
+from .rheology import Accuracy, point
 from .stress import bare_pressure, enskog_viscosity, tau_enskog
 from .switches import Switches
 
 __all__ = ["bagnold_point", "bagnold_chain", "phi_chains", "PREDICTOR", "pe_max_enskog", "enskog_bagnold", "pe_bounds",
-           "pe_max_tolerance", "PE_BOUNDS_REDUCED", "FAILED_NAN"]
+           "PE_BOUNDS_REDUCED", "FAILED_NAN"]
 
 log = logging.getLogger(__name__)
 
@@ -105,13 +105,6 @@ def pe_bounds(d: float, kappa: float = 1.0) -> tuple[float, float]:
     return PE_BOUNDS_REDUCED[0] * power, PE_BOUNDS_REDUCED[1] * math.sqrt(power)
 
 
-def pe_max_tolerance(accuracy: Accuracy) -> float:
-    """The ``pe_max_rtol`` of the preset ``accuracy`` started from (:data:`granflow.presets.DEFAULT_PRESET`
-    for a name outside the table)."""
-    name = accuracy.preset if accuracy.preset in presets.PRESETS else None
-    return float(presets.resolve(name)["pe_max_rtol"])
-
-
 def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switches | None = None,
                   accuracy: Accuracy | None = None, rtol: float | None = None, max_solves: int = 30,
                   guess: tuple[float, float] | None = None, d: float | None = None) -> dict:
@@ -121,7 +114,7 @@ def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switch
     ----------
     rtol : float, optional
         Relative tolerance on Pe_max (the last secant step in log Pe); default the ``pe_max_rtol`` of
-        the accuracy's preset (:func:`pe_max_tolerance`).
+        the accuracy (:attr:`Accuracy.pe_max_rtol`).
     max_solves : int
         Budget of GITT solves; beyond it the status says ``max_solves``.
     guess : (float, float), optional
@@ -140,7 +133,7 @@ def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switch
     """
     switches = switches or Switches()
     accuracy = accuracy or Accuracy()
-    rtol = pe_max_tolerance(accuracy) if rtol is None else rtol
+    rtol = accuracy.pe_max_rtol if rtol is None else rtol
     start = time.perf_counter()
     d = 1.0 - eps if d is None else float(d)
     target = math.log(switches.kappa * float(one_minus_eps2(d)) / 3.0)
@@ -242,7 +235,7 @@ def _at_root(solves, x_root: float, phi: float, effect: str) -> dict:
 #: the predictor's accuracy: the ``draft`` preset (standard grid, N = 64) with decay_threshold 1e-4, ~25 x
 #: cheaper than N = 512 on the fine grid; its Pe_max is within a few per cent of the fine one, with the same
 #: shape of h.
-PREDICTOR = to_accuracy(presets.resolve("draft", {"decay_threshold": 1e-4}), "draft")[0]
+PREDICTOR = Accuracy.from_knobs(presets.resolve("draft", {"decay_threshold": 1e-4}), "draft")
 
 
 def _cost(accuracy: Accuracy, phi: float, eps: float, chi: str) -> float:
@@ -277,7 +270,7 @@ def bagnold_chain(phis, eps: float, effect: str = "full", switches: Switches | N
     """
     switches = switches or Switches()
     accuracy = accuracy or Accuracy()
-    rtol = pe_max_tolerance(accuracy) if rtol is None else rtol
+    rtol = accuracy.pe_max_rtol if rtol is None else rtol
     d = 1.0 - eps if d is None else float(d)
     auto = predictor == "auto"
     if not continuation:

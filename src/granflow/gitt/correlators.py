@@ -109,12 +109,13 @@ def solve_sheared(phi: float, eps: float, pe: float, switches: Switches | None =
         is raised to the strain :data:`STRAIN_HORIZON` if shorter.
     """
     switches = switches or Switches()
-    default = presets.resolve()
-    rules = Resolution(**presets.resolution_knobs(default))
-    own_grid, own_settings = rules.apply((default["grid_m"], default["grid_dq"]),
-                                         SolverSettings(**presets.solver_knobs(default)), phi, eps, switches.chi)
-    grid = own_grid if grid is None else grid
-    settings = settings or own_settings
+    if grid is None or settings is None:  # the default preset only for what was not handed over
+        default = presets.resolve()
+        rules = Resolution(**presets.resolution_knobs(default))
+        own_grid, own_settings = rules.apply((default["grid_m"], default["grid_dq"]),
+                                             SolverSettings(**presets.solver_knobs(default)), phi, eps, switches.chi)
+        grid = own_grid if grid is None else grid
+        settings = settings or own_settings
     omega_c = collision_frequency(phi, switches.chi)
     gammadot = float(pe) * omega_c
     if gammadot > 0 and settings.t_max * gammadot < STRAIN_HORIZON:

@@ -8,13 +8,15 @@ slab: the Bagnold point first, then the ratio grid ``x = Pe/Pe_max``.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import xarray as xr
 
 from ..inelasticity import one_minus_eps2
 from ..parallel import map_points
 from ..variables import Variable, coordinate_attrs
-from .bagnold import bagnold_chain, bagnold_point, pe_max_tolerance, phi_chains
+from .bagnold import bagnold_chain, bagnold_point, phi_chains
 from .rheology import Accuracy, point
 from .switches import Switches
 
@@ -81,13 +83,13 @@ def flow_curves(phi, eps: float, ratios, effect: str = "full", switches: Switche
 
     The phi grid is cut into ``chains`` contiguous chains (the dask tasks), each continued along phi
     (:func:`flow_curve_chain`); the results depend on ``chains`` (within ``pe_rtol``), not on the scheduler.
-    ``pe_rtol`` defaults to the ``pe_max_rtol`` of the accuracy's preset.
+    ``pe_rtol`` defaults to the accuracy's ``pe_max_rtol``.
     """
     phi = np.atleast_1d(np.asarray(phi, dtype=float))
     ratios = np.asarray(ratios, dtype=float)
     switches = switches or Switches()
     accuracy = accuracy or Accuracy()
-    pe_rtol = pe_max_tolerance(accuracy) if pe_rtol is None else pe_rtol
+    pe_rtol = accuracy.pe_max_rtol if pe_rtol is None else pe_rtol
     parts = [[p for _, p in part] for part in phi_chains(list(enumerate(phi)), chains)]
     chunks = map_points(lambda part: flow_curve_chain(part, eps, ratios, effect, switches, accuracy, pe_rtol),
                         parts, scheduler, num_workers, label=f"flow curves eps={eps} ({len(parts)} chains)")
@@ -106,4 +108,4 @@ def flow_curves(phi, eps: float, ratios, effect: str = "full", switches: Switche
         "phi": ("phi", phi, coords["phi"]),
         "ratio": ("ratio", ratios, coords["ratio"]),
         "eps": ((), float(eps), coords["eps"])},
-        attrs={"model": "gitt", "effect": effect, "pe_max_rtol": pe_rtol, **switches.as_attrs(), **accuracy.as_attrs(pe_max_rtol=pe_rtol)})
+        attrs={"model": "gitt", "effect": effect, **switches.as_attrs(), **replace(accuracy, pe_max_rtol=pe_rtol).as_attrs()})

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
+from typing import Mapping
 
 import numpy as np
 import xarray as xr
@@ -31,7 +32,7 @@ from .resolution import Resolution
 from .stress import bare_pressure, kernel_integrals, tau_enskog
 from .switches import EFFECTS, Switches
 
-__all__ = ["Accuracy", "to_accuracy", "point", "evaluate", "VARIANTS", "DECAYED_BELOW"]
+__all__ = ["Accuracy", "point", "evaluate", "VARIANTS", "DECAYED_BELOW"]
 
 log = logging.getLogger(__name__)
 
@@ -42,36 +43,41 @@ VARIANTS: tuple[str, ...] = ()
 DECAYED_BELOW = 1e-3
 
 
-def _default_grid() -> tuple[int, float]:
-    knobs = presets.resolve()
-    return int(knobs["grid_m"]), float(knobs["grid_dq"])
-
-
-def _default_solver() -> SolverSettings:
-    return SolverSettings(**presets.solver_knobs(presets.resolve()))
-
-
-def _default_resolution() -> Resolution:
-    return Resolution(**presets.resolution_knobs(presets.resolve()))
-
-
 _GRID_KNOBS = ("grid_m", "grid_dq")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Accuracy:
-    """Numerical knobs of one GITT evaluation: the wavenumber grid, the solver settings, the resolution
-    rules per (phi, eps) (``resolution``: adaptive N, refined grid, first step) and their preset.
+    """Numerical knobs of GITT: the wavenumber grid, the solver settings, the resolution rules per (phi, eps)
+    (``resolution``: adaptive N, refined grid, first step), the Pe_max tolerance of a Bagnold search and the
+    preset they started from.
 
-    The default is :data:`granflow.presets.DEFAULT_PRESET`.  ``preset`` names the preset the knobs
-    started from; knobs that differ from it are recorded as overrides (:meth:`as_attrs`).
-    ``solver.points_per_block`` is the largest N; :meth:`solver_at` gives the settings of one solve.
+    The one type the settings take from the config (or the API's keywords) to the solver and the file
+    attributes.  Build it from a preset and overrides (:meth:`from_preset`, :meth:`from_knobs`), from the
+    keyword layout of the API (:meth:`from_options`) or from the plain dict of a rule param
+    (:meth:`from_dict`, the inverse of :meth:`to_dict`); :meth:`as_attrs` writes it into a result file.
+    The default is :data:`granflow.presets.DEFAULT_PRESET`.  Knobs that differ from the named preset are
+    recorded as overrides.  ``solver.points_per_block`` is the largest N; :meth:`solver_at` gives the
+    settings of one solve.
     """
 
-    grid: object = field(default_factory=_default_grid)
-    solver: SolverSettings = field(default_factory=_default_solver)
-    preset: str = presets.DEFAULT_PRESET
-    resolution: Resolution = field(default_factory=_default_resolution)
+    grid: tuple[int, float]
+    solver: SolverSettings
+    preset: str
+    resolution: Resolution
+    pe_max_rtol: float
+
+    def __init__(self, grid=None, solver=None, preset: str = presets.DEFAULT_PRESET, resolution=None,
+                 pe_max_rtol: float | None = None):
+        """Every part not given is the default preset's (``Accuracy()`` is the default accuracy)."""
+        knobs = presets.resolve() if None in (grid, solver, resolution, pe_max_rtol) else None
+        g = grid_from_name(tuple(grid) if isinstance(grid, list) else grid) if grid is not None else None
+        object.__setattr__(self, "grid", (g.m, g.dq) if g is not None else (int(knobs["grid_m"]), float(knobs["grid_dq"])))
+        object.__setattr__(self, "solver", solver if solver is not None else SolverSettings(**presets.solver_knobs(knobs)))
+        object.__setattr__(self, "preset", preset)
+        object.__setattr__(self, "resolution", resolution if resolution is not None
+                           else Resolution(**presets.resolution_knobs(knobs)))
+        object.__setattr__(self, "pe_max_rtol", float(pe_max_rtol if pe_max_rtol is not None else knobs["pe_max_rtol"]))
 
     def grid_at(self, phi: float):
         """The wavenumber grid of one solve at phi: :attr:`grid`, refined from ``fine_grid_phi`` on (:mod:`.resolution`)."""
@@ -82,15 +88,44 @@ class Accuracy:
         return self.resolution.apply(self.grid, self.solver, phi, eps, chi)[1]
 
     @classmethod
-    def from_options(cls, options: dict) -> tuple["Accuracy", dict]:
-        """Split ``options`` into (Accuracy, the rest): ``preset``, ``grid`` and SolverSettings fields.
+    def from_knobs(cls, resolved: Mapping, preset: str | None = None) -> "Accuracy":
+        """The accuracy of resolved knobs (every knob of :data:`granflow.presets.KNOBS`,
+        :func:`granflow.presets.resolve`).
+
+        ``preset`` is the name recorded (default :data:`~granflow.presets.DEFAULT_PRESET`, the knobs that
+        differ from it then count as overrides).  Raises ValueError for settings the solver rejects (e.g.
+        points_per_block not a multiple of 4).
+        """
+        return cls(grid=(int(resolved["grid_m"]), float(resolved["grid_dq"])),
+                   solver=SolverSettings(**presets.solver_knobs(resolved)), preset=preset or presets.DEFAULT_PRESET,
+                   resolution=Resolution(**presets.resolution_knobs(resolved)),
+                   pe_max_rtol=float(resolved["pe_max_rtol"]))
+
+    @classmethod
+    def from_preset(cls, preset: str | None = None, overrides: Mapping | None = None) -> "Accuracy":
+        """The knobs of ``preset`` (default :data:`~granflow.presets.DEFAULT_PRESET`) with ``overrides``."""
+        return cls.from_knobs(presets.resolve(preset, overrides), preset)
+
+    @classmethod
+    def from_options(cls, options: Mapping) -> tuple["Accuracy", dict]:
+        """Split keyword ``options`` into (Accuracy, the rest): ``preset``, ``grid``, the solver and
+        resolution fields and ``pe_max_rtol``.
 
         A ``preset`` name (:data:`granflow.presets.PRESETS`: ``draft``, ``standard``, ``precise``,
         ``reference``; default :data:`~granflow.presets.DEFAULT_PRESET`) sets every knob; explicit
-        ``grid`` or solver fields override it.  A name outside the table (an extra preset of a
-        config, already resolved) is accepted when every grid and solver knob is given.
+        ``grid`` or other knobs override it.  A name outside the table (an extra preset of a
+        config, already resolved) is accepted when every grid, solver and resolution knob is given.
+        ``accuracy=`` hands over an :class:`Accuracy` (or its :meth:`to_dict`) already resolved, instead of
+        the knobs.
         """
-        names = set(SolverSettings.__dataclass_fields__) | set(presets.RESOLUTION_KNOBS)
+        names = set(SolverSettings.__dataclass_fields__) | set(presets.RESOLUTION_KNOBS) | {"pe_max_rtol"}
+        if options.get("accuracy") is not None:
+            knobs = sorted(k for k in options if k in names or k in ("grid", "preset"))
+            if knobs:
+                raise ValueError(f"give accuracy= or the knobs {knobs}, not both")
+            given = options["accuracy"]
+            rest = {k: v for k, v in options.items() if k != "accuracy"}
+            return (given if isinstance(given, cls) else cls.from_dict(given)), rest
         name = options.get("preset") or presets.DEFAULT_PRESET
         given = {k: options[k] for k in options if k in names}
         if "grid" in options:
@@ -105,39 +140,37 @@ class Accuracy:
         solver = {k: knobs[k] for k in SolverSettings.__dataclass_fields__ if k in knobs}
         resolution = Resolution(**{k: knobs[k] for k in presets.RESOLUTION_KNOBS if k in knobs})
         rest = {k: v for k, v in options.items() if k not in names and k not in ("grid", "preset")}
-        grid = (int(knobs["grid_m"]), float(knobs["grid_dq"]))
-        return cls(grid=grid, solver=SolverSettings(**solver), preset=name, resolution=resolution), rest
+        return cls(grid=(int(knobs["grid_m"]), float(knobs["grid_dq"])), solver=SolverSettings(**solver), preset=name,
+                   resolution=resolution, pe_max_rtol=float(knobs["pe_max_rtol"])), rest
+
+    @classmethod
+    def from_dict(cls, data: Mapping) -> "Accuracy":
+        """The accuracy of a plain dict (:meth:`to_dict`, the ``gitt.accuracy`` layout of a rule param);
+        ValueError naming any key that is not a knob."""
+        accuracy, rest = cls.from_options(data)
+        if rest:
+            raise ValueError(f"unknown accuracy knobs {sorted(rest)}")
+        return accuracy
+
+    def to_dict(self) -> dict:
+        """Plain (JSON, YAML) form: ``preset``, ``grid`` as ``[M, dq]``, the solver and resolution knobs and
+        ``pe_max_rtol`` (:func:`granflow.presets.config_accuracy`)."""
+        return {"preset": self.preset, **presets.config_accuracy(self.knobs())}
 
     def knobs(self) -> dict:
-        """The grid and solver knobs (:data:`granflow.presets.KNOBS` names)."""
+        """Every knob (:data:`granflow.presets.KNOBS` names)."""
         g = grid_from_name(self.grid)
         solver = self.solver.as_attrs()
         return {"grid_m": g.m, "grid_dq": g.dq,
                 **{k: (None if solver[k] == "none" else solver[k]) for k in presets.SOLVER_KNOBS},
-                **{k: getattr(self.resolution, k) for k in presets.RESOLUTION_KNOBS}}
+                **{k: getattr(self.resolution, k) for k in presets.RESOLUTION_KNOBS}, "pe_max_rtol": self.pe_max_rtol}
 
-    def as_attrs(self, **extra_knobs) -> dict:
-        """netCDF attributes: ``grid_M``, ``grid_dq``, ``solver_*`` and the preset record
-        (``accuracy_preset``, ``accuracy_knobs``, ``accuracy_overrides``; :func:`granflow.presets.record`),
-        with ``extra_knobs`` (e.g. ``pe_max_rtol``) among the knobs."""
+    def as_attrs(self) -> dict:
+        """netCDF attributes: ``grid_M``, ``grid_dq``, ``solver_*``, ``pe_max_rtol`` and the preset record
+        (``accuracy_preset``, ``accuracy_knobs``, ``accuracy_overrides``; :func:`granflow.presets.record`)."""
         g = grid_from_name(self.grid)
-        knobs = {**self.knobs(), **extra_knobs}
-        rec = presets.record(self.preset, knobs)
-        return {"grid_M": g.m, "grid_dq": g.dq, **{f"solver_{k}": v for k, v in self.solver.as_attrs().items()}, **rec}
-
-
-def to_accuracy(resolved, preset: str | None = None) -> tuple[Accuracy, float]:
-    """``(Accuracy, pe_max_rtol)`` of resolved knobs (:func:`granflow.presets.resolve`).
-
-    ``preset`` is the name recorded (default :data:`~granflow.presets.DEFAULT_PRESET`, the knobs that
-    differ from it then count as overrides).  Raises ValueError for settings the solver rejects (e.g.
-    points_per_block not a multiple of 4).
-    """
-    solver = SolverSettings(**presets.solver_knobs(resolved))
-    resolution = Resolution(**presets.resolution_knobs(resolved))
-    grid = (int(resolved["grid_m"]), float(resolved["grid_dq"]))
-    return (Accuracy(grid=grid, solver=solver, preset=preset or presets.DEFAULT_PRESET, resolution=resolution),
-            float(resolved["pe_max_rtol"]))
+        return {"grid_M": g.m, "grid_dq": g.dq, **{f"solver_{k}": v for k, v in self.solver.as_attrs().items()},
+                "pe_max_rtol": self.pe_max_rtol, **presets.record(self.preset, self.knobs())}
 
 
 def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Switches | None = None,

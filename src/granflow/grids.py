@@ -66,6 +66,8 @@ def scale_grid(spec, density: float):
     """
     if not density > 0:
         raise ValueError("density must be positive")
+    if density == 1.0:
+        return spec
     if isinstance(spec, Mapping) and "num" in spec:
         return {**spec, "num": max(2, int(round(int(spec["num"]) * density)))}
     return spec

@@ -29,7 +29,7 @@ rule toy_model_fit:
     """Pade law mu(Wi, I) and mu(I) law fitted to the scene's GITT flow curves (Wi from the relaxation rate
     of the fixed-Pe correlators, I from Pe and P-bar)."""
     input:
-        unpack(lambda wc: gf_scenes.toy_fit_inputs(config, wc.scene)),
+        unpack(lambda wc: PLAN.toy_fit_inputs(wc.scene)),
     output:
         "results/analysis/{scene}.nc",
     wildcard_constraints:
@@ -53,7 +53,7 @@ rule liquid_gas_transition:
     input:
         list(LIQUID_GAS_INPUTS.values()),
     output:
-        gf_scenes.liquid_gas_path(),
+        gf_paths.liquid_gas_path(),
     params:
         stems=list(LIQUID_GAS_INPUTS),
         code=CODE("liquid_gas_transition.py"),

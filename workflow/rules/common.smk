@@ -2,11 +2,18 @@
 # Keep this cheap: it runs at every parse (no model evaluation here).
 from pathlib import Path
 
-from granflow import scenes as gf_scenes
+from granflow import scenes as gf_scenes  # the former names (dem.smk)
+from granflow.grids import grid_values
+from granflow.pipeline import paths as gf_paths
+from granflow.pipeline.gitt_jobs import gitt_settings, pipeline_knobs, pipeline_preset
 from granflow.pipeline.hashes import CodeHashes, draw_module, model_module
+from granflow.pipeline.plan import Plan
+from granflow.pipeline.scenes import scene_master_curves
 
-SCENES = gf_scenes.load_scenes(config)
-GAS_MODELS = [m for m in gf_scenes.GAS_MODELS if m in config["models"]]
+#: everything the rules need from the config, derived once per parse (granflow.pipeline.plan)
+PLAN = Plan(config)
+SCENES = PLAN.scenes
+GAS_MODELS = PLAN.gas_models
 
 #: The rerun hash of a job (params `code`): the modules its script imports, their import closure, and the
 #: modules it loads by name (granflow.pipeline.hashes; `exclude=` leaves code out on purpose, with a reason).
@@ -22,8 +29,8 @@ def code_hash(*modules):
 def model_grid(model):
     """The (phi, eps) values a model dataset holds, as plain lists (rule params)."""
     return {
-        "phi": gf_scenes.model_phi(config, model).tolist(),
-        "eps": gf_scenes.model_eps(config, model).tolist(),
+        "phi": PLAN.model_phi(model).tolist(),
+        "eps": PLAN.model_eps(model).tolist(),
         "conventions": list(config["conventions"]),
     }
 
@@ -33,17 +40,17 @@ def transitions_settings():
     tr = config["transitions"]
     return {
         "cases_models": GAS_MODELS,
-        "eps": gf_scenes.transition_eps(config).tolist(),
+        "eps": PLAN.transition_eps().tolist(),
         "phi_range": list(tr.get("phi_range", [0.001, 0.6])),
-        "n_scan": int(tr.get("n_scan") or gf_scenes.pipeline_knobs(config)["n_scan"]),
-        "preset": gf_scenes.pipeline_preset(config),
+        "n_scan": int(tr.get("n_scan") or pipeline_knobs(config)["n_scan"]),
+        "preset": pipeline_preset(config),
         "conventions": list(tr.get("conventions", ["paper", "consistent"])),
     }
 
 
 # --- GITT (gitt.smk) ------------------------------------------------------------------------
 
-GITT_DATASETS = gf_scenes.gitt_datasets(config)
+GITT_DATASETS = PLAN.gitt_datasets
 
 
 def gitt_slab_settings(stem, slab):
@@ -79,27 +86,27 @@ def _slab_runtime(run, effect):
 # --- analyses (analysis.smk) and the claims table (claims.smk) -----------------------------------
 
 #: master-curve analysis paths of every master-curve scene
-MASTER_CURVES = [p for s in SCENES.values() for p in gf_scenes.scene_master_curves(s).values()]
+MASTER_CURVES = [p for s in SCENES.values() for p in scene_master_curves(s).values()]
 TOY_FIT_SCENES = [s.name for s in SCENES.values() if s.analysis == "toy_model_fit"]
-CLAIMS_INPUTS = gf_scenes.claims_inputs(config) if config.get("claims") else {}
+CLAIMS_INPUTS = PLAN.claims_inputs if config.get("claims") else {}
 #: the Bagnold datasets (full equations) whose maxima of mu are the liquid-gas transitions, by stem
-LIQUID_GAS_INPUTS = gf_scenes.liquid_gas_inputs(config)
+LIQUID_GAS_INPUTS = PLAN.liquid_gas_inputs
 
 
 def all_targets():
     """Every model dataset, the transitions, the GITT and MCT datasets, the analyses, the claims table and
     both formats of every scene figure."""
-    targets = [gf_scenes.model_path(m) for m in GAS_MODELS]
-    targets.append(gf_scenes.transitions_path())
+    targets = [gf_paths.model_path(m) for m in GAS_MODELS]
+    targets.append(gf_paths.transitions_path())
     targets += [d.path for d in GITT_DATASETS.values()]
     targets += MASTER_CURVES
-    targets += [gf_scenes.analysis_path(s) for s in TOY_FIT_SCENES]
+    targets += [gf_paths.analysis_path(s) for s in TOY_FIT_SCENES]
     if LIQUID_GAS_INPUTS:
-        targets.append(gf_scenes.liquid_gas_path())
+        targets.append(gf_paths.liquid_gas_path())
     if CLAIMS_INPUTS:
         targets += ["results/claims.csv", "results/claims.nc"]
-    if gf_scenes.mct_grid(config):
-        targets.append(gf_scenes.mct_path())
+    if PLAN.mct_grid:
+        targets.append(gf_paths.mct_path())
     for name in SCENES:
-        targets += [gf_scenes.figure_path(name, "png"), gf_scenes.figure_path(name, "pdf")]
+        targets += [gf_paths.figure_path(name, "png"), gf_paths.figure_path(name, "pdf")]
     return targets

@@ -7,15 +7,15 @@ for _scene in SCENES.values():
         name:
             f"figure_{_scene.name}"
         input:
-            gf_scenes.scene_inputs(config, _scene.name),
+            PLAN.scene_inputs(_scene.name),
         output:
             png=report(
-                gf_scenes.figure_path(_scene.name, "png"),
+                gf_paths.figure_path(_scene.name, "png"),
                 caption=f"../report/{_scene.figure}.rst",
                 category=_scene.category,
                 labels={"scene": _scene.name, "figure": _scene.figure},
             ),
-            pdf=gf_scenes.figure_path(_scene.name, "pdf"),
+            pdf=gf_paths.figure_path(_scene.name, "pdf"),
         params:
             scene=_scene.name,
             scene_config=config["scenes"][_scene.name],

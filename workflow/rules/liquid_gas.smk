@@ -16,10 +16,10 @@ def liquid_gas_settings(name=None, extra=None):
     """Rule params: the grids, the accuracy knobs (gitt.accuracy unless liquid_gas.accuracy, then the extra
     set's accuracy) and the switches."""
     accuracy = {**(LIQUID_GAS.get("accuracy") or {}), **((LIQUID_GAS_EXTRA.get(extra) or {}).get("accuracy") or {})}
-    accuracy, switches = gf_scenes.gitt_settings(config, {"accuracy": accuracy})
+    accuracy, switches = gitt_settings(config, {"accuracy": accuracy})
     own = LIQUID_GAS_EXTRA.get(extra) or {}
-    out = {"phi": gf_scenes.grid_values(own.get("phi", LIQUID_GAS["phi"])).tolist(),
-           "eps": gf_scenes.grid_values(own.get("eps", LIQUID_GAS["eps"])).tolist(),
+    out = {"phi": grid_values(own.get("phi", LIQUID_GAS["phi"])).tolist(),
+           "eps": grid_values(own.get("eps", LIQUID_GAS["eps"])).tolist(),
            "accuracy": accuracy, "switches": switches}
     if name is not None:
         out["reconstruction"] = name
@@ -28,8 +28,8 @@ def liquid_gas_settings(name=None, extra=None):
 
 def liquid_gas_flow_settings():
     flow = dict(LIQUID_GAS.get("flow") or {})
-    return {**liquid_gas_settings(), "flow_phi": gf_scenes.grid_values(flow["phi"]).tolist(),
-            "flow_eps": float(flow.get("eps", 0.85)), "ratios": gf_scenes.grid_values(flow["ratios"]).tolist(),
+    return {**liquid_gas_settings(), "flow_phi": grid_values(flow["phi"]).tolist(),
+            "flow_eps": float(flow.get("eps", 0.85)), "ratios": grid_values(flow["ratios"]).tolist(),
             "reconstructions": list(flow.get("reconstructions", LIQUID_GAS_NAMES)),
             "threshold": float((config.get("master_curve") or {}).get("threshold", 0.05))}
 
@@ -119,7 +119,7 @@ for _extra in LIQUID_GAS_EXTRA:
             f"liquid_gas_{_extra}"
         input:
             f"results/gitt/reconstructions_{_extra}.nc",
-            gf_scenes.figure_path(f"reconstruction_map_{_extra}", "png"),
+            gf_paths.figure_path(f"reconstruction_map_{_extra}", "png"),
 
 
 rule reconstructions:
@@ -174,9 +174,9 @@ for _name, _draw, _inputs in _FIGURES:
         input:
             data=_inputs[0],
         output:
-            png=report(gf_scenes.figure_path(_name, "png"), caption=f"../report/{_draw}.rst", category="Liquid-gas study",
+            png=report(gf_paths.figure_path(_name, "png"), caption=f"../report/{_draw}.rst", category="Liquid-gas study",
                        labels={"figure": _name}),
-            pdf=gf_scenes.figure_path(_name, "pdf"),
+            pdf=gf_paths.figure_path(_name, "pdf"),
         params:
             draw=f"liquid_gas.{_draw}",
             code=CODE("figure.py", draw_module("liquid_gas")),
@@ -192,4 +192,4 @@ def liquid_gas_targets():
     if not LIQUID_GAS_NAMES:
         return []
     return ["results/gitt/mu_decomposition.nc", "results/gitt/reconstructions.nc"] + [
-        gf_scenes.figure_path(n, ext) for n in ("mu_decomposition", "reconstruction_map") for ext in ("png", "pdf")]
+        gf_paths.figure_path(n, ext) for n in ("mu_decomposition", "reconstruction_map") for ext in ("png", "pdf")]

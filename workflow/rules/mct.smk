@@ -4,9 +4,9 @@
 rule mct_quiescent:
     """Phi_q(t) of the quiescent granular MCT at every (eps, phi) the MCT scenes ask for."""
     output:
-        gf_scenes.mct_path(),
+        gf_paths.mct_path(),
     params:
-        grid=gf_scenes.mct_grid(config),
+        grid=PLAN.mct_grid,
         code=CODE("mct_quiescent.py", model_module("mct")),
     log:
         "results/logs/mct_quiescent.log",

@@ -1,6 +1,15 @@
-"""The workflow's side of granflow: what the Snakemake rules compute and which code each job runs.
+"""The workflow's side of granflow: what the Snakemake rules compute, where it goes, which code each job runs.
 
-Cheap to import (pure Python, no xarray or scipy): every parse of the Snakefile imports it.
+Cheap to import (pure Python + numpy, no xarray or scipy): every parse of the Snakefile imports it.
 
+* :mod:`.plan` -- :class:`~.plan.Plan`, everything the rules need from the validated config, derived once
+  per parse: the scenes, what the model datasets hold, the GITT datasets, the inputs of every figure,
+  analysis and of the claims table;
+* :mod:`.scenes` -- the scenes of ``config.yaml`` (one figure each);
+* :mod:`.gitt_jobs` -- GITT requests, datasets and their phi slabs, the pipeline's preset and settings;
+* :mod:`.checks` -- the checks of a scene at parse time (domain, variants, outputs);
+* :mod:`.paths` -- the paths of the result files;
 * :mod:`.hashes` -- the rerun hash of a job, from the static import closure of the code it runs.
+
+The config grids are :mod:`granflow.grids`; the presets :mod:`granflow.presets`.
 """

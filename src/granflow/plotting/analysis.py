@@ -9,7 +9,8 @@ from matplotlib import colormaps
 from ..analysis.fitting import is_constrained
 from ..analysis.master_curve import rescaled_law
 from ..analysis.timescale import mu_of_i
-from ..scenes import analysis_path, scene_master_curves
+from ..pipeline.paths import analysis_path
+from ..pipeline.scenes import scene_master_curves
 from .base import PHI_LABEL, PHI_TOL, SceneData, eps_text, legend_outside, new_figure, wrap
 
 __all__ = ["draw_master_curve", "draw_toy_model_fit"]

@@ -16,8 +16,9 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from ..io import read_dataset
-from ..scenes import (Curve, Scene, liquid_gas_path, mct_path, model_path, scene_default_gitt_datasets,
-                      scene_gitt_datasets, transitions_path)
+from ..pipeline.gitt_jobs import scene_default_gitt_datasets, scene_gitt_datasets
+from ..pipeline.paths import liquid_gas_path, mct_path, model_path, transitions_path
+from ..pipeline.scenes import Curve, Scene
 
 __all__ = [
     "MODEL_LABELS", "EFFECT_LABELS", "VARIABLE_LABELS", "PHI_LABEL", "INELASTICITY_LABEL", "PHI_TOL",
@@ -66,7 +67,7 @@ class SceneData:
 
     @classmethod
     def load(cls, scene: Scene, inputs) -> "SceneData":
-        """Open the result files of ``inputs`` (paths as listed by :func:`granflow.scenes.scene_inputs`)."""
+        """Open the result files of ``inputs`` (paths as listed by :meth:`granflow.pipeline.plan.Plan.scene_inputs`)."""
         paths = {str(Path(p)) for p in inputs}
         datasets = {m: read_dataset(model_path(m)) for m in scene.models if model_path(m) in paths}
         transitions = read_dataset(transitions_path()) if transitions_path() in paths else None

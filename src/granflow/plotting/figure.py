@@ -16,7 +16,8 @@ from typing import Callable, Mapping, Sequence
 import xarray as xr
 
 from ..progress import configure_logging
-from ..scenes import figure_path, load_scenes, scene_inputs
+from ..pipeline.paths import figure_path
+from ..pipeline.plan import Plan
 from .base import SceneData, save_figure
 
 __all__ = ["DRAW_MODULES", "DATASET_DRAW_MODULES", "resolve_draw", "render_scene", "render_datasets"]
@@ -49,7 +50,7 @@ def render_scene(config: Mapping, name: str, inputs: Sequence[str] | None = None
     config : mapping
         The workflow config (validated against ``workflow/schemas/config.schema.yaml``).
     inputs : sequence of str, optional
-        The result files (default :func:`granflow.scenes.scene_inputs`); all must exist.
+        The result files (default :meth:`granflow.pipeline.plan.Plan.scene_inputs`); all must exist.
     outputs : sequence of str, optional
         Figure paths (default ``results/figures/<scene>.png`` and ``.pdf``).
     log_path : str, optional
@@ -60,11 +61,12 @@ def render_scene(config: Mapping, name: str, inputs: Sequence[str] | None = None
     list of str
         The written figure paths.
     """
-    scenes = load_scenes(config)
+    plan = Plan(config)
+    scenes = plan.scenes
     if name not in scenes:
         raise ValueError(f"no scene {name!r} in the config (scenes: {', '.join(scenes)})")
     scene = scenes[name]
-    inputs = list(inputs) if inputs is not None else scene_inputs(config, name)
+    inputs = list(inputs) if inputs is not None else plan.scene_inputs(name)
     missing = [p for p in inputs if not Path(p).exists()]
     if missing:
         raise ValueError(f"scene {name}: missing results {missing}; build them with snakemake first")

@@ -8,7 +8,7 @@ from typing import Mapping
 import numpy as np
 import xarray as xr
 
-from ..scenes import Curve
+from ..pipeline.scenes import Curve
 from .base import (INELASTICITY_LABEL, MODEL_LABELS, PHI_LABEL, VARIABLE_LABELS, SceneData, axis_label, curve_data,
                    eps_text, legend_outside, new_figure, select, wrap)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import colormaps
 
-from ..scenes import mct_path
+from ..pipeline.paths import mct_path
 from .base import PHI_TOL, SceneData, near, new_figure, wrap
 
 __all__ = ["draw_quiescent_correlators"]

@@ -9,7 +9,7 @@ import logging
 import numpy as np
 
 from ..analysis.liquid_gas import INTERIOR, RISING
-from ..scenes import Curve
+from ..pipeline.scenes import Curve
 from .base import (EFFECT_LABELS, INELASTICITY_LABEL, MODEL_LABELS, PHI_LABEL, VARIABLE_LABELS, SceneData,
                    bagnold_points, curve_data, eps_text, legend_outside, mark_failed, new_figure, wrap)
 from .gas import minimum_branches, transition_points

@@ -5,7 +5,7 @@ sheared solve plus the stress integrals (``granflow.gitt.rheology.point``):
 
 * the wall time of a solve (median over ``--repeats``);
 * kernel calls per solve and the time inside them, measured in the same run by wrapping the solver's
-  frozen kernel (``timedoubling._frozen_kernel``; the wrapper costs ~0.2 us a call against 20-500 us
+  frozen kernel (``iteration._frozen_kernel``; the wrapper costs ~0.2 us a call against 20-500 us
   a call), hence the time per kernel call and the fraction of the solve spent in the kernel;
 * the rest: the history sums of the time-doubling step, the stress integrals, Python overhead.
 
@@ -23,7 +23,7 @@ import time
 import numpy as np
 
 from granflow.gitt.rheology import Accuracy, point
-from granflow.mct import timedoubling
+from granflow.mct import iteration
 from granflow.presets import PRESET_NAMES, resolve
 
 #: (phi, eps, Pe): gas, near the transition, liquid, near their Bagnold Pe_max
@@ -34,7 +34,7 @@ FIGMU85 = [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.34, 0.38, 0.42, 0.46, 0.5, 0.54, 0
 def timed_kernel_run(fn) -> tuple[float, int, float]:
     """``(wall, kernel calls, seconds inside the kernel)`` of ``fn()`` with the frozen kernel wrapped."""
     calls, inside = [0], [0.0]
-    original = timedoubling._frozen_kernel
+    original = iteration._frozen_kernel
 
     def timing(kernel, t):
         kern = original(kernel, t)
@@ -47,13 +47,13 @@ def timed_kernel_run(fn) -> tuple[float, int, float]:
             return out
         return wrapped
 
-    timedoubling._frozen_kernel = timing
+    iteration._frozen_kernel = timing
     try:
         start = time.perf_counter()
         fn()
         wall = time.perf_counter() - start
     finally:
-        timedoubling._frozen_kernel = original
+        iteration._frozen_kernel = original
     return wall, calls[0], inside[0]
 
 

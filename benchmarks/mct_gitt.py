@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from granflow.mct import kernels, statics, timedoubling
+from granflow.mct import iteration, kernels, statics, timedoubling
 from granflow.mct.dynamics import sound_frequency_squared, enskog_damping
 
 REPO = Path(__file__).resolve().parents[1]
@@ -149,14 +149,14 @@ def main():
               f"{counted_old.calls / solved_old:9.2f} {diff:9.2e} {sol_new.report.status}")
     print(f"\nspeed-up (baseline/new), median over cases: {statistics.median(ratios):.2f}")
 
-    if timedoubling.USE_NUMBA:   # the numpy fallback (no numba) of solver and kernel, same case
+    if iteration.USE_NUMBA:   # the numpy fallback (no numba) of solver and kernel, same case
         eq_nb, _ = equation(timedoubling, new_cls, *CASES[0])
         t_nb = statistics.median(timed(timedoubling.solve, eq_nb, new_settings)[0] for _ in range(args.repeats))
-        timedoubling.USE_NUMBA = False
+        iteration.USE_NUMBA = False
         eq_np, _ = equation(timedoubling, new_cls, *CASES[0])
         eq_np.kernel.use_numba = False
         t_np = statistics.median(timed(timedoubling.solve, eq_np, new_settings)[0] for _ in range(args.repeats))
-        timedoubling.USE_NUMBA = True
+        iteration.USE_NUMBA = True
         print(f"numpy fallback (solver and kernel without numba), case {CASES[0]}: {t_np:.3f} s = "
               f"{t_np / t_nb:.2f} x numba")
 

@@ -1,7 +1,7 @@
 """Benchmark: the two bitwise-neutral speedups of the GITT solve, against the previous code in the same run.
 
 1. history sums of the time-doubling step with the stored rows in the outer loop (contiguous reads)
-   instead of q outer (:func:`granflow.mct.timedoubling._prepare_loop`; the previous loop is kept below);
+   instead of q outer (:func:`granflow.mct.iteration._prepare_loop`; the previous loop is kept below);
 2. the advected vertex ``c(k(t))`` evaluated for a whole block at once (``prepare_times``) instead of
    once per time point.
 
@@ -21,7 +21,7 @@ import numpy as np
 
 from granflow.gitt.kernel import ShearedGranularKernel
 from granflow.gitt.rheology import point
-from granflow.mct import timedoubling
+from granflow.mct import iteration
 from granflow.gitt.rheology import Accuracy
 from granflow.presets import resolve
 
@@ -52,13 +52,13 @@ def main() -> None:
     parser.add_argument("--presets", nargs="+", default=["standard", "precise"])
     parser.add_argument("--repeats", type=int, default=2)
     args = parser.parse_args()
-    rows_loop, hook = timedoubling._prepare_loop, ShearedGranularKernel.prepare_times
-    q_outer = timedoubling.njit(nogil=True)(_prepare_q_outer) if timedoubling.njit else _prepare_q_outer
+    rows_loop, hook = iteration._prepare_loop, ShearedGranularKernel.prepare_times
+    q_outer = iteration.njit(nogil=True)(_prepare_q_outer) if iteration.njit else _prepare_q_outer
     variants = {"previous": (q_outer, False), "rows": (rows_loop, False), "rows+block c": (rows_loop, True)}
 
     def use(name):
         loop, block = variants[name]
-        timedoubling._prepare_loop = loop
+        iteration._prepare_loop = loop
         if block:
             ShearedGranularKernel.prepare_times = hook
         elif "prepare_times" in ShearedGranularKernel.__dict__:

@@ -27,7 +27,7 @@ import numpy as np
 
 from granflow.gitt.kernel import ShearedGranularKernel
 from granflow.gitt.rheology import point
-from granflow.mct import timedoubling
+from granflow.mct import iteration
 from granflow.gitt.rheology import Accuracy
 from granflow.presets import resolve
 
@@ -36,9 +36,9 @@ POINTS = [(0.05, 0.99, 0.062), (0.40, 0.85, 0.0234), (0.55, 0.85, 0.0019), (0.55
 
 
 def count_kernel_calls(fn) -> int:
-    """Kernel calls made inside ``fn()``: wraps the solver's frozen kernel (``timedoubling._frozen_kernel``)."""
+    """Kernel calls made inside ``fn()``: wraps the solver's frozen kernel (``iteration._frozen_kernel``)."""
     calls = [0]
-    original = timedoubling._frozen_kernel
+    original = iteration._frozen_kernel
 
     def counting(kernel, t):
         kern = original(kernel, t)
@@ -48,11 +48,11 @@ def count_kernel_calls(fn) -> int:
             return kern(x)
         return wrapped
 
-    timedoubling._frozen_kernel = counting
+    iteration._frozen_kernel = counting
     try:
         fn()
     finally:
-        timedoubling._frozen_kernel = original
+        iteration._frozen_kernel = original
     return calls[0]
 
 
@@ -101,7 +101,7 @@ def main() -> None:
     timing = {}
     for m, dq in grids:
         kern = ShearedGranularKernel(0.40, 0.85, 1.0, (m, dq))
-        frozen = timedoubling._frozen_kernel(kern, 1.0)
+        frozen = iteration._frozen_kernel(kern, 1.0)
         x = rng.uniform(0, 1, m)
         loops = max(20, int(2e6 / m ** 2))
         per = []

@@ -25,7 +25,7 @@ import numpy as np
 
 from . import statics
 from .kernels import GranularMCTKernel
-from .timedoubling import _Anderson
+from .iteration import Anderson
 
 __all__ = ["NEPResult", "nonergodicity_parameter", "is_glass", "critical_point", "exponent_parameter",
            "glass_transition", "GLASS_THRESHOLD"]
@@ -130,7 +130,7 @@ def _accelerated_glass(kernel, upper: np.ndarray, tol: float, floor: float, budg
     above 1; :func:`_stable`).  Gives up after ``budget`` steps, or ``patience`` steps without a new smallest
     change (in the liquid the change stalls near the ghost of the glass solution).
     """
-    acc = _Anderson(depth)
+    acc = Anderson(depth)
     x = upper
     best, since = np.inf, 0
     for it in range(1, budget + 1):

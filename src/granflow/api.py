@@ -14,9 +14,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .domain import _GAS, InputError, OptionError, check_options, check_point
+from .domain import InputError, OptionError, check_options, check_point
 from .inelasticity import CONVENTIONS, resolve_d
-from .registry import MODELS, evaluator as _evaluator, model_variants, register  # noqa: F401 (public API)
+from .registry import GAS_MODELS, MODELS, evaluator as _evaluator, model_variants, register  # noqa: F401 (public API)
 from .variables import coordinate_attrs  # noqa: F401 (public API)
 
 __all__ = ["evaluate", "sweep", "register", "MODELS", "model_variants", "coordinate_attrs", "label_grid"]
@@ -76,7 +76,7 @@ def evaluate(model: str, phi, eps=None, pe=None, *, d=None, extrapolate: bool = 
     if pe_in is not None:
         kwargs["pe"] = np.atleast_1d(pe_in)
     ds = label_grid(_evaluator(model)(np.atleast_1d(phi_in), np.atleast_1d(d_in), **kwargs), phi_in, d_in)
-    if model in _GAS:  # a closed form returns numbers everywhere: say where they mean something
+    if model in GAS_MODELS:  # a closed form returns numbers everywhere: say where they mean something
         from .kinetic.status import closed_form_status
 
         ds["status"] = closed_form_status(ds, nt_reduced=model != "dilute_elastic")
@@ -113,8 +113,8 @@ def sweep(model: str, phi, eps=None, *, d=None, conventions=None, variants=None,
     from .domain import _domain
 
     _domain(model)
-    if model not in _GAS:
-        raise OptionError(f"sweep stacks the conventions and variants of a gas model {list(_GAS)}; model {model} has no "
+    if model not in GAS_MODELS:
+        raise OptionError(f"sweep stacks the conventions and variants of a gas model {list(GAS_MODELS)}; model {model} has no "
                           "variants: call granflow.evaluate (GITT switches: granflow.gitt.switches)")
     for name, given in (("conventions", conventions), ("variants", variants)):
         if given is not None and (isinstance(given, str) or len(given) == 0):

@@ -39,7 +39,7 @@ def _refuse(section: str, exc: Exception) -> ValueError:
 
 
 def _grid(section: str, spec) -> np.ndarray:
-    from .scenes import grid_values
+    from .grids import grid_values
 
     try:
         return grid_values(spec)
@@ -79,7 +79,7 @@ def _resolve(section: str, preset, overrides=None, table=None) -> dict:
 
 
 def _reconstructions(section: str, names) -> None:
-    from .scenes import _module_names
+    from .pipeline.checks import _module_names
 
     known = _module_names("granflow.studies.reconstructions", "RECONSTRUCTIONS")
     bad = [n for n in names if known is not None and n not in known]
@@ -170,7 +170,7 @@ def _check_accuracy(config: Mapping) -> None:
     if not acc:
         return
     from .presets import KNOBS
-    from .scenes import _module_names
+    from .pipeline.checks import _module_names
 
     table = config.get("presets") or None
     study_keys = set(_module_names("granflow.accuracy", "STUDY") or ())

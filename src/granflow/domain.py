@@ -66,7 +66,9 @@ from typing import Mapping
 import numpy as np
 
 from .errors import InputError, OptionError, check_choice
+from .knob_checks import PE_MAX_RTOL_RANGE, check_in_range, check_knobs
 from .hard_spheres import PHI_CLOSE_PACKED, PHI_RCP
+from .registry import GAS_MODELS
 
 __all__ = ["PE_MAX_RTOL_RANGE", "check_knobs", "check_in_range", "PHI_RCP", "PHI_CLOSE_PACKED", "PHI_MIN_REDUCED", "Domain", "DOMAINS", "InputError", "OptionError", "real_values",
            "check_phi", "check_restitution", "check_pe", "check_point", "check_choice", "check_flag",
@@ -75,7 +77,6 @@ __all__ = ["PE_MAX_RTOL_RANGE", "check_knobs", "check_in_range", "PHI_RCP", "PHI
 #: smallest phi of the models reduced by the shear rate (T/(sigma gammadot)^2 ~ phi^-2 stays in float64).
 PHI_MIN_REDUCED = 1e-100
 #: the sane range of the Bagnold tolerance on Pe_max (module docstring, "Numerical knobs").
-PE_MAX_RTOL_RANGE = (1e-12, 0.05)
 
 
 @dataclass(frozen=True)
@@ -226,7 +227,7 @@ def check_pe(model: str, pe) -> np.ndarray | None:
     dom = _domain(model)
     if dom.pe == "none":
         if pe is not None:
-            why = ("it is evaluated in its own Bagnold state (see granflow.bagnold)" if model in _GAS
+            why = ("it is evaluated in its own Bagnold state (see granflow.bagnold)" if model in GAS_MODELS
                    else "the quiescent model has no shear")
             raise OptionError(f"model {model} takes no Peclet number: {why}; got pe = {pe!r}")
         return None
@@ -237,9 +238,6 @@ def check_pe(model: str, pe) -> np.ndarray | None:
     if bad.any():
         raise InputError(f"Peclet number {_show('pe', arr, bad)} must be > 0")
     return arr
-
-
-_GAS = ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")
 
 
 def _check_closure_pressure(model: str, phi: np.ndarray, d: np.ndarray, options: Mapping) -> None:
@@ -275,7 +273,7 @@ def _gitt_option_names() -> set[str]:
     from .presets import RESOLUTION_KNOBS
 
     return ({f.name for f in fields(Switches)} | set(SolverSettings.__dataclass_fields__) | set(RESOLUTION_KNOBS)
-            | {"preset", "grid", "convention"})
+            | {"preset", "grid", "convention", "accuracy"})
 
 
 def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None:
@@ -285,7 +283,7 @@ def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None
     from .parallel import SCHEDULERS
 
     _domain(model)
-    if model in _GAS:
+    if model in GAS_MODELS:
         allowed = {"convention", "variant"}
     elif model == "mct":
         from .hard_spheres import CLOSURES
@@ -326,55 +324,6 @@ def check_options(model: str, options: Mapping, entry: str = "evaluate") -> None
     if options.get("pe_max_rtol") is not None:
         check_in_range("pe_max_rtol", options["pe_max_rtol"], *PE_MAX_RTOL_RANGE,
                        why="the Bagnold outputs are interpolated between solves at most this far apart in log Pe")
-
-
-def check_in_range(name: str, value, low: float, high: float, *, low_open: bool = False, high_open: bool = False,
-                   why: str = "") -> float:
-    """One finite number ``low <= value <= high`` (``<`` at an open end), else :class:`InputError` naming it."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise InputError(f"{name} must be one number, got {value!r}")
-    v = float(value)
-    ok = math.isfinite(v) and (v > low if low_open else v >= low) and (v < high if high_open else v <= high)
-    if not ok:
-        interval = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
-        raise InputError(f"{name} = {value!r} outside {interval}" + (f": {why}" if why else ""))
-    return v
-
-
-def check_knobs(knobs: Mapping, where: str = "") -> None:
-    """Refuse accuracy knobs (:data:`granflow.presets.KNOBS` names) that are each valid but do not describe
-    a solve together, or a tolerance outside its sane range (module docstring, "Numerical knobs").
-
-    ``where`` prefixes the message (e.g. ``"mct.accuracy: "``); the message names the knob and its value.
-    """
-    def has(name):
-        return knobs.get(name) is not None
-
-    if has("h0") and has("t_max") and not float(knobs["h0"]) < float(knobs["t_max"]):
-        raise InputError(f"{where}h0 = {float(knobs['h0']):g} must be below t_max = {float(knobs['t_max']):g} "
-                         "(the first step of the time-doubling grid lies before its last time)")
-    for name in ("points_per_block", "min_points_per_block", "dense_min_points_per_block", "max_points_per_block"):
-        n = knobs.get(name)
-        if n is not None and (int(n) < 16 or int(n) % 4):
-            raise InputError(f"{where}{name} = {n!r} must be a multiple of 4 and at least 16 (the block layout "
-                             "of the time-doubling solver, granflow.mct.timedoubling)")
-    for low in ("min_points_per_block", "dense_min_points_per_block"):
-        if has(low) and has("max_points_per_block") and int(knobs[low]) > int(knobs["max_points_per_block"]):
-            raise InputError(f"{where}{low} = {knobs[low]!r} is above max_points_per_block = "
-                             f"{knobs['max_points_per_block']!r}: the adaptive N is clipped to [N_min, N_max]")
-    if has("pe_max_rtol"):
-        check_in_range(f"{where}pe_max_rtol", knobs["pe_max_rtol"], *PE_MAX_RTOL_RANGE,
-                       why="the Bagnold outputs are interpolated between solves at most this far apart in log Pe")
-    for name in ("rtol", "atol"):
-        if has(name):
-            check_in_range(f"{where}{name}", knobs[name], 0.0, 0.1, why="a solver iteration stopped at a larger "
-                           "change is no solution")
-    if has("decay_threshold"):
-        check_in_range(f"{where}decay_threshold", knobs["decay_threshold"], 0.0, 1.0, low_open=True, high_open=True,
-                       why="the early stop fires once every |Phi_q| is below it, and Phi_q starts at 1")
-    if has("fine_grid_phi"):
-        check_in_range(f"{where}fine_grid_phi", knobs["fine_grid_phi"], 0.0, PHI_RCP, low_open=True, high_open=True,
-                       why="the refined grid starts at a packing fraction of the domain")
 
 
 def domain_table() -> list[dict]:

@@ -30,7 +30,7 @@ from typing import Mapping
 
 import numpy as np
 
-from ..domain import PHI_RCP
+from ..hard_spheres import PHI_RCP
 
 __all__ = ["Limits", "LIMITS", "check_protocol", "state_problems", "state_is_valid", "max_overlap",
            "typical_overlap", "protocol_defaults"]

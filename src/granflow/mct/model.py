@@ -25,7 +25,7 @@ import numpy as np
 import xarray as xr
 
 from .. import presets
-from ..domain import check_knobs
+from ..knob_checks import check_knobs
 from . import statics
 from .dynamics import collision_frequency, solver_coefficients
 from .glass import nonergodicity_parameter

@@ -113,7 +113,7 @@ dem:
     boxes: [10, 15, 20]
     by_box:                # the same error bars with fewer strain units in larger boxes (N x strain)
       15: {sample_strain: 12.0}
-      20: {sample_strain: 10.0}
+      20: {transient_strain: 6.0, sample_strain: 6.0}
   knobs:                   # protocol knobs against error and wall time (gas, dense gas, liquid)
     eps: 0.85
     phi: [0.1, 0.3, 0.55]

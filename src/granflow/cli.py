@@ -13,6 +13,7 @@ bagnold MODEL --phi PHI (--eps EPS | --d D) [--preset P] [--set KNOB=VALUE ...] 
 its knobs, as ``granflow.evaluate(..., points_per_block=32)`` does); the default is
 :data:`granflow.presets.DEFAULT_PRESET`, the same as for ``granflow.evaluate`` / ``granflow.bagnold``
 and the pipeline (quiescent MCT: :data:`granflow.presets.MCT_QUIESCENT` unless a preset is named).
+
 glass-transition --eps EPS [--grid NAME] [--json]
     The MCT glass transition at restitution ``eps`` (``granflow.mct.glass.glass_transition``).
 claims-table [--claims results/claims.csv] [--write]

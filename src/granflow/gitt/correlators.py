@@ -29,7 +29,7 @@ from .two_time import TwoTimeHistory, TwoTimeKernel
 __all__ = ["ShearedSolve", "solve_sheared", "read_by_stress"]
 
 #: strain the solve may run to when ``t_max`` is shorter: a sheared glass decorrelates only after a
-#: strain of ~100 (~150 for |Phi| < 1e-4 at phi = 0.55), so at gammadot ~ 1e-9 (near-elastic Bagnold
+#: strain of ~100 (~150 for ``|Phi| < 1e-4`` at phi = 0.55), so at gammadot ~ 1e-9 (near-elastic Bagnold
 #: points, Pe_max ~ 1 - eps) ``t_max = 1e10`` would cut the decay off.
 STRAIN_HORIZON = 1e3
 

@@ -39,7 +39,7 @@ log = logging.getLogger(__name__)
 #: the GITT model has no variants (its alternatives are the switches and ``effect``).
 VARIANTS: tuple[str, ...] = ()
 
-#: a solve counts as complete for the stress integrals when max_q |Phi_q(t_end)| is below this.
+#: a solve counts as complete for the stress integrals when ``max_q |Phi_q(t_end)|`` is below this.
 DECAYED_BELOW = 1e-3
 
 

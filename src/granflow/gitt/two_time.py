@@ -1,6 +1,6 @@
 """The two-time memory kernel of the paper's eqmMCT, as printed, and its time-doubling scheme.
 
-Equation (paper eqMCT with eqmMCT; docs/physics.md §4.1-4.3, factor 1/2 of item 7 restored):
+Equation (paper eqMCT with eqmMCT; docs/physics.md §4.1-4.3, factor 1/2 of item 7 restored)::
 
     Phi_q'' + nu Phi_q' + Omega^2 [Phi_q + int_0^t dtau m_q(t, tau) Phi_q'(tau)] = 0,
 
@@ -14,7 +14,7 @@ paper prints q(t)).  The first argument t is the absolute time of the equation (
 prefactor ``A_{q(t)} S(q(t))`` and the first vertex), the second tau the time at which the pair
 was created (the second vertex and the statics of the pair); the correlators run over the lag
 ``t - tau`` at the wavenumbers advected to tau.  In bipolar coordinates on the midpoint grid
-(docs/physics.md §4.2; ``a_ = q^2 + k^2 - p^2``, ``b_ = q^2 - k^2 + p^2``):
+(docs/physics.md §4.2; ``a_ = q^2 + k^2 - p^2``, ``b_ = q^2 - k^2 + p^2``)::
 
     m_i(t, tau) = pre_i(t) sum_{(j,l) in D(i)} dq^2 k_j p_l S(k_j a_tau) S(p_l a_tau)
                   [a_ c(k_j a_t) + b_ c(p_l a_t)] [a_ c(k_j a_tau) + b_ c(p_l a_tau)]
@@ -34,7 +34,7 @@ Limits (tested): tau = 0 gives the one-time ISHSM kernel of :mod:`.kernel` (with
 q(t)); gammadot = 0 gives the quiescent kernel ``m(t - tau)`` of docs/physics.md §4.1.
 
 Scheme (a generalisation of the Fuchs et al. 1991 memory sums, docs/physics.md §6; docs/two_time_kernel.md)
---------------------------------------------------------------------------------------------------
+-----------------------------------------------------------------------------------------------------------
 At the new point t_i of a block (step h) the integral ``I_i = int_0^{t_i} g(tau) Phi'(tau) dtau`` with
 ``g(tau) = m(t_i, tau)`` is split at ``t_ib``, ``ib = floor(i/2)``, as in the convolution scheme:
 

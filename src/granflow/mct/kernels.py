@@ -11,7 +11,7 @@ Every kernel is a callable ``kernel(phi, t) -> m`` (1-d arrays of length M).
 Shear-ready form
 ----------------
 Writing ``a = q^2 + k^2 - p^2``, ``b = q^2 - k^2 + p^2`` and ``u = k^2 - p^2`` (so ``a = q^2 + u``,
-``b = q^2 - u``), the k <-> p symmetry of the integrand gives (docs/physics.md §4.3)
+``b = q^2 - u``), the k <-> p symmetry of the integrand gives (docs/physics.md §4.3)::
 
     m_i = 2 pre_i sum_{(j,l) in D(i)} w_j Phi_j X_ijl Phi_l,
     X_ijl = dq^2 k_j p_l S_j S_l a (a c_j + b c_l)

@@ -32,6 +32,7 @@ rule accuracy_reference:
     benchmark:
         "results/benchmarks/accuracy/reference.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/accuracy_run.py"
 
@@ -55,6 +56,7 @@ rule accuracy_study:
     benchmark:
         "results/benchmarks/accuracy/study_{part}.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/accuracy_run.py"
 
@@ -71,6 +73,7 @@ rule accuracy_combine:
     log:
         "results/logs/accuracy/combine.log",
     localrule: True
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/accuracy_run.py"
 
@@ -92,6 +95,7 @@ rule accuracy_presets:
     benchmark:
         "results/benchmarks/accuracy/presets.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/accuracy_run.py"
 
@@ -109,6 +113,7 @@ rule accuracy_gas:
     benchmark:
         "results/benchmarks/accuracy/gas.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/accuracy_run.py"
 
@@ -128,6 +133,7 @@ rule figure_accuracy_pareto:
     log:
         "results/logs/figures/accuracy_pareto.log",
     localrule: True
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/figure.py"
 
@@ -146,5 +152,6 @@ rule figure_accuracy_gas:
     log:
         "results/logs/figures/accuracy_gas.log",
     localrule: True
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/figure.py"

@@ -21,6 +21,7 @@ rule master_curve:
     benchmark:
         "results/benchmarks/master_curve/{scene}/{stem}.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/master_curve.py"
 
@@ -43,6 +44,7 @@ rule toy_model_fit:
     benchmark:
         "results/benchmarks/toy_model_fit/{scene}.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/toy_model_fit.py"
 
@@ -63,5 +65,6 @@ rule liquid_gas_transition:
         "results/benchmarks/liquid_gas_transition.tsv"
     threads: 1
     localrule: True
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas_transition.py"

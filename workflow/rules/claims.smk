@@ -28,5 +28,6 @@ rule claims:
         "results/benchmarks/claims.tsv"
     threads: 1
     localrule: True
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/claims.py"

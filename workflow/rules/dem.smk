@@ -58,6 +58,7 @@ rule dem_run:
         runtime=60,
         tasks=lambda wc, threads: threads,
         mpi="mpiexec",
+    conda: "../envs/dem.yaml"
     shell:
         "{resources.mpi} -n {threads} python -m granflow.dem.run_state --phi {wildcards.phi} --eps {wildcards.eps}"
         " --protocol '{params.protocol}' --output {output} --log {log}"
@@ -76,6 +77,7 @@ rule dem_assemble:
         code=code_hash(*DEM_ANALYSIS_CODE),
     log:
         "results/logs/dem/L{box}/assemble_eps{eps}.log",
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/dem_assemble.py"
 
@@ -92,6 +94,7 @@ rule dem_size_study:
         code=code_hash(*DEM_ANALYSIS_CODE),
     log:
         "results/logs/dem/size_eps{eps}.log",
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/dem_size.py"
 
@@ -110,6 +113,7 @@ rule dem_stiffness:
         code=code_hash(*DEM_ANALYSIS_CODE),
     log:
         "results/logs/dem/stiffness_eps{eps}.log",
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/dem_assemble.py"
 
@@ -127,6 +131,7 @@ rule dem_knobs:
         code=code_hash(*DEM_ANALYSIS_CODE),
     log:
         "results/logs/dem/knobs.log",
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/dem_knobs.py"
 
@@ -142,6 +147,7 @@ rule dem_reference:
         code=code_hash(*DEM_ANALYSIS_CODE),
     log:
         "results/logs/dem/reference.log",
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/dem_reference.py"
 
@@ -176,6 +182,7 @@ rule dem_compare:
         code=code_hash(*DEM_ANALYSIS_CODE),
     log:
         "results/logs/dem/compare_eps{eps}.log",
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/dem_compare.py"
 
@@ -197,6 +204,7 @@ rule figure_dem_vs_models:
     log:
         "results/logs/figures/dem_vs_models_eps{eps}.log",
     localrule: True
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/figure.py"
 

@@ -24,5 +24,6 @@ for _scene in SCENES.values():
         log:
             f"results/logs/figures/{_scene.name}.log",
         localrule: True
+        conda: "../envs/granflow.yaml"
         script:
             "../scripts/figure.py"

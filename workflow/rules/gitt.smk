@@ -24,6 +24,7 @@ for _run, _effect in sorted({(d.run, d.effect) for d in GITT_DATASETS.values()})
         threads: 1
         resources:
             runtime=_slab_runtime(_run, _effect),
+        conda: "../envs/granflow.yaml"
         script:
             "../scripts/gitt_slab.py"
 
@@ -43,5 +44,6 @@ rule gitt_assemble:
     log:
         "results/logs/gitt_assemble/{run}/{stem}.log",
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/gitt_assemble.py"

@@ -13,6 +13,7 @@ rule kinetic_model:
     benchmark:
         "results/benchmarks/kinetic_model/{model}.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/kinetic_model.py"
 
@@ -29,5 +30,6 @@ rule transitions:
     benchmark:
         "results/benchmarks/transitions.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/transitions.py"

@@ -46,6 +46,7 @@ rule mu_decomposition:
     benchmark:
         "results/benchmarks/liquid_gas/mu_decomposition.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas.py"
 
@@ -64,6 +65,7 @@ rule reconstruction:
     benchmark:
         "results/benchmarks/liquid_gas/reconstruction_{reconstruction}.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas.py"
 
@@ -82,6 +84,7 @@ rule reconstruction_extra:
     benchmark:
         "results/benchmarks/liquid_gas/reconstruction_{extra}_{reconstruction}.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas.py"
 
@@ -108,6 +111,7 @@ rule reconstructions_extra:
         "results/logs/liquid_gas/reconstructions_{extra}.log",
     threads: 1
     localrule: True
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas.py"
 
@@ -135,6 +139,7 @@ rule reconstructions:
         "results/logs/liquid_gas/reconstructions.log",
     threads: 1
     localrule: True
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas.py"
 
@@ -151,6 +156,7 @@ rule liquid_gas_flow_curves:
     benchmark:
         "results/benchmarks/liquid_gas/reconstructions_flow.tsv"
     threads: 2
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas.py"
 
@@ -184,6 +190,7 @@ for _name, _draw, _inputs in _FIGURES:
         log:
             f"results/logs/figures/{_name}.log",
         localrule: True
+        conda: "../envs/granflow.yaml"
         script:
             "../scripts/figure.py"
 

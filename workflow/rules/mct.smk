@@ -13,5 +13,6 @@ rule mct_quiescent:
     benchmark:
         "results/benchmarks/mct_quiescent.tsv"
     threads: 1
+    conda: "../envs/granflow.yaml"
     script:
         "../scripts/mct_quiescent.py"

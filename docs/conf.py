@@ -13,7 +13,6 @@ ROOT = Path(__file__).resolve().parents[1]
 # the checkout's package, not an installed copy of another checkout
 sys.path.insert(0, str(ROOT / "src"))
 os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT / "src"), os.environ.get("PYTHONPATH")]))
-os.environ.setdefault("MPLBACKEND", "Agg")
 
 import granflow  # noqa: E402
 

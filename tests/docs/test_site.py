@@ -45,8 +45,10 @@ def test_api_reference_has_the_entry_points_and_models(site):
     api = (site / "api.html").read_text()
     for name in ("granflow.evaluate", "granflow.sweep", "granflow.bagnold"):
         assert f'id="{name}"' in api or f"{name}(" in re.sub(r"<[^>]+>", "", api), name
-    for module in ("granflow.kinetic.sheared_enskog", "granflow.gitt.rheology", "granflow.mct.model", "granflow.io"):
-        assert (site / f"generated/{module}.html").is_file(), module
+    modules = {".".join(("granflow", *p.relative_to(REPO / "src/granflow").with_suffix("").parts)).removesuffix(".__init__")
+               for p in (REPO / "src/granflow").rglob("*.py") if p.name != "__main__.py"}
+    missing = sorted(m for m in modules - {"granflow"} if not (site / f"generated/{m}.html").is_file())
+    assert not missing, f"modules without a page in the API reference (docs/api.md): {missing}"
 
 
 def test_tutorials_hold_their_outputs(site):

@@ -224,6 +224,7 @@ rule figure_dem_size:
     log:
         "results/logs/figures/dem_size_eps{eps}.log",
     localrule: True
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/figure.py"
 
@@ -241,5 +242,6 @@ rule figure_dem_accuracy:
     log:
         "results/logs/figures/dem_accuracy.log",
     localrule: True
+    conda: "../envs/dem.yaml"
     script:
         "../scripts/figure.py"

@@ -46,7 +46,7 @@ def closed_form_status(ds: xr.Dataset, nt_reduced: bool = True, extra_positive: 
     extra_positive : tuple of str
         Variables that must also be finite and > 0 (``pe_max`` of a Bagnold state).
     """
-    from ..contact import chi_cs
+    from ..hard_spheres import chi_cs
 
     mu = ds["mu"]
     others = [ds[k] for k in ("tau", "pressure", "temperature") if k in ds]

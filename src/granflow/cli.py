@@ -19,9 +19,9 @@ glass-transition --eps EPS [--grid NAME] [--json]
 claims-table [--claims results/claims.csv] [--write]
     Which of the paper's statements hold (the summary of the claims table), as Markdown; ``--write``
     regenerates the summary blocks of README.md and workflow/report/workflow.rst.
-dem-tables [--write] [--doc docs/dem.md]
+dem-tables [--write] [--doc docs/dem.md] [--readme README.md]
     The measured tables of the simulated grains (states per eps, extrema, size study, power balance) from
-    the versioned DEM reference; ``--write`` regenerates the generated block of docs/dem.md.
+    the versioned DEM reference; ``--write`` regenerates the generated blocks of docs/dem.md and README.md.
 figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
     Redraw one scene's figure from existing results without Snakemake: the config files are merged
     and validated as Snakemake does (:func:`granflow.workflow_config.load_config`) and the scene is
@@ -159,7 +159,7 @@ def _cmd_dem_tables(args) -> int:
     from .dem.tables import markdown, write
     from .dem.reference import load
 
-    print(write(args.doc) if args.write else markdown(load()))
+    print(write(args.doc, readme=args.readme) if args.write else markdown(load()))
     return 0
 
 
@@ -245,6 +245,7 @@ def build_parser() -> argparse.ArgumentParser:
     dt = sub.add_parser("dem-tables", help="the measured DEM tables, from the versioned reference file")
     dt.add_argument("--write", action="store_true", help="rewrite the generated block of --doc")
     dt.add_argument("--doc", default="docs/dem.md", help="Markdown file with the dem-tables markers")
+    dt.add_argument("--readme", default="README.md", help="Markdown file with the dem-summary markers")
     dt.set_defaults(func=_cmd_dem_tables)
     return parser
 

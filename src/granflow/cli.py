@@ -50,8 +50,8 @@ def _float(value) -> float | None:
 
 
 def point_record(ds) -> dict:
-    """A point Dataset as a flat dict: 0-d coordinates and variables as floats (NaN/inf -> null), strings
-    kept; the names of variables that keep a dimension (e.g. ``phi_q(t)``) under ``omitted``."""
+    """A point Dataset as a flat dict: 0-d coordinates and variables as floats (NaN/inf -> null), strings,
+    booleans and integers (counts) kept; the names of variables that keep a dimension (e.g. ``phi_q(t)``) under ``omitted``."""
     for dim in ("phi", "eps"):
         if dim in ds.dims:
             raise ValueError(f"{dim} is not a single value; give scalar --phi/--eps")
@@ -62,7 +62,7 @@ def point_record(ds) -> dict:
             omitted += [] if name in ds.dims else [name]
             continue
         value = var.values.item()
-        record[name] = value if isinstance(value, (str, bool)) else _float(value)
+        record[name] = value if isinstance(value, (str, bool, int)) else _float(value)
     for key in ("model", "convention", "variant", "effect", "accuracy_preset"):
         if key in ds.attrs and key not in record:
             record[key] = str(ds.attrs[key])
@@ -81,9 +81,24 @@ def _cmd_eval(args) -> int:
 
     ds = evaluate(args.model, args.phi, eps=args.eps, pe=args.pe, d=args.d,
                   **_options(args, ("convention", "variant", "preset", "effect", "extrapolate")))
-    if args.q is not None and "q" in ds.dims:
-        ds = ds.sel(q=args.q, method="nearest")
+    if args.q is not None:
+        ds = ds.sel(q=_check_q(ds, args.q), method="nearest")
     return _print_point(ds, args.json)
+
+
+def _check_q(ds, q: float) -> float:
+    """``--q`` inside the wavenumber grid of a q-resolved result (never clamped to its nearest end)."""
+    from .domain import InputError, real_values
+
+    if "q" not in ds.dims:
+        raise InputError(f"--q = {q!r}: model {ds.attrs.get('model', '?')} has no q-resolved output")
+    value = float(real_values("q", q))
+    grid = ds["q"].values
+    half = 0.5 * float(grid[1] - grid[0]) if grid.size > 1 else 0.0
+    low, high = max(0.0, float(grid[0]) - half), float(grid[-1]) + half
+    if not low < value <= high:
+        raise InputError(f"--q = {q!r} outside the wavenumber grid ({low:.4g}, {high:.4g}] (1/sigma)")
+    return value
 
 
 def _print_point(ds, as_json: bool) -> int:
@@ -101,9 +116,7 @@ def _print_point(ds, as_json: bool) -> int:
 def _cmd_bagnold(args) -> int:
     from .bagnold_state import bagnold
 
-    options = _options(args, ("convention", "variant", "preset", "extrapolate"))
-    if args.model == "gitt":
-        options["effect"] = args.effect
+    options = _options(args, ("convention", "variant", "preset", "extrapolate", "effect"))
     return _print_point(bagnold(args.model, args.phi, eps=args.eps, d=args.d, **options), args.json)
 
 
@@ -181,7 +194,13 @@ def _knob(text: str) -> tuple[str, object]:
     name, sep, value = text.partition("=")
     if not sep or not name:
         raise argparse.ArgumentTypeError(f"expected KNOB=VALUE, got {text!r}")
-    return name.strip(), yaml.safe_load(value)
+    parsed = yaml.safe_load(value)
+    if isinstance(parsed, str):  # YAML 1.1 reads 1e-4 (no dot) as a string; it is the number the API takes
+        try:
+            parsed = float(parsed)
+        except ValueError:
+            pass
+    return name.strip(), parsed
 
 
 def _add_preset_argument(parser: argparse.ArgumentParser) -> None:
@@ -213,7 +232,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     bg = sub.add_parser("bagnold", help="Bagnold point Pe_max of GITT or a gas model at one (phi, eps)")
     _add_point_arguments(bg, "gitt, dilute_elastic, sheared_enskog, maxwell, bgk")
-    bg.add_argument("--effect", choices=("full", "kernel", "enskog"), default="full", help="GITT stress terms (default full)")
+    bg.add_argument("--effect", choices=("full", "kernel", "enskog"), help="GITT stress terms (default full)")
     _add_preset_argument(bg)
     bg.add_argument("--convention", choices=("paper", "consistent"), help="gas-model normalisation")
     bg.add_argument("--variant", help="gas-model variant")

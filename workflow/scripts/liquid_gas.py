@@ -7,11 +7,12 @@ liquid_gas_flow_curves (figMas85 flow curves and master-curve x0 per reconstruct
 import numpy as np
 import xarray as xr
 
-from granflow.io import read_dataset, write_dataset
+from granflow.io import check_inputs, read_dataset, write_dataset
 from granflow.progress import configure_logging
 
 rule = snakemake.rule  # noqa: F821 (injected by Snakemake)
 log = configure_logging(snakemake.log[0], f"liquid_gas.{rule}")  # noqa: F821
+check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 job = dict(snakemake.params.job)  # noqa: F821
 threads = int(snakemake.threads)  # noqa: F821
 scheduler = "synchronous" if threads == 1 else "threads"
@@ -49,7 +50,7 @@ elif rule in ("reconstruction", "reconstruction_extra"):
     write_dataset(ds, snakemake.output[0], config=job, history="snakemake rule reconstruction",  # noqa: F821
                   title=f"granflow GITT Bagnold mu(phi), reconstruction {name}")
 elif rule in ("reconstructions", "reconstructions_extra"):
-    from granflow.studies.reconstructions import summary
+    from granflow.studies.reconstructions import label_coordinates, summary
 
     parts = []
     for path in snakemake.input:  # noqa: F821
@@ -58,7 +59,7 @@ elif rule in ("reconstructions", "reconstructions_extra"):
             part = part.assign_coords(points_per_block=("reconstruction", [int(part.attrs["solver_points_per_block"])]))
         parts.append(part)
     ds = xr.concat(parts, dim="reconstruction")
-    ds = ds.merge(summary(ds))
+    ds = label_coordinates(ds.merge(summary(ds)))
     for name in ds.reconstruction.values:
         for e in ds.eps.values:
             s = ds.sel(reconstruction=name, eps=e)

@@ -288,9 +288,13 @@ def glass_transition(eps: float = 1.0, grid="standard", lo: float = 0.40, hi: fl
         bracket), ``phi_c_lo``/``phi_c_hi`` (bracket), ``f_c_peak`` (f_c at the S(q) maximum), ``q_peak``,
         ``eps``, ``M``, ``dq``, ``q_max``, ``bisections``, ``resolved`` (bracket reached xtol).
     """
+    from ..domain import real_values
+
+    eps = real_values("eps", eps)
+    if eps.ndim or not 0.0 <= float(eps) <= 1.0:
+        raise ValueError(f"restitution coefficient eps = {eps.tolist()!r} outside 0 <= eps <= 1 (one number; the "
+                         "quiescent glass transition exists at the elastic point too)")
     eps = float(eps)
-    if not 0.0 <= eps <= 1.0:
-        raise ValueError("need 0 <= eps <= 1")
     g = statics.grid_from_name(grid)
     crit = critical_point(lambda phi: GranularMCTKernel(phi, eps, g), lo, hi, xtol=xtol)
     kern = GranularMCTKernel(crit["hi"], eps, g)

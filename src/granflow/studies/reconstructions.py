@@ -21,7 +21,7 @@ from ..gitt.bagnold import bagnold_chain
 from ..gitt.rheology import Accuracy
 from ..gitt.switches import Switches
 
-__all__ = ["Reconstruction", "RECONSTRUCTIONS", "reconstruction_switches", "reconstruction_accuracy", "study", "summary", "interior_maximum",
+__all__ = ["label_coordinates", "Reconstruction", "RECONSTRUCTIONS", "reconstruction_switches", "reconstruction_accuracy", "study", "summary", "interior_maximum",
            "markdown_table", "PAPER_PHI_MAX", "LIQUID_PHI_MIN"]
 
 log = logging.getLogger(__name__)
@@ -111,10 +111,35 @@ _META = {
     "tau_kernel": Variable("kernel shear stress tau^K/(nT)", "1", "eqTauGITT kernel term at Pe_max"),
     "pressure": Variable("pressure P/(nT)", "1", "P0 + P^K at Pe_max"),
     "pressure_0": Variable("bare pressure P0/(nT)", "1", "1 + 4 phi chi"),
-    "n_solves": Variable("GITT solves of the search", "1", "correlator solves of the Bagnold search"),
+    "n_solves": Variable("GITT solves of the search", "1", "correlator solves of the Bagnold search", dtype="int64"),
     "wall_time": Variable("wall time", "s", "seconds for the Bagnold search of the point"),
-    "converged": Variable("Bagnold point found", "1", "search converged with converged solves"),
+    "converged": Variable("Bagnold point found", "1", "search converged with converged solves, finite outputs and P > 0",
+                          dtype="bool"),
 }
+
+#: CF attributes of the coordinates of a reconstruction dataset (phi and eps: granflow.api.coordinate_attrs).
+_COORDS = {
+    "reconstruction": {"units": "1", "long_name": "reconstruction of the GITT equations",
+                       "description": "a name of granflow.gitt.reconstructions.RECONSTRUCTIONS (docs/liquid_gas.md §2)"},
+    "basis": {"units": "1", "long_name": "basis of the reconstruction", "description": "the source or reasoning behind it"},
+    "supported": {"units": "1", "long_name": "reconstruction with a source",
+                  "description": "True: a reading with a basis in the ITT literature; False: a probe without a source"},
+    "switches": {"units": "1", "long_name": "GITT switches of the reconstruction",
+                 "description": "the granflow.gitt.switches overrides, as a Python dict literal"},
+    "points_per_block": {"units": "1", "long_name": "points per time-doubling block N",
+                         "description": "the reconstruction's fixed N, or the preset's N_max of the adaptive N"},
+}
+
+
+def label_coordinates(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` with units and long_name on every coordinate of a reconstruction dataset."""
+    from ..variables import coordinate_attrs
+
+    table = {**coordinate_attrs(), **_COORDS}
+    for name in ds.coords:
+        if name in table:
+            ds[name].attrs.update(table[name])
+    return ds
 
 
 def reconstruction_accuracy(name: str, accuracy: Accuracy) -> Accuracy:
@@ -157,18 +182,25 @@ def study(names, phi, eps, accuracy: Accuracy | None = None, base: dict | None =
     shape = (len(names), eps.size, phi.size)
     data = {}
     for var, meta in _META.items():
-        arr = np.zeros(shape, dtype=bool if var == "converged" else float)
+        arr = np.zeros(shape, dtype=meta.dtype)
         for ix, res in zip(index, results):
             arr[ix] = res[var]
         data[var] = (("reconstruction", "eps", "phi"), arr, meta.attrs())
+    status = np.empty(shape, dtype=object)
+    for ix, res in zip(index, results):
+        status[ix] = res["bagnold_status"]
+    data["status"] = (("reconstruction", "eps", "phi"), status.astype(str),
+                      {"units": "1", "long_name": "status of the Bagnold search",
+                       "description": "converged, not_bracketed, max_solves, solver_failed, non_finite or "
+                                      "non_positive_pressure (granflow.gitt.bagnold.bagnold_point)"})
     coords = {"reconstruction": ("reconstruction", names), "eps": ("eps", eps), "phi": ("phi", phi),
               "basis": ("reconstruction", [RECONSTRUCTIONS[n].basis for n in names]),
               "supported": ("reconstruction", [RECONSTRUCTIONS[n].supported for n in names]),
               "switches": ("reconstruction", [repr(RECONSTRUCTIONS[n].switches) for n in names]),
               "points_per_block": ("reconstruction", [reconstruction_accuracy(n, accuracy).solver.points_per_block
                                                       for n in names])}
-    return xr.Dataset(data, coords=coords, attrs={"model": "gitt", "source": "granflow.studies.reconstructions "
-                                                  "(docs/liquid_gas.md)", **accuracy.as_attrs()})
+    return label_coordinates(xr.Dataset(data, coords=coords, attrs={"model": "gitt", "source": "granflow.studies.reconstructions "
+                                                                    "(docs/liquid_gas.md)", **accuracy.as_attrs()}))
 
 
 def interior_maximum(phi, mu, valid=None) -> tuple[float, float, bool]:
@@ -224,6 +256,7 @@ def summary(ds: xr.Dataset, liquid_phi_min: float = LIQUID_PHI_MIN) -> xr.Datase
         "i0": (dims, out["i0"], attrs("mu(I) law I0", "eqMuI fit to the liquid Bagnold branch")),
         "mu_of_i_fit_ok": (dims, fit_ok, attrs("mu(I) fit converged", "least-squares fit succeeded")),
     }, coords={"reconstruction": names, "eps": eps})
+    res = label_coordinates(res)
     res.attrs["liquid_phi_min"] = liquid_phi_min
     res.attrs["paper_phi_max"] = PAPER_PHI_MAX
     return res

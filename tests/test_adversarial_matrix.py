@@ -92,20 +92,18 @@ CONFIG_REFUSED = [
     ("mct points per block", "mct: {accuracy: {points_per_block: 18}}", ["points_per_block", "18"]),
     # dem
     ("dem steps_per_contact 2", "dem: {protocol: {steps_per_contact: 2}}", ["steps_per_contact", "2"]),
-    ("dem steps_per_contact 12", "dem: {protocol: {steps_per_contact: 12}}", ["dem.protocol", "steps_per_contact = 12"]),
-    ("dem kn 10", "dem: {protocol: {kn: 10}}", ["dem.protocol", "kn = 10"]),
-    ("dem kn 100", "dem: {protocol: {kn: 100}}", ["dem.protocol", "kn = 100"]),
-    ("dem box 3", "dem: {box: 3}", ["dem.protocol", "box = 3"]),
-    ("dem box 4.9", "dem: {box: 4.9}", ["dem.protocol", "box = 4.9"]),
-    ("dem box 5 dilute", "dem: {box: 5.0, phi: [0.05, 0.3]}", ["dem.protocol", "box = 5.0", "12 spheres"]),
-    ("dem size-study box 4", "dem: {size_study: {eps: 0.85, boxes: [4, 10]}}", ["dem.protocol (box 4)", "box = 4"]),
-    ("dem protocol box", "dem: {protocol: {box: 12}}", ["box"]),
+    ("dem steps_per_contact 12", "dem: {protocol: {steps_per_contact: 12}}", ["dem (box ", "steps_per_contact = 12"]),
+    ("dem kn 10", "dem: {protocol: {kn: 10}}", ["dem (box ", "kn = 10"]),
+    ("dem kn 100", "dem: {protocol: {kn: 100}}", ["dem (box ", "kn = 100"]),
+    ("dem box 3", "dem: {box: 3}", ["dem (box 3", "box = 3"]),
+    ("dem box 4.9", "dem: {box: 4.9}", ["dem (box 4.9", "box = 4.9"]),
+    ("dem box 5 dilute", "dem: {box: 5.0, phi: [0.05, 0.3]}", ["dem (box 5", "box = 5.0", "12 spheres"]),
     ("dem eps 1", "dem: {eps: [1.0]}", ["eps", "1.0"]),
     ("dem phi 0.7", "dem: {phi: [0.7]}", ["phi", "0.7"]),
     ("dem insert_phi 0", "dem: {protocol: {insert_phi: 0}}", ["insert_phi", "0"]),
     ("dem n_blocks 0", "dem: {protocol: {n_blocks: 0}}", ["n_blocks", "0"]),
     ("dem seed 0", "dem: {protocol: {seed: 0}}", ["seed", "0"]),
-    ("dem short run", "dem: {protocol: {sample_strain: 1.0}}", ["dem.protocol", "chunk_strain", "chunks"]),
+    ("dem short run", "dem: {protocol: {sample_strain: 1.0}}", ["dem (box ", "chunk_strain", "chunks"]),
     ("dem stiffness factor 1", "dem: {stiffness_factors: [1.0]}", ["stiffness_factors", "1.0"]),
     # gitt
     ("gitt h0 above t_max", "gitt: {accuracy: {h0: 1.0e+11}}", ["h0 = 1e+11", "t_max"]),
@@ -141,8 +139,7 @@ CONFIG_ACCEPTED = [
     ("nothing changed", ""),
     ("liquid_gas inside the domain", "liquid_gas: {phi: [0.1, 0.63], eps: [0.5, 0.999]}"),
     ("points_per_block below the preset's N_min fixes N", "gitt: {accuracy: {points_per_block: 64}}"),
-    ("dem at the smallest valid box", "dem: {box: 6.0, phi: [0.3], size_study: {eps: 0.85, boxes: [6, 10]}, "
-                                      "knobs: {eps: 0.85, phi: [0.3], variants: {kn2: {kn_factor: 2.0}}}}"),
+    ("dem at a small valid box", "dem: {box: 6.0, phi: [0.3], knobs: {phi: [0.3]}}"),
     ("mct elastic_d 1e-6", "mct: {elastic_d: 1.0e-6}"),
 ]
 
@@ -155,7 +152,8 @@ def _base_config() -> dict:
 def _load(tmp_path, text, whole=False):
     """The config.yaml + ``text`` as Snakemake parses it: the files (repeated keys), the schema, the scenes
     and the other sections.  config.yaml itself is read and validated once (the YAML parse is the slow
-    part); a text the schema refuses goes through the whole :func:`load_config`."""
+    part); the merged config is checked against the schema with jsonschema directly (the dry runs of
+    tests/workflow/test_config_refusals.py show Snakemake's own messages)."""
     import yaml
     from snakemake.utils import update_config
 
@@ -167,10 +165,7 @@ def _load(tmp_path, text, whole=False):
     check_config_files([path])
     config = copy.deepcopy(_base_config())
     update_config(config, yaml.safe_load(path.read_text()) or {})
-    try:
-        _validate_schema(config)
-    except ValueError:
-        return load_config([REPO / "config.yaml", path], REPO / "workflow")  # the schema's own message
+    _validate_schema(config)
     check_config(config, load_scenes(config))
     return config
 
@@ -181,8 +176,8 @@ def _validate_schema(config):
 
     schema = _schema()
     errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(config), key=str)
-    if errors:
-        raise ValueError(errors[0].message)
+    if errors:  # what snakemake.utils.validate reports: the key path and the schema's complaint
+        raise ValueError("; ".join(f"{'.'.join(map(str, e.absolute_path))}: {e.message}" for e in errors))
 
 
 @functools.lru_cache(maxsize=1)
@@ -304,7 +299,7 @@ def test_dem_state_judged(case, changes, problem, steady):
 
 
 def test_dem_summary_of_a_broken_run_is_not_steady():
-    """summarise() on a synthetic stationary run that loses 5662 x its shear heating (energy balance)."""
+    """summarise() on a synthetic stationary run whose dissipation is 5662 x the shear heating."""
     from granflow.dem.shear import ShearProtocol, ShearRun
     from granflow.dem.steady_state import summarise
 
@@ -312,11 +307,13 @@ def test_dem_summary_of_a_broken_run_is_not_steady():
     n_chunks, bins = 300, 5
     pxy = -0.5 + 0.01 * rng.standard_normal(n_chunks)
     kinetic = np.column_stack([np.full(n_chunks, 1.0)] * 3 + [pxy, np.zeros(n_chunks), np.zeros(n_chunks)])
-    run = ShearRun(phi=0.3, eps=0.85, gammadot=0.5, n=573, volume=1000.0, strain=np.arange(1, n_chunks + 1) * 0.1,
+    strain = np.arange(1, n_chunks + 1) * 0.1
+    heating = 0.25                                  # -P_xy gammadot per volume
+    run = ShearRun(phi=0.3, eps=0.85, gammadot=0.5, n=573, volume=1000.0, strain=strain,
                    temperature=0.5 + 0.005 * rng.standard_normal(n_chunks), pressure_kinetic=kinetic,
-                   pressure_contact=np.zeros((n_chunks, 6)), dissipation=np.full(n_chunks, 5662 * 0.25),
-                   dissipation_integrator=np.full(n_chunks, 5662 * 0.25), overlap_max=np.full(n_chunks, 1e-3),
-                   energy=-5661 * 0.25 * np.arange(1, n_chunks + 1) * 0.1 / 0.5,      # dE/dt = W - D, D = 5662 W
+                   pressure_contact=np.zeros((n_chunks, 6)), dissipation=np.full(n_chunks, 5662 * heating),
+                   dissipation_integrator=np.full(n_chunks, 5662 * heating),
+                   energy=1e6 - 5661 * heating * strain / 0.5, overlap_max=np.full(n_chunks, 1e-3),
                    density_profile=np.full((n_chunks, bins), 100.0),
                    y_profile=np.tile((np.arange(bins) + 0.5) * 2.0 * 100.0, (n_chunks, 1)),
                    velocity_profile=np.tile(0.5 * (np.arange(bins) + 0.5) * 2.0 * 100.0, (n_chunks, 1)),
@@ -324,9 +321,10 @@ def test_dem_summary_of_a_broken_run_is_not_steady():
     protocol = ShearProtocol(kn=4e5)
     broken = summarise(run, protocol)
     assert broken["power_balance"] == pytest.approx(5662, rel=0.01) and broken["steady"] is False
-    run.dissipation = run.dissipation_integrator = np.full(n_chunks, 0.25)
-    run.energy = np.zeros(n_chunks)
+    run.energy = np.full(n_chunks, 1e6)            # the energy balance closes: dissipation = heating
     assert summarise(run, protocol)["steady"] is True
+    run.overlap_max = np.full(n_chunks, 0.08)       # soft contacts measured in the snapshots
+    assert summarise(run, protocol)["steady"] is False
 
 
 def test_max_overlap_of_a_snapshot_through_the_lees_edwards_image():
@@ -338,3 +336,258 @@ def test_max_overlap_of_a_snapshot_through_the_lees_edwards_image():
     assert max_overlap(x, h) == 0.0
     x[1, 0] = 0.05                                                        # image at (1.05, 4, 2): r = sqrt(0.0025 + 0.01)
     assert max_overlap(x, h) == pytest.approx(1.0 - math.sqrt(0.0125))
+
+
+# --- 3. the API: converged means meaningful, tolerances in range, messages that name the key -------
+
+#: (id, model, phi, eps/d keywords, options, expected status, expected converged)
+BAGNOLD_STATUS = [
+    ("dilute elastic underflow", "dilute_elastic", 1e-60, {"d": 1e-300}, {}, "non_finite", False),
+    ("dilute elastic at its smallest phi", "dilute_elastic", 1e-100, {"eps": 0.85}, {}, "closed_form", True),
+    ("dilute elastic ordinary", "dilute_elastic", 0.1, {"eps": 0.85}, {}, "closed_form", True),
+    ("dilute elastic virial2", "dilute_elastic", 0.1, {"eps": 0.85}, {"variant": "virial2"}, "undefined", False),
+    ("sheared enskog", "sheared_enskog", 0.3, {"eps": 0.85}, {}, "closed_form", True),
+    ("sheared enskog near elastic", "sheared_enskog", 0.3, {"d": 1e-12}, {}, "closed_form", True),
+    ("IMM eps_expanded near P = 0", "maxwell", 0.12, {"eps": 0.1149}, {"variant": "eps_expanded"}, "pressure_cancelled", False),
+    ("BGK eps_expanded near P = 0", "bgk", 0.15, {"eps": 0.1149}, {"variant": "eps_expanded"}, "pressure_cancelled", False),
+    ("IMM eps_expanded at eps 0.2", "maxwell", 0.15, {"eps": 0.2}, {"variant": "eps_expanded"}, "closed_form", True),
+    ("IMM bare", "maxwell", 0.3, {"eps": 0.5}, {"variant": "bare"}, "closed_form", True),
+    ("BGK virial", "bgk", 0.5, {"eps": 0.7}, {"variant": "virial"}, "closed_form", True),
+    ("GITT enskog closed form", "gitt", 0.3, {"eps": 0.85}, {"effect": "enskog"}, "closed_form", True),
+]
+
+
+@pytest.mark.parametrize("case, model, phi, eps, options, status, converged", BAGNOLD_STATUS,
+                         ids=[c[0] for c in BAGNOLD_STATUS])
+def test_bagnold_status(case, model, phi, eps, options, status, converged):
+    ds = granflow.bagnold(model, phi, **eps, **options)
+    assert str(ds["status"].values) == status and bool(ds["converged"]) is converged
+    if converged:
+        assert all(math.isfinite(float(ds[k])) for k in ("pe_max", "mu", "tau", "pressure")) and float(ds.pe_max) > 0
+
+
+#: (id, model, phi, eps, variant, expected evaluate status)
+EVALUATE_STATUS = [
+    ("IMM eps_expanded cancelled", "maxwell", 0.15, 0.1149, "eps_expanded", "pressure_cancelled"),
+    ("BGK eps_expanded cancelled", "bgk", 0.12, 0.1149, "eps_expanded", "pressure_cancelled"),
+    ("IMM eps_expanded fine", "maxwell", 0.3, 0.1149, "eps_expanded", "closed_form"),
+    ("dilute elastic virial2", "dilute_elastic", 0.2, 0.9, "virial2", "undefined"),
+    ("sheared enskog kinetic", "sheared_enskog", 0.5, 0.9, "kinetic", "closed_form"),
+]
+
+
+@pytest.mark.parametrize("case, model, phi, eps, variant, status", EVALUATE_STATUS, ids=[c[0] for c in EVALUATE_STATUS])
+def test_evaluate_status(case, model, phi, eps, variant, status):
+    assert str(granflow.evaluate(model, phi, eps, variant=variant)["status"].values) == status
+
+
+def test_gitt_bagnold_outputs_belong_to_the_returned_pe():
+    """One draft Bagnold search at the loosest tolerance allowed: mu, tau and P are those of a solve at Pe_max."""
+    b = granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=0.05, preset="draft")
+    e = granflow.evaluate("gitt", 0.3, 0.85, pe=float(b.pe_max), preset="draft")
+    assert bool(b.converged) and str(b.status.values) == "converged"
+    for name in ("mu", "tau", "pressure"):
+        assert float(b[name]) == pytest.approx(float(e[name]), rel=2e-3), name
+
+
+#: (id, call, strings of the refusal) -- each refused before any solve
+API_REFUSED = [
+    ("pe_max_rtol 0.5", lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=0.5), ["pe_max_rtol = 0.5", "0.05"]),
+    ("pe_max_rtol 0", lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=0.0), ["pe_max_rtol = 0.0"]),
+    ("pe_max_rtol negative", lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=-1e-3), ["pe_max_rtol = -0.001"]),
+    ("pe_max_rtol nan", lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=math.nan), ["pe_max_rtol = nan"]),
+    ("pe_max_rtol 1e-13", lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=1e-13), ["pe_max_rtol = 1e-13"]),
+    ("pe_max_rtol string", lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol="0.01"), ["pe_max_rtol", "'0.01'"]),
+    ("pe_max_rtol bool", lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=True), ["pe_max_rtol", "True"]),
+    ("pe_max_rtol knob 0.5", lambda: granflow.bagnold("gitt", 0.3, 0.85, preset="draft", **{"pe_max_rtol": 0.5}),
+     ["pe_max_rtol = 0.5"]),
+    ("gitt h0 above t_max", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, h0=1e11), ["h0 = 1e+11", "t_max = 1e+10"]),
+    ("gitt N_min above N_max", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, min_points_per_block=512,
+                                                         max_points_per_block=256),
+     ["min_points_per_block = 512", "max_points_per_block = 256"]),
+    ("gitt N not a multiple of 4", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, points_per_block=18),
+     ["points_per_block = 18"]),
+    ("gitt rtol 0.5", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, rtol=0.5), ["rtol = 0.5"]),
+    ("gitt decay threshold 1.5", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, decay_threshold=1.5),
+     ["decay_threshold = 1.5"]),
+    ("gitt fine_grid_phi 0.9", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, fine_grid_phi=0.9),
+     ["fine_grid_phi = 0.9"]),
+    ("gitt preset typo", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, preset="standrad"), ["standrad", "standard"]),
+    ("gitt bagnold h0 above t_max", lambda: granflow.bagnold("gitt", 0.3, 0.85, h0=1e11), ["h0 = 1e+11"]),
+    ("mct h0 above t_max", lambda: granflow.evaluate("mct", 0.3, 0.85, h0=1e11), ["h0 = 1e+11", "t_max"]),
+    ("mct rtol 0.5", lambda: granflow.evaluate("mct", 0.3, 0.85, rtol=0.5), ["rtol = 0.5"]),
+    ("mct preset typo", lambda: granflow.evaluate("mct", 0.3, 0.85, preset="drafty"), ["drafty"]),
+    ("max_solves 0", lambda: granflow.bagnold("gitt", 0.3, 0.85, max_solves=0), ["max_solves", "0"]),
+    ("chains 0", lambda: granflow.bagnold("gitt", 0.3, 0.85, chains=0), ["chains", "0"]),
+    ("continuation string", lambda: granflow.bagnold("gitt", 0.3, 0.85, continuation="yes"), ["continuation", "'yes'"]),
+    ("sweep gitt", lambda: granflow.sweep("gitt", 0.3, 0.85), ["sweep", "model gitt has no variants", "evaluate"]),
+    ("sweep mct", lambda: granflow.sweep("mct", 0.3, 0.85), ["model mct has no variants"]),
+    ("sweep unknown model", lambda: granflow.sweep("gitts", 0.3, 0.85), ["unknown model 'gitts'"]),
+    ("sweep empty variants", lambda: granflow.sweep("sheared_enskog", 0.3, 0.85, variants=[]), ["variants = []"]),
+    ("sweep conventions string", lambda: granflow.sweep("sheared_enskog", 0.3, 0.85, conventions="paper"),
+     ["conventions = 'paper'"]),
+    ("sweep variant typo", lambda: granflow.sweep("sheared_enskog", 0.3, 0.85, variants=["totl"]), ["variant", "'totl'"]),
+    ("glass transition eps 1.5", lambda: __import__("granflow.mct.glass", fromlist=["x"]).glass_transition(eps=1.5),
+     ["eps = 1.5"]),
+    ("glass transition eps string", lambda: __import__("granflow.mct.glass", fromlist=["x"]).glass_transition(eps="0.9"),
+     ["eps", "'0.9'"]),
+]
+
+
+@pytest.mark.parametrize("case, call, expected", API_REFUSED, ids=[c[0] for c in API_REFUSED])
+def test_api_refused_by_name(case, call, expected):
+    with pytest.raises((ValueError, TypeError)) as info:
+        call()
+    for word in expected:
+        assert word in str(info.value), f"{case}: {word!r} not in {info.value}"
+
+
+# --- 4. the command line: the API's refusals, with the same message ---------------------------------
+
+#: (id, argv, the API call it stands for, or None when the option is the command line's own; strings)
+CLI_REFUSED = [
+    ("bagnold gas model with --effect", ["bagnold", "sheared_enskog", "--phi", "0.3", "--eps", "0.85", "--effect", "kernel"],
+     lambda: granflow.bagnold("sheared_enskog", 0.3, eps=0.85, effect="kernel"), ["effect='kernel'"]),
+    ("bagnold gas model with --preset", ["bagnold", "maxwell", "--phi", "0.3", "--eps", "0.85", "--preset", "draft"],
+     lambda: granflow.bagnold("maxwell", 0.3, eps=0.85, preset="draft"), ["preset='draft'"]),
+    ("eval gas model with --pe", ["eval", "bgk", "--phi", "0.3", "--eps", "0.85", "--pe", "1"],
+     lambda: granflow.evaluate("bgk", 0.3, 0.85, pe=1.0), ["pe = 1.0"]),
+    ("eval phi past rcp", ["eval", "sheared_enskog", "--phi", "0.7", "--eps", "0.85"],
+     lambda: granflow.evaluate("sheared_enskog", 0.7, 0.85), ["phi = 0.7"]),
+    ("eval eps 1", ["eval", "sheared_enskog", "--phi", "0.3", "--eps", "1"],
+     lambda: granflow.evaluate("sheared_enskog", 0.3, 1.0), ["eps = 1.0"]),
+    ("eval phi nan", ["eval", "maxwell", "--phi", "nan", "--eps", "0.85"],
+     lambda: granflow.evaluate("maxwell", math.nan, 0.85), ["phi", "nan"]),
+    ("eval d 0", ["eval", "maxwell", "--phi", "0.3", "--d", "0"], lambda: granflow.evaluate("maxwell", 0.3, d=0.0), ["d = 0.0"]),
+    ("eval gitt without pe", ["eval", "gitt", "--phi", "0.3", "--eps", "0.85"],
+     lambda: granflow.evaluate("gitt", 0.3, 0.85), ["needs a Peclet number"]),
+    ("eval gitt h0 above t_max", ["eval", "gitt", "--phi", "0.3", "--eps", "0.85", "--pe", "1e-3", "--set", "h0=1e11"],
+     lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=1e-3, h0=1e11), ["h0 = 1e+11"]),
+    ("bagnold gitt pe_max_rtol 0.5", ["bagnold", "gitt", "--phi", "0.3", "--eps", "0.85", "--set", "pe_max_rtol=0.5"],
+     lambda: granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=0.5), ["pe_max_rtol = 0.5"]),
+    ("bagnold gitt knob typo", ["bagnold", "gitt", "--phi", "0.3", "--eps", "0.85", "--set", "hzero=1e-4"],
+     lambda: granflow.bagnold("gitt", 0.3, 0.85, hzero=1e-4), ["hzero"]),
+    ("eval variant typo", ["eval", "sheared_enskog", "--phi", "0.3", "--eps", "0.85", "--variant", "totl"],
+     lambda: granflow.evaluate("sheared_enskog", 0.3, 0.85, variant="totl"), ["'totl'"]),
+    ("glass transition eps 1.5", ["glass-transition", "--eps", "1.5"],
+     lambda: __import__("granflow.mct.glass", fromlist=["x"]).glass_transition(eps=1.5), ["eps = 1.5"]),
+    ("eval --q on a gas model", ["eval", "sheared_enskog", "--phi", "0.3", "--eps", "0.85", "--q", "3"], None,
+     ["--q = 3.0", "no q-resolved output"]),
+    ("eval --q above the grid", ["eval", "mct", "--phi", "0.3", "--eps", "0.85", "--q", "500", "--preset", "draft"], None,
+     ["--q = 500.0", "outside the wavenumber grid"]),
+    ("eval --q negative", ["eval", "mct", "--phi", "0.3", "--eps", "0.85", "--q", "-1", "--preset", "draft"], None,
+     ["--q = -1.0", "outside the wavenumber grid"]),
+]
+
+
+@pytest.mark.parametrize("case, argv, call, expected", CLI_REFUSED, ids=[c[0] for c in CLI_REFUSED])
+def test_cli_refuses_what_the_api_refuses(capsys, case, argv, call, expected):
+    from granflow.cli import main
+
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    for word in expected:
+        assert word in err, f"{case}: {word!r} not in {err}"
+    if call is not None:
+        with pytest.raises((ValueError, TypeError)) as info:
+            call()
+        assert err.strip() == f"granflow: error: {info.value}"
+
+
+def test_cli_json_counts_are_integers(capsys):
+    import json
+
+    from granflow.cli import main
+
+    assert main(["bagnold", "sheared_enskog", "--phi", "0.3", "--eps", "0.85", "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["n_solves"] == 0 and type(record["n_solves"]) is int
+    assert record["converged"] is True and record["status"] == "closed_form"
+
+
+# --- 5. result files: a corrupt one is refused by name and moved aside for the rebuild -------------
+
+@functools.lru_cache(maxsize=1)
+def _good_bytes() -> bytes:
+    import tempfile
+
+    from granflow.io import write_dataset
+
+    ds = granflow.sweep("sheared_enskog", np.linspace(0.01, 0.6, 400), [0.7, 0.85, 0.99])
+    with tempfile.TemporaryDirectory() as tmp:
+        return write_dataset(ds, Path(tmp) / "x.nc", config={"model": "sheared_enskog"}).read_bytes()
+
+
+def _good_file(tmp_path):
+    """A gas-model result file as the pipeline writes it (written once, copied per case)."""
+    path = tmp_path / "results" / "sheared_enskog.nc"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(_good_bytes())
+    return path
+
+
+#: (id, how the bytes of a good file are spoiled)
+CORRUPTIONS = [
+    ("truncated to half", lambda b: b[: len(b) // 2]),
+    ("truncated by 10 bytes", lambda b: b[:-10]),
+    ("truncated to the header", lambda b: b[:512]),
+    ("empty", lambda b: b""),
+    ("random bytes", lambda b: np.random.default_rng(0).bytes(len(b))),
+    ("text", lambda b: b"mu,phi\n0.3,0.1\n"),
+    ("zeroed data chunk", lambda b: b[: len(b) // 2] + bytes(4096) + b[len(b) // 2 + 4096:]),
+    ("zeroed tail", lambda b: b[: -4096] + bytes(4096)),
+]
+
+
+@pytest.mark.parametrize("case, spoil", CORRUPTIONS, ids=[c[0] for c in CORRUPTIONS])
+def test_corrupt_file_refused_by_name(tmp_path, case, spoil):
+    from granflow.io import CorruptResultError, read_dataset
+
+    path = _good_file(tmp_path)
+    path.write_bytes(spoil(path.read_bytes()))
+    with pytest.raises(CorruptResultError) as info:
+        read_dataset(path)
+    assert str(path) in str(info.value) and "rebuild it with `snakemake" in str(info.value)
+
+
+@pytest.mark.parametrize("case, spoil", CORRUPTIONS[:3], ids=[c[0] for c in CORRUPTIONS[:3]])
+def test_job_start_moves_a_corrupt_input_aside(tmp_path, case, spoil):
+    from granflow.io import CorruptResultError, check_inputs
+
+    path = _good_file(tmp_path)
+    good = tmp_path / "results" / "good.nc"
+    good.write_bytes(path.read_bytes())
+    path.write_bytes(spoil(path.read_bytes()))
+    with pytest.raises(CorruptResultError) as info:
+        check_inputs([good, path, tmp_path / "notes.csv"])
+    message = str(info.value)
+    assert f"input {path} is corrupt" in message and f"moved to {path}.corrupt" in message and "rebuilds it" in message
+    assert not path.exists() and path.with_name(path.name + ".corrupt").exists() and good.exists()
+
+
+def test_a_good_file_passes_and_a_missing_one_is_named(tmp_path):
+    from granflow.io import check_inputs, read_dataset
+
+    path = _good_file(tmp_path)
+    check_inputs([path])
+    assert read_dataset(path)["status"].dtype.kind == "U"
+    with pytest.raises(FileNotFoundError) as info:
+        read_dataset(tmp_path / "missing.nc")
+    assert "missing.nc" in str(info.value)
+
+
+def test_reconstruction_files_have_units_long_names_integer_counts_and_status():
+    from granflow.gitt.rheology import Accuracy
+    from granflow.presets import resolve
+    from granflow.studies.reconstructions import study, summary
+    from granflow.gitt.rheology import to_accuracy
+
+    accuracy = to_accuracy(resolve("draft", {"grid_m": 20, "grid_dq": 2.0, "points_per_block": 16}))[0]
+    assert isinstance(accuracy, Accuracy)
+    ds = study(["printed"], [0.3], [0.85], accuracy=accuracy, rtol=1e-2)
+    ds = ds.merge(summary(ds))
+    for name, var in {**ds.coords, **ds.data_vars}.items():
+        assert var.attrs.get("units") and var.attrs.get("long_name"), name
+    assert ds["n_solves"].dtype.kind == "i" and ds["converged"].dtype == bool
+    assert set(np.unique(ds["status"].values)) <= {"converged", "not_bracketed", "max_solves", "solver_failed",
+                                                   "non_finite", "non_positive_pressure"}

@@ -576,15 +576,63 @@ def test_a_good_file_passes_and_a_missing_one_is_named(tmp_path):
     assert "missing.nc" in str(info.value)
 
 
-def test_reconstruction_files_have_units_long_names_integer_counts_and_status():
-    from granflow.gitt.rheology import Accuracy
-    from granflow.presets import resolve
-    from granflow.studies.reconstructions import study, summary
+def _tiny_accuracy():
     from granflow.gitt.rheology import to_accuracy
+    from granflow.presets import resolve
 
-    accuracy = to_accuracy(resolve("draft", {"grid_m": 20, "grid_dq": 2.0, "points_per_block": 16}))[0]
-    assert isinstance(accuracy, Accuracy)
-    ds = study(["printed"], [0.3], [0.85], accuracy=accuracy, rtol=1e-2)
+    return to_accuracy(resolve("draft", {"grid_m": 20, "grid_dq": 2.0, "points_per_block": 16}))[0]
+
+
+def _transitions():
+    from granflow.transitions import gas_transitions
+
+    return gas_transitions([("sheared_enskog", "total"), ("maxwell", "bare")], np.array([0.85, 0.9]), n_scan=40)
+
+
+def _flow_curves():
+    from granflow.gitt.flowcurve import flow_curves
+
+    return flow_curves([0.3], 0.85, np.array([0.1, 1.0]), accuracy=_tiny_accuracy())
+
+
+def _mechanism():
+    from granflow.studies.mechanism import mechanism_dataset
+
+    return mechanism_dataset([0.3], [0.85], accuracy=_tiny_accuracy())
+
+
+#: (id, a per-point result as the pipeline stores it)
+RESULTS = [
+    *[(f"sweep {m}", lambda m=m: granflow.sweep(m, [0.05, 0.3], [0.7, 0.85])) for m in
+      ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")],
+    *[(f"bagnold {m}", lambda m=m: granflow.bagnold(m, [0.05, 0.3], [0.7, 0.85])) for m in
+      ("dilute_elastic", "sheared_enskog", "maxwell", "bgk")],
+    ("bagnold gitt", lambda: granflow.bagnold("gitt", [0.3], [0.85], preset="draft", grid=(20, 2.0), points_per_block=16)),
+    ("evaluate gitt", lambda: granflow.evaluate("gitt", 0.3, 0.85, pe=[1e-3, 1e-2], preset="draft", grid=(20, 2.0))),
+    ("evaluate mct", lambda: granflow.evaluate("mct", [0.3], [0.85], preset="draft", grid=(20, 2.0))),
+    ("gas transitions", _transitions),
+    ("flow curves", _flow_curves),
+    ("mechanism", _mechanism),
+]
+_COUNTS = ("n_solves", "blocks", "iterations", "max_iterations", "n_minima", "points_per_block", "grid_m",
+           "n_predictor_solves")
+
+
+@pytest.mark.parametrize("case, make", RESULTS, ids=[c[0] for c in RESULTS])
+def test_result_contract_units_long_names_integer_counts_status(case, make):
+    ds = make()
+    for name, var in {**ds.coords, **ds.data_vars}.items():
+        assert var.attrs.get("units") and var.attrs.get("long_name"), f"{case}: {name}"
+    for name in _COUNTS:
+        if name in ds.data_vars:
+            assert ds[name].dtype.kind == "i", f"{case}: {name} is {ds[name].dtype}"
+    assert "status" in ds and ds["status"].dtype.kind == "U", case
+
+
+def test_reconstruction_files_have_units_long_names_integer_counts_and_status():
+    from granflow.studies.reconstructions import study, summary
+
+    ds = study(["printed"], [0.3], [0.85], accuracy=_tiny_accuracy(), rtol=1e-2)
     ds = ds.merge(summary(ds))
     for name, var in {**ds.coords, **ds.data_vars}.items():
         assert var.attrs.get("units") and var.attrs.get("long_name"), name

@@ -19,7 +19,7 @@ from .hard_spheres import chi_cs
 from .domain import check_options, check_point
 from .kinetic.status import closed_form_status, meaningful
 from .parallel import map_points
-from .variables import Variable, reduction_of
+from .variables import Variable, coordinate_attrs, reduction_of
 
 __all__ = ["bagnold"]
 
@@ -88,6 +88,9 @@ def _gas_bagnold(model, phi, d, options):
         if reduction_of(model_name):
             out[name].attrs["reduction"] = reduction_of(model_name)
     out.attrs = dict(ds.attrs)
+    for name, attrs in coordinate_attrs().items():
+        if name in out.coords:
+            out[name].attrs.update(attrs)
     return out
 
 

@@ -23,9 +23,10 @@ Packing fraction (every model)
 * ``phi < PHI_CLOSE_PACKED = pi/(3 sqrt 2) = 0.7405`` (Kepler, Hales 2005) is the geometric limit
   of hard spheres: no configuration is denser.  It is never exceeded, not even on request.
 * ``extrapolate=True`` opts in to ``PHI_RCP <= phi < PHI_CLOSE_PACKED`` (the closures continued past
-  jamming, e.g. to see where a model's trend goes).  GITT there is not safe: at eps = 0.85 its
-  Bagnold pressure is P = 71 at phi = 0.66, 137 at 0.70 and -1724 (mu = -0.95) at 0.74, every one
-  with status converged (an earlier Bagnold search gave mu = -1.85 at 0.70 already).
+  jamming, e.g. to see where a model's trend goes).  GITT there is not safe: at eps = 0.85 (``standard``) its
+  Bagnold mu is 5.1, 6.7 and 10.6 with P = 66, 96 and 125 at phi = 0.66, 0.70 and 0.74: finite and
+  positive (status converged), but not physics; earlier versions of the solver gave P = -1724 at 0.74,
+  which is now status ``non_positive_pressure`` (not converged).
 
 Restitution coefficient
 -----------------------
@@ -104,7 +105,7 @@ DOMAINS: dict[str, Domain] = {
     "mct": Domain("mct", closures="Percus-Yevick S(q), Carnahan-Starling or Clisby-McCoy chi in omega_c",
                   note="glass (f_q > 0) above phi_c ~ 0.516 (PY): correlators do not decay"),
     "gitt": Domain("gitt", pe="required", closures="Percus-Yevick S(q), Clisby-McCoy or Carnahan-Starling chi",
-                   note="extrapolated past 0.64 the Bagnold pressure turns negative (phi = 0.74, eps = 0.85)"),
+                   note="extrapolated past 0.64 the Bagnold mu grows to 10.6 at phi = 0.74 (eps = 0.85): the closures past jamming"),
 }
 
 

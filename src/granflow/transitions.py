@@ -215,7 +215,7 @@ def gas_transitions(cases=None, eps=None, conventions=CONVENTIONS, phi_range=(1e
     n_thr = max([1] + [len(t) for _, t in results.values()])
     shape = (len(conventions), len(cases), len(eps), n_min)
     arrays = {k: np.full(shape, np.nan) for k in ("phi_min", "mu_min", "depth")}
-    count = np.zeros(shape[:3])
+    count = np.zeros(shape[:3], dtype=np.int64)
     thr = {k: np.full((len(conventions), len(cases), n_thr), np.nan) for k in ("eps_threshold", "phi_threshold", "threshold_kind")}
     for ic, convention in enumerate(conventions):
         for jc, (model, variant) in enumerate(cases):
@@ -235,6 +235,10 @@ def gas_transitions(cases=None, eps=None, conventions=CONVENTIONS, phi_range=(1e
     data = {k: (dims4, v, _META[k].attrs()) for k, v in arrays.items()}
     data["relative_depth"] = (dims4, arrays["depth"] / arrays["mu_min"], _META["relative_depth"].attrs())
     data["n_minima"] = (dims4[:3], count, _META["n_minima"].attrs())
+    data["status"] = (dims4[:3], np.where(count > 0, "minimum", "no_minimum").astype(str),
+                      {"units": "1", "long_name": "status of the minimum search",
+                       "description": "minimum: at least one interior minimum of mu(phi) in the scanned range "
+                                      "(phi_min, mu_min hold them); no_minimum: mu(phi) is monotonic there (NaN)"})
     data.update({k: (("convention", "case", "threshold"), v, _META[k].attrs()) for k, v in thr.items()})
     data["threshold_kind"][2].update(flag_values=[UNRESOLVED, SADDLE_NODE, BOUNDARY],
                                      flag_meanings="unresolved saddle_node range_boundary")
@@ -250,7 +254,13 @@ def gas_transitions(cases=None, eps=None, conventions=CONVENTIONS, phi_range=(1e
     }, attrs={"title": "minima of mu(phi) of the gas models (dilute gas -> dense gas transition)",
               "phi_range": list(map(float, phi_range)), "n_scan": int(n_scan), "brent_xtol": float(xtol),
               **presets.record(preset, {"n_scan": int(n_scan)})})
-    for name, attrs in coordinate_attrs().items():
+    own = {"case": {"units": "1", "long_name": "gas model/variant", "description": "<model>/<variant> of the case"},
+           "case_model": {"units": "1", "long_name": "gas model of the case", "description": "granflow model name"},
+           "case_variant": {"units": "1", "long_name": "variant of the case", "description": "the model's variant"},
+           "minimum": {"units": "1", "long_name": "index of the minimum", "description": "minima in increasing phi"},
+           "threshold": {"units": "1", "long_name": "index of the eps threshold",
+                         "description": "eps where the number of minima changes, in the order found"}}
+    for name, attrs in {**coordinate_attrs(), **own}.items():
         if name in ds.coords:
             ds[name].attrs.update(attrs)
     return ds

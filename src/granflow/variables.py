@@ -22,8 +22,8 @@ def coordinate_attrs() -> dict[str, dict[str, str]]:
         "pe": {"units": "1", "long_name": "Peclet number", "description": "Pe = gammadot / omega_c"},
         "ratio": {"units": "1", "long_name": "Pe / Pe_max",
                   "description": "Peclet number over the Bagnold Pe_max of the same (phi, eps); 1 is the Bagnold point"},
-        "convention": {"long_name": "gas-model normalisation", "description": "paper: printed formulas with NaN typos fixed; consistent: sqrt(2) normalisation fixed (docs/physics.md §A)"},
-        "variant": {"long_name": "model variant", "description": "model-specific variant (see the variable descriptions)"},
+        "convention": {"units": "1", "long_name": "gas-model normalisation", "description": "paper: printed formulas with NaN typos fixed; consistent: sqrt(2) normalisation fixed (docs/physics.md §A)"},
+        "variant": {"units": "1", "long_name": "model variant", "description": "model-specific variant (see the variable descriptions)"},
     }
 
 

@@ -3,7 +3,7 @@
 The models of granflow describe *hard*, frictionless, inelastic spheres in homogeneous shear.  The
 simulation uses soft spheres (Hookean spring-dashpot, :mod:`granflow.dem.contact`) integrated with a
 finite time step in a finite periodic box, so it is the models' system only within limits.  They are
-the frozen :data:`LIMITS` (each field documents its physical reason; docs/dem.md §8):
+the frozen :data:`LIMITS` (each field documents its physical reason; docs/dem.md §12):
 
 * :func:`check_protocol` refuses, before LAMMPS starts, a :class:`~granflow.dem.shear.ShearProtocol`
   (or a mapping of its overrides) and a state ``(phi, eps)`` outside them, with a ``ValueError`` that
@@ -11,7 +11,7 @@ the frozen :data:`LIMITS` (each field documents its physical reason; docs/dem.md
 * :func:`state_problems` judges a finished state (power balance, overlap, particle count); a state with
   a problem is not ``steady`` (:func:`granflow.dem.steady_state.summarise`);
 * :func:`max_overlap` measures the largest overlap ``sigma - r_ij`` of one snapshot from the positions
-  and the cell matrix (Lees-Edwards images included), for the sampler to record.
+  and the cell matrix (Lees-Edwards images included), for a state that has no ``overlap_max`` of its own.
 
 Cheap to import (no LAMMPS, xarray or scipy): the workflow checks the ``dem:`` section of the config at
 parse time with :func:`check_protocol`.  The protocol defaults are read from the source of
@@ -23,6 +23,7 @@ from __future__ import annotations
 import ast
 import functools
 import importlib.util
+import logging
 import math
 import numbers
 from dataclasses import dataclass
@@ -77,10 +78,14 @@ class Limits:
     (:func:`granflow.dem.sampling.mser_truncation`)."""
 
     power_balance_tolerance: float = 0.25
-    """Largest |power balance - 1| (dissipation over shear heating) of a steady state, beyond three of its
-    standard errors.  The production states are within 0.16 (phi = 0.05, about one contact per
-    snapshot) and mostly within 0.07 (docs/dem.md §7); a broken integration is far off (5662)."""
+    """Largest |power balance - 1| (dissipation from the exact energy balance over shear heating) of a
+    steady state, beyond three of its standard errors.  A steady state balances its energy by
+    construction, within its statistical error (the dashpot estimators of the earlier protocol were
+    within 0.16 of 1 already, docs/dem.md §7); a broken integration is far off (5662 at 2 steps per
+    contact)."""
 
+
+log = logging.getLogger(__name__)
 
 #: the frozen limits every DEM run is checked against.
 LIMITS = Limits()
@@ -88,7 +93,7 @@ LIMITS = Limits()
 #: counts that must be positive integers (``max_extensions`` may be 0; ``snapshots_per_chunk`` may be None).
 _COUNTS = {"steps_per_contact": 1, "n_blocks": 4, "bins": 2, "seed": 1, "max_extensions": 0, "snapshots_per_chunk": 1}
 _POSITIVE = ("box", "kn", "transient_strain", "sample_strain", "chunk_strain", "insert_phi", "compress_time",
-             "density_tolerance", "velocity_tolerance")
+             "start_temperature", "density_tolerance", "velocity_tolerance")
 
 
 @functools.lru_cache(maxsize=None)
@@ -157,19 +162,19 @@ def check_protocol(protocol, phi: float, eps: float, limits: Limits = LIMITS) ->
             raise ValueError(f"DEM protocol {name} = {value!r} must be a finite number > 0")
     if v["steps_per_contact"] < limits.min_steps_per_contact:
         raise ValueError(f"DEM protocol steps_per_contact = {v['steps_per_contact']!r} is below "
-                         f"{limits.min_steps_per_contact}: the integration does not realise eps (docs/dem.md §8)")
+                         f"{limits.min_steps_per_contact}: the integration does not realise eps (docs/dem.md §12)")
     overlap = typical_overlap(v["kn"])
     if overlap > limits.max_typical_overlap:
         raise ValueError(f"DEM protocol kn = {v['kn']!r} gives a typical overlap sqrt(m_eff T/kn) = {overlap:.3g} "
                          f"sigma at T = 1, above {limits.max_typical_overlap:g}: soft spheres, not the hard-sphere "
-                         f"limit (kn >= {0.5 / limits.max_typical_overlap ** 2:g}; docs/dem.md §8)")
+                         f"limit (kn >= {0.5 / limits.max_typical_overlap ** 2:g}; docs/dem.md §12)")
     if v["box"] < limits.min_box:
         raise ValueError(f"DEM protocol box = {v['box']!r} is below {limits.min_box:g} sigma: a sphere meets its "
-                         "own correlated periodic image (docs/dem.md §8)")
+                         "own correlated periodic image (docs/dem.md §12)")
     n = int(round(phi * v["box"] ** 3 / (math.pi / 6.0)))
     if n < limits.min_particles:
         raise ValueError(f"DEM protocol box = {v['box']!r} holds {n} spheres at phi = {phi:g}, fewer than "
-                         f"{limits.min_particles} (docs/dem.md §8)")
+                         f"{limits.min_particles} (docs/dem.md §12)")
     if v["insert_phi"] > limits.max_insert_phi:
         raise ValueError(f"DEM protocol insert_phi = {v['insert_phi']!r} is above {limits.max_insert_phi:g}: "
                          "random insertion without overlap stalls")
@@ -209,15 +214,13 @@ def state_problems(summary: Mapping, protocol, max_overlap_measured: float | Non
 
 
 def state_is_valid(summary: Mapping, protocol, run=None) -> bool:
-    """True when :func:`state_problems` finds none (``run.max_overlap``, a per-chunk series, is used when the
-    run recorded it); the problems are logged."""
-    import logging
-
-    measured = getattr(run, "max_overlap", None)
+    """True when :func:`state_problems` finds none, with the measured largest overlap (the summary's
+    ``overlap_max``, else the run's per-chunk ``overlap_max``); the problems are logged."""
+    measured = summary.get("overlap_max", getattr(run, "overlap_max", None))
     measured = None if measured is None or np.size(measured) == 0 else float(np.max(measured))
     problems = state_problems(summary, protocol, measured)
     if problems:
-        logging.getLogger(__name__).warning("DEM state is not the hard-sphere Bagnold state (steady = False): %s",
+        log.warning("DEM state is not the hard-sphere Bagnold state (steady = False): %s",
                                             "; ".join(problems))
     return not problems
 

@@ -7,7 +7,7 @@ correlator solve (:mod:`.correlators`) gives the kernel stress and pressure inte
 the pressure is then P0).  ``mu = tau-bar / P-bar``.
 
 Domain (:mod:`granflow.domain`, docs/domain.md): 0 < phi < 0.64, 0 <= eps < 1, finite Pe > 0; past random
-close packing (``extrapolate=True``) the Bagnold pressure turns negative (phi = 0.74, eps = 0.85).
+close packing (``extrapolate=True``) the Bagnold mu grows to 10.6 (phi = 0.74, eps = 0.85; docs/domain.md).
 """
 
 from __future__ import annotations

@@ -35,7 +35,7 @@ import xarray as xr
 from scipy.integrate import cumulative_trapezoid
 
 from ..parallel import map_points
-from ..variables import Variable
+from ..variables import Variable, coordinate_attrs
 from ..gitt.bagnold import bagnold_chain, bagnold_point
 from ..gitt.correlators import solve_sheared
 from ..gitt.rheology import Accuracy
@@ -139,7 +139,7 @@ def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy
     out.update(mu_enskog=out["tau_enskog"] / p, mu_kernel=out["tau_kernel"] / p,
                p1_over_p0=out["pressure_kernel_1"] / out["pressure_0"],
                p2_over_p0=out["pressure_kernel_2"] / out["pressure_0"],
-               converged=ok, wall_time=time.perf_counter() - start)
+               converged=ok, status=bag["bagnold_status"], wall_time=time.perf_counter() - start)
     log.info("mechanism phi=%g eps=%g: mu=%.4g (E %.3g + K %.3g), P1/P0=%.3g P2/P0=%.3g, Wi=%.3g, "
              "strain90 tau=%.3g P=%.3g (%.1f s)", phi, eps, out["mu"], out["mu_enskog"], out["mu_kernel"],
              out["p1_over_p0"], out["p2_over_p0"], out["wi"], out["strain90_tau"], out["strain90_pressure"],
@@ -200,7 +200,14 @@ def mechanism_dataset(phi, eps, switches: Switches | None = None, accuracy: Accu
         for it, res in zip(items, results):
             arr[it[0], it[1]] = res[name]
         data[name] = (("eps", "phi"), arr, meta.attrs())
-    return xr.Dataset(data, coords={"eps": ("eps", eps), "phi": ("phi", phi)},
+    status = np.empty((eps.size, phi.size), dtype=object)
+    for it, res in zip(items, results):
+        status[it] = res["status"]
+    data["status"] = (("eps", "phi"), status.astype(str),
+                      {"units": "1", "long_name": "status of the Bagnold search",
+                       "description": "granflow.gitt.bagnold.bagnold_point status; the decomposition is NaN unless converged"})
+    coords = coordinate_attrs()
+    return xr.Dataset(data, coords={"eps": ("eps", eps, coords["eps"]), "phi": ("phi", phi, coords["phi"])},
                       attrs={"model": "gitt", "source": "granflow.studies.mechanism (docs/liquid_gas.md §1)",
                              "q_relax": Q_RELAX, "pe_relax": PE_RELAX, "accumulated": ACCUMULATED,
                              **switches.as_attrs(), **accuracy.as_attrs()})

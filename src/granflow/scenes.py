@@ -23,6 +23,13 @@ from .pipeline.plan import Plan
 from .pipeline.scenes import ANALYSES, SOLVER_MODELS, Curve, Scene, load_scenes, scene_master_curves  # noqa: F401
 from .registry import GAS_MODELS  # noqa: F401
 
+__all__ = ["GAS_MODELS", "GITT_EFFECTS", "SOLVED_EFFECTS", "ANALYSES", "SOLVER_MODELS", "Curve", "Scene", "GittRequest",
+           "GittDataset", "grid_values", "load_scenes", "check_scene", "gitt_settings", "pipeline_preset",
+           "pipeline_knobs", "scene_gitt_datasets", "scene_default_gitt_datasets", "scene_master_curves", "model_path",
+           "transitions_path", "figure_path", "mct_path", "liquid_gas_path", "master_curve_path", "analysis_path",
+           "model_eps", "model_phi", "transition_eps", "gitt_datasets", "liquid_gas_inputs", "mct_grid", "scene_inputs",
+           "toy_fit_inputs", "claims_inputs"]
+
 
 def model_eps(config: Mapping, model: str) -> np.ndarray:
     """:meth:`Plan.model_eps`."""

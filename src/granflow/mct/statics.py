@@ -19,7 +19,6 @@ is used instead (term-by-term transform of the polynomial c(r)).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 from math import factorial
 

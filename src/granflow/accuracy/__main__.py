@@ -1,0 +1,71 @@
+"""``python -m granflow.accuracy``: the accuracy study from the command line (the workflow runs it with
+``snakemake -j2 accuracy``)."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+
+import xarray as xr
+
+from . import (CHEAP_STUDY, STUDY, combine, evaluate_settings, gas_scan_study, reference_run, study,
+               summary_table)
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m granflow.accuracy", description="granflow accuracy study (docs/numerics.md §4)")
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("reference", help="evaluate the reference setting at the hard points")
+    p.add_argument("--out", required=True)
+    p.add_argument("--cheap", action="store_true", help="use CHEAP_STUDY")
+    p = sub.add_parser("study", help="one knob at a time against the reference")
+    p.add_argument("--out", required=True)
+    p.add_argument("--knobs", default=None, help="comma-separated subset of the configured knobs")
+    p.add_argument("--reference", default=None, help="netCDF of a `reference` run to reuse")
+    p.add_argument("--cheap", action="store_true")
+    p = sub.add_parser("combine", help="join study parts")
+    p.add_argument("parts", nargs="+")
+    p.add_argument("--out", required=True)
+    p = sub.add_parser("settings", help="named presets / settings against a study's reference")
+    p.add_argument("--reference", required=True, help="study or reference netCDF")
+    p.add_argument("--names", default="standard,precise", help="comma-separated preset names")
+    p.add_argument("--extra", default=None, help="JSON {name: {knob: value}} of candidate settings")
+    p.add_argument("--out", required=True)
+    p = sub.add_parser("gas", help="gas-model minima against n_scan")
+    p.add_argument("--out", required=True)
+    p = sub.add_parser("table", help="print the markdown table of a study or settings netCDF")
+    p.add_argument("path")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(message)s")
+    cfg = CHEAP_STUDY if getattr(args, "cheap", False) else STUDY
+    if args.cmd == "reference":
+        reference_run(cfg).to_netcdf(args.out)
+    elif args.cmd == "study":
+        ref = xr.load_dataset(args.reference) if args.reference else None
+        knobs = args.knobs.split(",") if args.knobs else None
+        ds = study(cfg, knobs, ref)
+        ds.to_netcdf(args.out)
+        print(summary_table(ds))
+    elif args.cmd == "combine":
+        ds = combine([xr.load_dataset(p) for p in args.parts])
+        ds.to_netcdf(args.out)
+        print(summary_table(ds))
+    elif args.cmd == "settings":
+        import json
+
+        settings = {n: n for n in args.names.split(",") if n}
+        if args.extra:
+            settings.update(json.loads(args.extra))
+        ds = evaluate_settings(settings, xr.load_dataset(args.reference), cfg)
+        ds.attrs["settings"] = str(ds.attrs["settings"])
+        ds.to_netcdf(args.out)
+        print(summary_table(ds))
+    elif args.cmd == "gas":
+        ds = gas_scan_study()
+        ds.to_netcdf(args.out)
+        print(ds[["wall_time", "max_error_phi_min", "max_error_eps_threshold", "total_missed"]].to_dataframe().to_string())
+    elif args.cmd == "table":
+        print(summary_table(xr.load_dataset(args.path)))
+
+
+main()

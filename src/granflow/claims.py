@@ -5,6 +5,9 @@ check ``check(data, convention) -> (value, passed, detail)`` computed from those
 claims are checked in both conventions (docs/physics.md §A); GITT claims once per GITT dataset (its
 switch settings are in the dataset attributes and copied to the table).  :func:`claims_table`
 refuses to run when any input is missing: a partial table is never written.
+
+One module of about 450 lines on purpose: it is the list of the paper's checkable statements, each with its
+source figure and its check, so that the table reads in the paper's order in one place.
 """
 
 from __future__ import annotations

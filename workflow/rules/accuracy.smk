@@ -19,7 +19,7 @@ rule accuracy:
 
 
 rule accuracy_reference:
-    """The reference preset at the hard points (phi 0.05, 0.40, 0.55 x eps 0.85, 0.99; Bagnold and low Pe)."""
+    """The reference setting (accuracy.reference) at the hard points (accuracy.phi x accuracy.eps; Bagnold and low Pe)."""
     output:
         "results/accuracy/reference.nc",
     params:

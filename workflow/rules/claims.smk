@@ -1,6 +1,6 @@
 # The claims table (docs/pipeline.md §6): every checkable statement of the paper, measured on the result
 # files, PASS or FAIL, per convention and per GITT switch setting. The inputs (claims: in config.yaml,
-# granflow.scenes.claims_inputs) are named inputs: a missing one stops the rule (Snakemake's
+# granflow.pipeline.plan.Plan.claims_inputs) are named inputs: a missing one stops the rule (Snakemake's
 # MissingInputException, and granflow.claims.MissingInput in the script): never a partial table.
 
 

@@ -1,5 +1,5 @@
 # GITT grids (paper section III): one job per phi slab of every dataset the scenes need
-# (granflow.scenes.gitt_datasets), dask over the points inside a job, then one assemble job per
+# (granflow.pipeline.gitt_jobs.gitt_datasets), dask over the points inside a job, then one assemble job per
 # dataset concatenating its slabs by phi. Flow curves (run flow_curve) are mu(Pe = x Pe_max) per phi. A Bagnold `enskog` effect is closed form and has no job.
 # Helpers (GITT_DATASETS, the slab params) are in common.smk.
 

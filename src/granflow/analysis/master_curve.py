@@ -33,6 +33,9 @@ Collapse quality: for each curve, the weighted RMS of ``ln y - ln y_ref`` over i
 * ``"empirical"``: model free, the mean ``ln y`` of the *other* curves of the set at the same
   ``ln x`` (linear interpolation in ``ln x``; points outside every other curve's range are skipped).
   It is zero whenever the curves coincide, whether or not they follow (2).
+
+One module of about 430 lines on purpose: the rescaling, the fits of (2) and the collapse metrics are
+one analysis and one dataset (:func:`master_curve_dataset`).
 """
 
 from __future__ import annotations

@@ -56,6 +56,9 @@ Friction laws
 * inertial number (docs/physics.md §2): ``I = gammadot sigma sqrt(rho_p/P)``, ``rho_p = 6 m/(pi sigma^3)``,
   which with ``Pe = gammadot/omega_c``, ``omega_c = 24 phi chi sqrt(T/(pi m))/sigma`` and
   ``P = P-bar n T`` becomes ``I = Pe 24 sqrt(phi) chi / (sqrt(pi) sqrt(P-bar))``.
+
+One module of about 500 lines on purpose: the toy model, the two laws fitted to it (eqMuGITT, eqMuI) and
+their fits share the time-scale reduction above; split, each part would import the others.
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ Protocol (docs/dem.md, each choice with its reason):
 3. **Stiffness.** The dimensionless stiffness ``kn sigma^2 / T`` is set through ``T ~ 1``: the shear
    rate is chosen as ``gammadot = Pe_E omega_c(T = 1)`` with the Enskog-only estimate
    ``Pe_E = sqrt(4 Gamma_d/(5 eta*_E))`` of the Bagnold point, so that the steady temperature is of
-   order 1 and the typical overlap is ``sqrt(m_eff T/kn) ~ 1.6e-3 sigma`` at the default ``kn = 2e5``.
+   order 1 and the typical overlap is ``sqrt(m_eff T/kn) ~ 1.1e-3 sigma`` at the default ``kn = 4e5``.
    In the hard-sphere limit the Bagnold state does not depend on gammadot (T ~ gammadot^2): the
    choice only fixes the unit of temperature.
 4. **Preparation.** Random insertion without overlap at ``min(phi, insert_phi)``, then (denser states)
@@ -61,6 +61,10 @@ GRAIN_DENSITY = 6.0 / math.pi
 class ShearProtocol:
     """Numerical and protocol parameters of one sheared run (docs/dem.md).
 
+    The defaults are the production protocol, chosen from the knob study (docs/dem.md §10): kn = 4e5 (2e5
+    failed the stiffness check at phi = 0.58), 50 steps per contact, the L = 10 box (size-converged where the
+    states are homogeneous), 8 + 24 strain units.
+
     Attributes
     ----------
     box : float
@@ -100,16 +104,16 @@ class ShearProtocol:
     """
 
     box: float = 10.0
-    kn: float = 2.0e5
+    kn: float = 4.0e5
     steps_per_contact: int = 50
-    transient_strain: float = 10.0
-    sample_strain: float = 40.0
+    transient_strain: float = 8.0
+    sample_strain: float = 24.0
     max_extensions: int = 2
     chunk_strain: float = 0.1
     snapshots_per_chunk: int | None = None
     insert_phi: float = 0.3
-    compress_time: float = 10.0
-    start_temperature: float = 1.0
+    compress_time: float = 5.0
+    start_temperature: float = 0.6
     bins: int = 5
     n_blocks: int = 10
     seed: int = 12345

@@ -123,7 +123,7 @@ def protocol_options(dem: Mapping, eps: float, box: float | None = None, variant
     options.update(dict(_lookup(dem.get("by_eps", {}), eps)))
     options.update(dict(_lookup(dem.get("size_study", {}).get("by_box", {}), box)))
     options["box"] = box
-    options.update(_variant_options(dem, variant, float(options.get("kn", 2.0e5))))
+    options.update(_variant_options(dem, variant, float(options.get("kn", 4.0e5))))
     return options
 
 

@@ -261,7 +261,7 @@ def _check_dem(config: Mapping) -> None:
     dem = config.get("dem")
     if not dem:
         return
-    from .dem.study import kn_variant, knob_states, phi_values, production_box, protocol_options
+    from .dem.study import kn_variant, knob_states, phi_values, production_box, protocol_options, size_phi
     from .dem.validity import check_protocol
 
     box = production_box(dem)
@@ -269,7 +269,7 @@ def _check_dem(config: Mapping) -> None:
     states += [(eps, max(dem["phi"]), box, kn_variant(f)) for eps in dem["eps"] for f in dem.get("stiffness_factors", [2.0])]
     size = dem.get("size_study")
     if size:
-        states += [(size["eps"], phi, b, "") for b in size["boxes"] for phi in dem["phi"]]
+        states += [(size["eps"], phi, b, "") for b in size["boxes"] for phi in size_phi(dem, b)]
     states += [(eps, phi, box, variant) for eps, phi, variant in knob_states(dem)]
     for eps, phi, b, variant in states:
         try:

@@ -246,6 +246,10 @@ properties:
           by_box:
             type: object
             additionalProperties: {$ref: "#/$defs/dem_protocol"}
+          phi_by_box:
+            description: the phi of a box (keys are box edges), default the grid phi
+            type: object
+            additionalProperties: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}, minItems: 1}
       knobs:
         type: object
         additionalProperties: false

@@ -114,8 +114,8 @@ dem:
     by_box:                # the same error bars with fewer strain units in larger boxes (N x strain)
       15: {sample_strain: 12.0}
       20: {transient_strain: 6.0, sample_strain: 6.0}
-    phi_by_box:            # the largest boxes at the gas, both extrema, the dense gas and the liquid (compute budget)
-      20: [0.05, 0.2, 0.3, 0.43, 0.55]
+    phi_by_box:            # the largest boxes at the gas, both extrema and the dense gas (compute budget)
+      20: [0.05, 0.2, 0.3, 0.43]
   knobs:                   # protocol knobs against error and wall time (gas, dense gas, liquid)
     eps: 0.85
     phi: [0.1, 0.3, 0.55]

@@ -87,6 +87,27 @@ def _size_table(ref: xr.Dataset) -> list[str]:
     return lines
 
 
+def size_extrema(ref: xr.Dataset) -> dict[str, dict]:
+    """The extrema of mu(phi) at the size study's eps from the largest homogeneous box of each phi and from
+    the 1/N extrapolation (:func:`granflow.dem.comparison.extrema` on each)."""
+    phi = ref["phi_size"].values
+    mu, err = ref["mu_by_box"].values, ref["mu_err_by_box"].values
+    ok = ref["homogeneous_by_box"].values.astype(bool) & np.isfinite(mu)
+    largest = np.array([np.flatnonzero(ok[:, k]).max() if ok[:, k].any() else -1 for k in range(phi.size)])
+    pick = largest >= 0
+    cols = np.arange(phi.size)[pick]
+    curves = {"largest homogeneous box": (mu[largest[pick], cols], err[largest[pick], cols]),
+              "extrapolated N -> inf": (ref["mu_inf"].values[pick], ref["mu_inf_err"].values[pick])}
+    out = {}
+    for name, (m, e) in curves.items():
+        good = np.isfinite(m) & np.isfinite(e)
+        data = xr.Dataset({"mu": ("phi", m[good]), "mu_err": ("phi", e[good]),
+                           "homogeneous": ("phi", np.ones(good.sum(), bool)), "steady": ("phi", np.ones(good.sum(), bool))},
+                          coords={"phi": phi[pick][good]})
+        out[name] = extrema(data) if data.sizes["phi"] >= 3 else None
+    return out
+
+
 def markdown(ref: xr.Dataset) -> str:
     """The generated block of docs/dem.md (module docstring)."""
     lines = [f"Generated from `src/granflow/data/dem_reference.nc` (LAMMPS {ref.attrs.get('lammps_version', '?')}, "
@@ -97,6 +118,14 @@ def markdown(ref: xr.Dataset) -> str:
     if "mu_by_box" in ref:
         lines += [f"**Size study** (eps = {ref.attrs.get('size_study_eps', 0.85):g}; fit q = q_inf + b/N over the "
                   "homogeneous steady boxes)", "", *_size_table(ref), ""]
+        for name, found in size_extrema(ref).items():
+            if found is None:
+                continue
+            parts = [f"{kind} at phi = {f['phi']:.3f} (mu = {f['mu']:.4f}, {f['margin']:.1f} errors"
+                     + ("" if f["significant"] else ", within errors") + ")" if f["interior"] else f"no interior {kind}"
+                     for kind, f in found.items()]
+            lines.append(f"- extrema of mu(phi) from the {name}: " + "; ".join(parts))
+        lines.append("")
     mean, err, count = liquid_power_balance(ref)
     lines.append(f"Power balance over the {count} valid liquid states (phi >= 0.4, every eps): mean {mean:.4f} ± {err:.4f}.")
     return "\n".join(lines)

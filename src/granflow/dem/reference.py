@@ -40,10 +40,11 @@ def load() -> xr.Dataset:
 
 
 def _size_converged(size: xr.Dataset, phi: np.ndarray) -> np.ndarray:
-    """The size study's verdict at each phi; a phi between two studied ones (a finer point around an
-    extremum) is converged when both neighbours are."""
-    studied = size["phi"].values
-    verdict = size["size_converged"].values.astype(bool)
+    """The size study's verdict at each phi run in at least two boxes; a phi between two such ones (a finer
+    point around an extremum, or a phi the larger boxes skipped) is converged when both neighbours are."""
+    keep = size["size_studied"].values.astype(bool) if "size_studied" in size else np.ones(size.sizes["phi"], bool)
+    studied = size["phi"].values[keep]
+    verdict = size["size_converged"].values.astype(bool)[keep]
     out = np.zeros(phi.size, dtype=bool)
     for k, p in enumerate(phi):
         match = np.flatnonzero(np.abs(studied - p) < 1e-9)

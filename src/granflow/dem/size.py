@@ -102,6 +102,8 @@ def size_study(datasets: Sequence[xr.Dataset], production_box: float) -> xr.Data
             "long_name": f"{q} at the production box minus {q}_inf, in standard errors", "units": "1"})
         out[f"{q}_size_change"] = ("phi", cols[6], {
             "long_name": f"{q} at the production box over {q}_inf, minus 1", "units": "1"})
+    out["size_studied"] = ("phi", out["mu_boxes_used"].values >= 2, {
+        "long_name": "phi run in at least two homogeneous steady boxes", "units": "1"})
     out["size_converged"] = ("phi", converged, {
         "long_name": "production-box mu within 2 standard errors of the 1/N extrapolation", "units": "1",
         "description": "a phi without a homogeneous production box, or with fewer than two fitted boxes, is not converged"})

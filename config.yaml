@@ -69,7 +69,10 @@ accuracy:
   phi: [0.01, 0.05, 0.30, 0.40, 0.55, 0.58]
   eps: [0.85, 0.99]
   low_pe: 1.0e-5
+  effect: full
   reference: reference
+  repeats: 1         # timed repeats of each evaluation (the median is kept)
+  memory: true       # also the tracemalloc peak of one low-Pe solve
   knobs:
     points_per_block: [64, 128, 256]
     grid_m: [50, 100]
@@ -93,7 +96,9 @@ accuracy:
     - standard_before: {preset: standard, points_per_quality: null, fine_grid_phi: null, decay_threshold: 1.0e-4,
                         h0: 1.0e-5, first_step_fraction: null}
     - precise_late_stop: {preset: precise, decay_threshold: 1.0e-6}
-  gas: {}
+  # n_scan values (the largest is the reference), eps grid, conventions, cases ([model, variant]; null: all)
+  gas: {n_scan: [40, 75, 150, 300, 600, 1200, 4800], eps: {start: 0.5, stop: 0.9999, num: 40, spacing: log_d},
+        conventions: [paper], cases: null, phi_range: [1.0e-3, 0.6], repeats: 3}
 
 # The DEM ground truth (LAMMPS; granflow.dem, docs/dem.md). Not in `all`: `snakemake -j2 dem` (everything, with
 # the reference file src/granflow/data/dem_reference.nc that `all` draws) or `snakemake -j2 dem_size`.

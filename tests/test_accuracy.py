@@ -1,5 +1,7 @@
 """The accuracy study on a tiny configuration: structure, zero error at the reference, Pareto fronts, coarsening."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -7,7 +9,11 @@ import xarray as xr
 from granflow import accuracy, presets
 from granflow.gitt.rheology import Accuracy
 
-CHEAP = {**accuracy.CHEAP_STUDY, "knobs": {"points_per_block": [16, 32], "pe_max_rtol": [1e-2]}}
+#: a tiny study (seconds): one point, a cheap reference, two knobs
+CHEAP = {"phi": [0.40], "eps": [0.85], "low_pe": 1e-5, "effect": "full", "repeats": 1, "memory": True,
+         "reference": {"grid_m": 30, "grid_dq": 40.0 / 30, "points_per_block": 64, "h0": 1e-6, "decay_threshold": 1e-6,
+                       "pe_max_rtol": 1e-6},
+         "knobs": {"points_per_block": [16, 32], "pe_max_rtol": [1e-2]}}
 
 
 @pytest.fixture(scope="module")
@@ -110,11 +116,23 @@ def test_pareto_of_a_study(study):
 
 def test_gas_scan_study_structure():
     ds = accuracy.gas_scan_study({"n_scan": [60, 240], "eps": [0.85, 0.99], "cases": [["sheared_enskog", "total"]],
-                                  "repeats": 1})
+                                  "repeats": 1, "conventions": ["paper"], "phi_range": [1e-3, 0.6]})
     assert ds.phi_min.dims == ("n_scan", "convention", "case", "eps", "minimum")
     assert float(ds.max_error_phi_min.sel(n_scan=240)) == 0.0
     assert (ds.wall_time > 0).all()
     assert {"units", "long_name", "description"} <= set(ds.error_phi_min.attrs)
+
+
+def test_the_study_settings_come_from_the_config_only():
+    """No defaults in the code: a configuration lacking a key is refused, naming it; config.yaml has them all."""
+    import yaml
+
+    with pytest.raises(ValueError, match="effect"):
+        accuracy.reference_run({k: v for k, v in CHEAP.items() if k != "effect"})
+    with pytest.raises(ValueError, match="phi_range"):
+        accuracy.gas_scan_study({"n_scan": [40], "eps": [0.9], "conventions": ["paper"], "cases": None, "repeats": 1})
+    shipped = yaml.safe_load((Path(__file__).resolve().parents[1] / "config.yaml").read_text())["accuracy"]
+    assert set(accuracy.STUDY_KEYS) <= set(shipped) and set(accuracy.GAS_KEYS) <= set(shipped["gas"])
 
 
 def test_named_settings_take_preset_names_and_presets_with_a_shortcut_undone():

@@ -184,8 +184,9 @@ properties:
     default: {}
   accuracy:
     description: >
-      The accuracy study (granflow.accuracy.STUDY keys: phi, eps, low_pe, reference, knobs, ...), plus
-      parts (knob groups, one job each), presets_compared and gas (granflow.accuracy.GAS_STUDY keys).
+      The accuracy study (granflow.accuracy.STUDY_KEYS: phi, eps, low_pe, effect, reference, repeats, memory,
+      knobs; its values are here only), plus parts (knob groups, one job each), presets_compared and gas
+      (granflow.accuracy.GAS_KEYS).
     type: object
     default: {}
   gitt:

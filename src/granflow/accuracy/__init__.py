@@ -6,9 +6,8 @@ values; at every hard point (phi, eps) the GITT model is evaluated in the Bagnol
 number (:func:`granflow.gitt.rheology.point`), and the relative errors of mu, P-bar and Pe_max
 against the reference, the wall time and the peak memory are recorded.
 
-* :func:`study` -> Dataset with dims ``(knob, setting, regime, phi, eps)``; :data:`STUDY` is the full
-  configuration, :data:`CHEAP_STUDY` a tiny one for tests.  A configuration is a plain dict (a
-  Snakemake rule can pass one from ``config.yaml``).
+* :func:`study` -> Dataset with dims ``(knob, setting, regime, phi, eps)``.  A configuration is a plain dict, the
+  ``accuracy:`` section of ``config.yaml`` (the only place of its values; keys :data:`STUDY_KEYS`).
 * :func:`evaluate_settings` -> the same measurements for named complete settings (the presets
   themselves, candidate presets) against a reference taken from a study dataset.
 * :func:`pareto_front` (arrays) and :func:`pareto` (a study dataset): the non-dominated (error, time)
@@ -43,11 +42,11 @@ Modules: :mod:`.measurement` (the study settings, one setting measured at the ha
 """
 
 from .gas_scan import gas_scan_study
-from .measurement import CHEAP_STUDY, GAS_STUDY, OBSERVABLES, REGIMES, STUDY, knob_setting
+from .measurement import GAS_KEYS, OBSERVABLES, REGIMES, STUDY_KEYS, knob_setting
 from .pareto import pareto, pareto_front, summary_table
 from .study import combine, evaluate_settings, named_settings, presets_dataset, reference_run, study
 from ..presets import resolve  # noqa: F401 (for the scripts)
 
-__all__ = ["STUDY", "CHEAP_STUDY", "GAS_STUDY", "REGIMES", "OBSERVABLES", "knob_setting", "study", "resolve",
+__all__ = ["STUDY_KEYS", "GAS_KEYS", "REGIMES", "OBSERVABLES", "knob_setting", "study", "resolve",
            "reference_run", "named_settings", "evaluate_settings", "combine", "pareto_front", "pareto", "summary_table",
            "gas_scan_study", "presets_dataset"]

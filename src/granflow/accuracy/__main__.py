@@ -8,21 +8,20 @@ import logging
 
 import xarray as xr
 
-from . import (CHEAP_STUDY, STUDY, combine, evaluate_settings, gas_scan_study, reference_run, study,
+from . import (combine, evaluate_settings, gas_scan_study, reference_run, study,
                summary_table)
 
 
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(prog="python -m granflow.accuracy", description="granflow accuracy study (docs/numerics.md §4)")
+    parser.add_argument("--config", default="config.yaml", help="the config whose accuracy: section is the study")
     sub = parser.add_subparsers(dest="cmd", required=True)
     p = sub.add_parser("reference", help="evaluate the reference setting at the hard points")
     p.add_argument("--out", required=True)
-    p.add_argument("--cheap", action="store_true", help="use CHEAP_STUDY")
     p = sub.add_parser("study", help="one knob at a time against the reference")
     p.add_argument("--out", required=True)
     p.add_argument("--knobs", default=None, help="comma-separated subset of the configured knobs")
     p.add_argument("--reference", default=None, help="netCDF of a `reference` run to reuse")
-    p.add_argument("--cheap", action="store_true")
     p = sub.add_parser("combine", help="join study parts")
     p.add_argument("parts", nargs="+")
     p.add_argument("--out", required=True)
@@ -37,7 +36,10 @@ def main(argv=None) -> None:
     p.add_argument("path")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(message)s")
-    cfg = CHEAP_STUDY if getattr(args, "cheap", False) else STUDY
+    import yaml
+
+    settings = yaml.safe_load(open(args.config))["accuracy"]   # the study settings live in config.yaml only
+    cfg = {k: v for k, v in settings.items() if k not in ("parts", "gas", "presets_compared")}
     if args.cmd == "reference":
         reference_run(cfg).to_netcdf(args.out)
     elif args.cmd == "study":
@@ -61,7 +63,7 @@ def main(argv=None) -> None:
         ds.to_netcdf(args.out)
         print(summary_table(ds))
     elif args.cmd == "gas":
-        ds = gas_scan_study()
+        ds = gas_scan_study(settings["gas"])
         ds.to_netcdf(args.out)
         print(ds[["wall_time", "max_error_phi_min", "max_error_eps_threshold", "total_missed"]].to_dataframe().to_string())
     elif args.cmd == "table":

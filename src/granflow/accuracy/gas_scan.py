@@ -11,7 +11,7 @@ import xarray as xr
 
 from ..grids import grid_values
 from ..transitions import gas_transitions
-from .measurement import GAS_STUDY, _config, _timed
+from .measurement import GAS_KEYS, _config, _timed
 
 __all__ = ["gas_scan_study"]
 
@@ -30,10 +30,10 @@ def _match_minima(found: np.ndarray, ref: np.ndarray) -> tuple[np.ndarray, int]:
     return err, missed
 
 
-def gas_scan_study(config: Mapping | None = None) -> xr.Dataset:
+def gas_scan_study(config: Mapping) -> xr.Dataset:
     """How the phi scan density moves the located minima of mu(phi) of the gas models, against cost.
 
-    ``config`` replaces keys of :data:`GAS_STUDY` (``n_scan`` list, the largest is the reference;
+    ``config`` (``accuracy.gas`` of ``config.yaml``, keys :data:`~.measurement.GAS_KEYS`): ``n_scan`` list, the largest is the reference;
     ``eps``; ``conventions``; ``cases``: list of [model, variant] or None for all; ``phi_range``;
     ``repeats``; ``eps`` is a grid specification as in ``config.yaml``).  Returns dims
     ``(n_scan, convention, case, eps, minimum)``: ``phi_min``, ``error_phi_min`` (for each minimum of
@@ -41,7 +41,7 @@ def gas_scan_study(config: Mapping | None = None) -> xr.Dataset:
     ``missed_minima``; ``(n_scan, convention, case, threshold)``: ``eps_threshold`` and its error; and
     per ``n_scan``: ``wall_time``, ``max_error_phi_min``, ``max_error_eps_threshold``, ``total_missed``.
     """
-    cfg = _config(config, GAS_STUDY)
+    cfg = _config(config, GAS_KEYS)
     cfg["eps"] = [float(e) for e in grid_values(cfg["eps"])]
     n_values = sorted(int(n) for n in cfg["n_scan"])
     cases = [tuple(c) for c in cfg["cases"]] if cfg.get("cases") else None

@@ -19,7 +19,7 @@ from ..gitt.rheology import Accuracy, point
 from ..presets import KNOBS, resolve
 from ..variables import Variable
 
-__all__ = ["STUDY", "CHEAP_STUDY", "GAS_STUDY", "REGIMES", "OBSERVABLES", "knob_setting"]
+__all__ = ["STUDY_KEYS", "GAS_KEYS", "REGIMES", "OBSERVABLES", "knob_setting"]
 
 log = logging.getLogger("granflow.accuracy")
 
@@ -27,57 +27,21 @@ REGIMES = ("bagnold", "low_pe")
 #: observables of the Pareto fronts: error variable -> long name
 OBSERVABLES = {"mu": "effective friction mu", "pressure": "pressure P-bar", "pe_max": "Bagnold Peclet number Pe_max"}
 
-#: the full study (20-40 min on one core): hard points in the dilute gas (the dilutest phi of the scenes,
-#: 0.01, and 0.05), and the densest phi of every scene (0.3, 0.4, 0.55, 0.58; 0.4 is near the transition).
-STUDY: dict = {
-    "phi": [0.01, 0.05, 0.30, 0.40, 0.55, 0.58],
-    "eps": [0.85, 0.99],
-    "low_pe": 1e-5,
-    "effect": "full",
-    "reference": "reference",
-    "repeats": 1,
-    "memory": True,
-    "knobs": {
-        "points_per_block": [64, 128, 256],
-        "grid_m": [50, 100],
-        "q_cutoff": [48.0],
-        "h0": [1e-3, 1e-4, 1e-5, 1e-6],
-        "rtol": [1e-6],
-        "decay_threshold": [1e-3, 1e-5],
-        "pe_max_rtol": [1e-2, 1e-4],
-    },
-}
-
-#: a tiny study for the tests (~seconds): one point, a cheap reference, two knobs.
-CHEAP_STUDY: dict = {
-    "phi": [0.40],
-    "eps": [0.85],
-    "low_pe": 1e-5,
-    "effect": "full",
-    "reference": {"grid_m": 30, "grid_dq": 40.0 / 30, "points_per_block": 64, "h0": 1e-6, "decay_threshold": 1e-6,
-                  "pe_max_rtol": 1e-6},
-    "repeats": 1,
-    "memory": True,
-    "knobs": {"points_per_block": [16], "pe_max_rtol": [1e-2]},
-}
-
-#: the gas-model scan study: n_scan values (the last is the reference), eps values, cases (None: all).
-GAS_STUDY: dict = {
-    "n_scan": [40, 75, 150, 300, 600, 1200, 4800],
-    "eps": {"start": 0.5, "stop": 0.9999, "num": 40, "spacing": "log_d"},
-    "conventions": ["paper"],
-    "cases": None,
-    "phi_range": [1e-3, 0.6],
-    "repeats": 3,
-}
+#: the keys of a study configuration (the ``accuracy:`` section of ``config.yaml``, where the values are)
+STUDY_KEYS = ("phi", "eps", "low_pe", "effect", "reference", "repeats", "memory", "knobs")
+#: the keys of a gas-scan configuration (``accuracy.gas`` of ``config.yaml``)
+GAS_KEYS = ("n_scan", "eps", "conventions", "cases", "phi_range", "repeats")
 
 _SPECIAL = {"grid_m", "q_cutoff"}
 
 
-def _config(config: Mapping | None, base: Mapping) -> dict:
-    cfg = copy.deepcopy(dict(base))
-    cfg.update(copy.deepcopy(dict(config or {})))
-    return cfg
+def _config(config: Mapping, keys) -> dict:
+    """A copy of a study configuration; ValueError naming the keys it lacks (the defaults are in
+    ``config.yaml`` only)."""
+    missing = [k for k in keys if k not in (config or {})]
+    if missing:
+        raise ValueError(f"accuracy study settings lack {missing} (see the accuracy: section of config.yaml)")
+    return copy.deepcopy(dict(config))
 
 
 def _reference_knobs(cfg: Mapping, table=None) -> dict:

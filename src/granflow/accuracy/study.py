@@ -12,7 +12,7 @@ import numpy as np
 import xarray as xr
 
 from ..presets import KNOBS, PRESETS, q_cutoff, resolve
-from .measurement import (REGIMES, STUDY, _attrs, _cfg_attrs, _config, _coords, _errors, _knob_value, _measure,
+from .measurement import (REGIMES, STUDY_KEYS, _attrs, _cfg_attrs, _config, _coords, _errors, _knob_value, _measure,
                           _measurements_dataset, _reference_knobs, _warm_up, knob_setting)
 
 __all__ = ["reference_run", "study", "combine", "named_settings", "evaluate_settings", "presets_dataset"]
@@ -20,9 +20,9 @@ __all__ = ["reference_run", "study", "combine", "named_settings", "evaluate_sett
 log = logging.getLogger("granflow.accuracy")
 
 
-def reference_run(config: Mapping | None = None, table=None) -> xr.Dataset:
+def reference_run(config: Mapping, table=None) -> xr.Dataset:
     """The reference setting of a study configuration evaluated at its hard points (dims regime, phi, eps)."""
-    cfg = _config(config, STUDY)
+    cfg = _config(config, STUDY_KEYS)
     ref = _reference_knobs(cfg, table)
     _warm_up()
     log.info("accuracy: reference %s", ref)
@@ -30,14 +30,14 @@ def reference_run(config: Mapping | None = None, table=None) -> xr.Dataset:
     return _measurements_dataset(m, cfg, ref)
 
 
-def study(config: Mapping | None = None, knobs: Sequence[str] | None = None, reference: xr.Dataset | None = None,
+def study(config: Mapping, knobs: Sequence[str] | None = None, reference: xr.Dataset | None = None,
           table=None) -> xr.Dataset:
     """One-knob-at-a-time accuracy study against the reference setting.
 
     Parameters
     ----------
-    config : mapping, optional
-        Keys of :data:`STUDY` to replace (``phi``, ``eps``, ``low_pe``, ``effect``, ``reference`` (a
+    config : mapping
+        The study settings (``accuracy:`` of ``config.yaml``: ``phi``, ``eps``, ``low_pe``, ``effect``, ``reference`` (a
         preset name or knob mapping), ``repeats``, ``memory``, ``knobs``: ``{knob: [values]}``).
     knobs : sequence of str, optional
         Only these knobs of the configuration (to split the study over jobs; :func:`combine` joins).
@@ -55,7 +55,7 @@ def study(config: Mapping | None = None, knobs: Sequence[str] | None = None, ref
         setting; NaN padding), ``is_reference``; the reference results as ``*_ref``.  Each knob's
         settings are its values plus the reference value, sorted.
     """
-    cfg = _config(config, STUDY)
+    cfg = _config(config, STUDY_KEYS)
     ref_knobs = _reference_knobs(cfg, table)
     if reference is None:
         reference = reference_run(cfg, table)
@@ -176,14 +176,14 @@ def named_settings(entries: Sequence, table=None) -> dict:
     return out
 
 
-def evaluate_settings(settings: Mapping[str, Mapping | str], reference: xr.Dataset, config: Mapping | None = None,
+def evaluate_settings(settings: Mapping[str, Mapping | str], reference: xr.Dataset, config: Mapping,
                       table=None) -> xr.Dataset:
     """Named complete settings (preset names or knob mappings) measured against a reference.
 
     ``reference`` is a :func:`reference_run` or a :func:`study` dataset (its ``*_ref`` variables).
     Returns dims ``(name, regime, phi, eps)`` with the study's variables and summaries.
     """
-    cfg = _config(config, STUDY)
+    cfg = _config(config, STUDY_KEYS)
     if "mu_ref" in reference:
         reference = xr.Dataset({k: reference[f"{k}_ref"] for k in ("mu", "pressure", "pe_max", "wall_time")})
     names, parts = list(settings), []

@@ -59,14 +59,13 @@ below which log Pe has no more digits).  The solver tolerances ``rtol``/``atol``
 
 from __future__ import annotations
 
-import math
 import numbers
 from dataclasses import dataclass
 from typing import Mapping
 
 import numpy as np
 
-from .errors import InputError, OptionError, check_choice
+from .errors import InputError, OptionError, _show, check_choice, real_values
 from .knob_checks import PE_MAX_RTOL_RANGE, check_in_range, check_knobs
 from .hard_spheres import PHI_CLOSE_PACKED, PHI_RCP
 from .registry import GAS_MODELS
@@ -107,51 +106,6 @@ DOMAINS: dict[str, Domain] = {
     "gitt": Domain("gitt", pe="required", closures="Percus-Yevick S(q), Clisby-McCoy or Carnahan-Starling chi",
                    note="extrapolated past 0.64 the Bagnold mu grows to 10.6 at phi = 0.74 (eps = 0.85): the closures past jamming"),
 }
-
-
-def _show(name: str, arr: np.ndarray, bad: np.ndarray | None = None) -> str:
-    """``name = value`` (scalar) or ``name = [v1, v2, ...] (k of n values)`` for the offending values."""
-    if arr.ndim == 0:
-        return f"{name} = {arr.item()!r}"
-    picked = arr[bad] if bad is not None else arr
-    shown = ", ".join(repr(float(v)) for v in picked[:4]) + (", ..." if picked.size > 4 else "")
-    return f"{name} = [{shown}] ({picked.size} of {arr.size} values)"
-
-
-def real_values(name: str, value) -> np.ndarray:
-    """``value`` as a float array of ndim <= 1 that is non-empty and finite, else :class:`InputError`.
-
-    Strings (also ``"0.3"``), bytes, booleans, complex numbers, ``None`` and nested sequences are
-    refused rather than converted.
-    """
-    if value is None:
-        raise InputError(f"{name} is required")
-    if isinstance(value, (str, bytes)):
-        raise InputError(f"{name} must be a number or a 1-d array of numbers, got the string {value!r}")
-    if isinstance(value, (bool, np.bool_)):
-        raise InputError(f"{name} must be a number, got the bool {value!r}")
-    try:
-        arr = np.asarray(value)
-    except (ValueError, TypeError) as exc:  # ragged sequences
-        raise InputError(f"{name} must be a number or a 1-d array of numbers, got {value!r} ({exc})") from None
-    kind = arr.dtype.kind
-    if kind in "US":
-        raise InputError(f"{name} must be numbers, got strings {arr.tolist()!r}")
-    if kind == "b":
-        raise InputError(f"{name} must be numbers, got booleans {arr.tolist()!r}")
-    if kind == "c":
-        raise InputError(f"{name} must be real, got {arr.tolist()!r}")
-    if kind not in "iuf":
-        raise InputError(f"{name} must be a number or a 1-d array of numbers, got {value!r}")
-    if arr.ndim > 1:
-        raise InputError(f"{name} must be a scalar or a 1-d array, got shape {arr.shape}")
-    if arr.size == 0:
-        raise InputError(f"{name} is empty: give at least one value")
-    arr = arr.astype(float)
-    bad = ~np.isfinite(arr)
-    if bad.any():
-        raise InputError(f"{name} must be finite, got {_show(name, arr, bad)}")
-    return arr
 
 
 def check_flag(name: str, value) -> bool:

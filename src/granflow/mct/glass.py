@@ -288,7 +288,7 @@ def glass_transition(eps: float = 1.0, grid="standard", lo: float = 0.40, hi: fl
         bracket), ``phi_c_lo``/``phi_c_hi`` (bracket), ``f_c_peak`` (f_c at the S(q) maximum), ``q_peak``,
         ``eps``, ``M``, ``dq``, ``q_max``, ``bisections``, ``resolved`` (bracket reached xtol).
     """
-    from ..domain import real_values
+    from ..errors import real_values
 
     eps = real_values("eps", eps)
     if eps.ndim or not 0.0 <= float(eps) <= 1.0:

@@ -92,18 +92,18 @@ CONFIG_REFUSED = [
     ("mct points per block", "mct: {accuracy: {points_per_block: 18}}", ["points_per_block", "18"]),
     # dem
     ("dem steps_per_contact 2", "dem: {protocol: {steps_per_contact: 2}}", ["steps_per_contact", "2"]),
-    ("dem steps_per_contact 12", "dem: {protocol: {steps_per_contact: 12}}", ["dem (box ", "steps_per_contact = 12"]),
-    ("dem kn 10", "dem: {protocol: {kn: 10}}", ["dem (box ", "kn = 10"]),
-    ("dem kn 100", "dem: {protocol: {kn: 100}}", ["dem (box ", "kn = 100"]),
-    ("dem box 3", "dem: {box: 3}", ["dem (box 3", "box = 3"]),
-    ("dem box 4.9", "dem: {box: 4.9}", ["dem (box 4.9", "box = 4.9"]),
-    ("dem box 5 dilute", "dem: {box: 5.0, phi: [0.05, 0.3]}", ["dem (box 5", "box = 5.0", "12 spheres"]),
+    ("dem steps_per_contact 12", "dem: {protocol: {steps_per_contact: 12}}", ["dem.protocol", "steps_per_contact = 12"]),
+    ("dem kn 10", "dem: {protocol: {kn: 10}}", ["dem.protocol", "kn = 10"]),
+    ("dem kn 100", "dem: {protocol: {kn: 100}}", ["dem.protocol", "kn = 100"]),
+    ("dem box 3", "dem: {box: 3}", ["dem.protocol", "box = 3"]),
+    ("dem box 4.9", "dem: {box: 4.9}", ["dem.protocol", "box = 4.9"]),
+    ("dem box 5 dilute", "dem: {box: 5.0, phi: [0.05, 0.3]}", ["dem.protocol", "box = 5.0", "12 spheres"]),
     ("dem eps 1", "dem: {eps: [1.0]}", ["eps", "1.0"]),
     ("dem phi 0.7", "dem: {phi: [0.7]}", ["phi", "0.7"]),
     ("dem insert_phi 0", "dem: {protocol: {insert_phi: 0}}", ["insert_phi", "0"]),
     ("dem n_blocks 0", "dem: {protocol: {n_blocks: 0}}", ["n_blocks", "0"]),
     ("dem seed 0", "dem: {protocol: {seed: 0}}", ["seed", "0"]),
-    ("dem short run", "dem: {protocol: {sample_strain: 1.0}}", ["dem (box ", "chunk_strain", "chunks"]),
+    ("dem short run", "dem: {protocol: {sample_strain: 1.0}}", ["dem.protocol", "chunk_strain", "chunks"]),
     ("dem stiffness factor 1", "dem: {stiffness_factors: [1.0]}", ["stiffness_factors", "1.0"]),
     # gitt
     ("gitt h0 above t_max", "gitt: {accuracy: {h0: 1.0e+11}}", ["h0 = 1e+11", "t_max"]),
@@ -577,10 +577,9 @@ def test_a_good_file_passes_and_a_missing_one_is_named(tmp_path):
 
 
 def _tiny_accuracy():
-    from granflow.gitt.rheology import to_accuracy
-    from granflow.presets import resolve
+    from granflow.gitt.rheology import Accuracy
 
-    return to_accuracy(resolve("draft", {"grid_m": 20, "grid_dq": 2.0, "points_per_block": 16}))[0]
+    return Accuracy.from_preset("draft", {"grid_m": 20, "grid_dq": 2.0, "points_per_block": 16})
 
 
 def _transitions():

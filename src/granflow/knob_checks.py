@@ -2,7 +2,7 @@
 
 A leaf (it imports only :mod:`granflow.errors` and :mod:`granflow.hard_spheres`), so that the solvers (:mod:`granflow.gitt.rheology`,
 :mod:`granflow.mct.model`) and the domain checks (:mod:`granflow.domain`, which re-exports these names)
-refuse the same settings with the same message (docs/domain.md, "Numerical knobs").
+refuse the same settings with the same message (docs/domain.md, "Numerical knobs that do not describe a solve").
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ def check_in_range(name: str, value, low: float, high: float, *, low_open: bool 
 
 def check_knobs(knobs: Mapping, where: str = "") -> None:
     """Refuse accuracy knobs (:data:`granflow.presets.KNOBS` names) that are each valid but do not describe
-    a solve together, or a tolerance outside its sane range (module docstring, "Numerical knobs").
+    a solve together, or a tolerance outside its sane range (module docstring).
 
     ``where`` prefixes the message (e.g. ``"mct.accuracy: "``); the message names the knob and its value.
     """

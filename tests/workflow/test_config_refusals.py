@@ -37,7 +37,7 @@ BROKEN = [
     ("transitions eps past 1", "transitions:\n  eps: {start: 0.5, stop: 1.5, num: 5}\n", ["transitions.eps", "1.5"]),
     ("accuracy phi past random close packing", "accuracy:\n  phi: [0.9]\n", ["accuracy.phi", "0.9"]),
     ("mct elastic_d 5", "mct:\n  elastic_d: 5\n", ["mct.elastic_d", "5"]),
-    ("dem soft spheres", "dem:\n  protocol: {kn: 10}\n", ["dem (box 10", "kn = 10"]),
+    ("dem soft spheres", "dem:\n  protocol: {kn: 10}\n", ["dem.protocol", "kn = 10"]),
     ("gitt h0 above t_max", "gitt:\n  accuracy: {h0: 1.0e+11}\n", ["h0 = 1e+11", "t_max"]),
     ("models eps past 1", "models:\n  maxwell: {eps: [0.5, 1.2]}\n", ["eps", "1.2"]),
     ("presets: an extra preset with h0 above t_max", "presets:\n  mine: {h0: 1.0e+11}\n", ["presets.mine", "h0"]),

@@ -140,6 +140,7 @@ class Accuracy:
         else:
             knobs = {**presets.resolve(name, {k: v for k, v in given.items() if k in presets.KNOBS}),
                      **{k: v for k, v in given.items() if k not in presets.KNOBS}}
+        check_knobs(knobs)  # refused by name before the solver settings refuse them without one
         solver = {k: knobs[k] for k in SolverSettings.__dataclass_fields__ if k in knobs}
         resolution = Resolution(**{k: knobs[k] for k in presets.RESOLUTION_KNOBS if k in knobs})
         rest = {k: v for k, v in options.items() if k not in names and k not in ("grid", "preset")}

@@ -18,6 +18,7 @@
 from __future__ import annotations
 
 import logging
+import numbers
 from dataclasses import dataclass
 from typing import Callable
 
@@ -288,11 +289,9 @@ def glass_transition(eps: float = 1.0, grid="standard", lo: float = 0.40, hi: fl
         bracket), ``phi_c_lo``/``phi_c_hi`` (bracket), ``f_c_peak`` (f_c at the S(q) maximum), ``q_peak``,
         ``eps``, ``M``, ``dq``, ``q_max``, ``bisections``, ``resolved`` (bracket reached xtol).
     """
-    from ..domain import real_values
-
-    eps = real_values("eps", eps)
-    if eps.ndim or not 0.0 <= float(eps) <= 1.0:
-        raise ValueError(f"restitution coefficient eps = {eps.tolist()!r} outside 0 <= eps <= 1 (one number; the "
+    if isinstance(eps, (bool, np.bool_, str, bytes)) or not isinstance(eps, numbers.Real) \
+            or not 0.0 <= float(eps) <= 1.0:
+        raise ValueError(f"restitution coefficient eps = {eps!r} outside 0 <= eps <= 1 (one number; the "
                          "quiescent glass transition exists at the elastic point too)")
     eps = float(eps)
     g = statics.grid_from_name(grid)

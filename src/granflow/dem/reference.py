@@ -56,6 +56,30 @@ def _size_converged(size: xr.Dataset, phi: np.ndarray) -> np.ndarray:
     return out
 
 
+def _extrapolated_at_size_eps(out: xr.Dataset, size: xr.Dataset) -> xr.Dataset:
+    """At the size study's eps, mu, Pe_max, P and T are the 1/N extrapolations (with their errors) wherever
+    at least two boxes were run; the production-box values stay as ``<name>_production``."""
+    eps = float(size["eps"])
+    k = int(np.argmin(np.abs(out["eps"].values - eps)))
+    if abs(float(out["eps"].values[k]) - eps) > 1e-9:
+        return out
+    studied = size["size_studied"].values.astype(bool)
+    for name in ("mu", "pe", "pressure", "temperature"):
+        for suffix in ("", "_err"):
+            var = f"{name}{suffix}"
+            out[f"{var}_production"] = out[var].copy()
+            out[f"{var}_production"].attrs = {**out[var].attrs, "long_name": f"{out[var].attrs.get('long_name', var)}, "
+                                              "production box (before the extrapolation)"}
+            values = out[var].values.copy()
+            for j, p in enumerate(size["phi"].values):
+                i = np.flatnonzero(np.abs(out["phi"].values - p) < 1e-9)
+                if i.size and studied[j]:
+                    values[k, i[0]] = float(size[f"{name}_inf{suffix}"].values[j])
+            out[var] = (out[var].dims, values, {**out[var].attrs, "description": out[var].attrs.get("description", "")
+                                                + f"; at eps = {eps:g} the 1/N extrapolation of the size study where it ran"})
+    return out
+
+
 def build(production: Sequence[xr.Dataset], size: xr.Dataset | None) -> xr.Dataset:
     """The reference from the assembled production datasets (one per eps) and the size study.
 
@@ -70,6 +94,7 @@ def build(production: Sequence[xr.Dataset], size: xr.Dataset | None) -> xr.Datas
     out = xr.concat(parts, dim="eps", join="outer", combine_attrs="drop_conflicts").sortby("eps")
     if size is not None:
         out["size_converged"] = ("phi", _size_converged(size, out.phi.values))
+        out = _extrapolated_at_size_eps(out, size)
         for name in ("mu", "pe"):
             for suffix in ("", "_err"):
                 by_box = size[f"{name}{suffix}"].rename(phi="phi_size")

@@ -1,0 +1,36 @@
+"""The versioned DEM reference: its contract, and a short fresh simulation agreeing with it within errors."""
+
+import numpy as np
+import pytest
+
+from granflow.dem.reference import REFERENCE_VARIABLES, load, path
+from granflow.dem.shear import ShearProtocol, run_shear
+from granflow.dem.steady_state import summarise
+
+
+def test_reference_contract():
+    ref = load()
+    assert path().stat().st_size < 300_000                       # small enough to version
+    assert ref["eps"].values.tolist() == [0.7, 0.85, 0.9, 0.99]
+    assert ref["valid"].dtype == bool and ref["n_particles"].dtype.kind == "i"
+    for name in REFERENCE_VARIABLES:
+        for var in (name, f"{name}_err"):
+            assert ref[var].attrs["units"] and ref[var].attrs["long_name"], var
+    valid = ref["valid"].values
+    assert valid.sum() >= 0.75 * valid.size                     # most states are usable
+    for name in ("mu", "pe", "pressure", "temperature"):
+        assert np.isfinite(ref[name].values[valid]).all() and (ref[f"{name}_err"].values[valid] > 0).all()
+    assert {"mu_by_box", "mu_inf", "size_converged"} <= set(ref.data_vars)
+    assert ref.attrs["regenerate"].startswith("snakemake") and "git_commit" in ref.attrs
+
+
+def test_a_short_fresh_run_agrees_with_the_reference():
+    """phi = 0.3, eps = 0.85 at the production protocol, a quarter of the sample: within 3 combined errors."""
+    ref = load().sel(eps=0.85, phi=0.3)
+    protocol = ShearProtocol(box=float(ref.attrs.get("protocol_box", 10.0)), kn=float(ref.attrs["protocol_kn"]),
+                             transient_strain=4.0, sample_strain=8.0, max_extensions=0, compress_time=5.0,
+                             start_temperature=0.6, seed=2024)
+    fresh = summarise(run_shear(0.3, 0.85, protocol, progress=False), protocol)
+    for name in ("mu", "pe", "pressure"):
+        err = float(np.hypot(fresh[f"{name}_err"], ref[f"{name}_err"]))
+        assert abs(fresh[name] - float(ref[name])) < 3.0 * err, (name, fresh[name], float(ref[name]), err)

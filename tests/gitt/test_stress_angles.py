@@ -30,7 +30,7 @@ import numpy as np
 import pytest
 from scipy.integrate import dblquad
 
-from granflow.gitt import stress
+from granflow.gitt import stress, stress_angles
 from granflow.gitt.switches import Switches
 from granflow.mct import statics
 
@@ -129,8 +129,7 @@ def test_brute_force_is_converged_in_directions_and_wavenumber():
         assert coarse[name] == pytest.approx(fine[name], rel=1e-6), name
 
 
-@pytest.mark.parametrize("strain", [0.1, 0.5, pytest.param(2.0, marks=pytest.mark.xfail(
-    strict=True, reason="the 12 x 24 product rule in (cos theta, azimuth) about z is 27 % off tau at strain 2"))])
+@pytest.mark.parametrize("strain", STRAINS)
 def test_exact_angle_integrands_against_the_brute_force_integral(synthetic, strain):
     t = strain / GAMMADOT
     got = stress.kernel_integrands(fake_run([0.0, t]), EPS, Switches(stress_angles="exact"))
@@ -139,7 +138,7 @@ def test_exact_angle_integrands_against_the_brute_force_integral(synthetic, stra
         # what remains is the code's quadrature: its directions and Phi^2 linear on dq = 0.05 (O(dq^2) ~ 1e-4)
         print(f"strain {strain} {name}: code {got[name][1]:.8e} brute force {ref[name]:.8e} "
               f"rel {got[name][1] / ref[name] - 1:+.2e}")
-        assert got[name][1] == pytest.approx(ref[name], rel=2e-3), name
+        assert got[name][1] == pytest.approx(ref[name], rel=5e-4), name
 
 
 def _limit(strain):
@@ -177,3 +176,14 @@ def test_exact_pressure_slopes_at_vanishing_strain(synthetic):
             assert e[name] / strain / decay == pytest.approx(exact_slope[name], rel=2e-3), name   # + O(gamma^2) relative
             assert i[name] / strain / decay == pytest.approx(iso_slope[name], rel=2e-3), name
             assert abs(exact_slope[name] / iso_slope[name] - 1) > 0.05     # the isotropic slope is not the exact one
+
+
+@pytest.mark.parametrize("strain", [0.0, 0.3, 5.0, 80.0])
+def test_half_sphere_rule_integrates_even_polynomials_exactly(strain):
+    # the code's rule over x > 0, azimuth in [0, pi], stands for the whole sphere: <1>, <x^2>, <x^2 y^2>, <y^4>
+    x, y, w = stress_angles.directions(strain, 8)
+    assert np.sum(w) == pytest.approx(1.0, rel=1e-13)
+    assert np.sum(w * x * x) == pytest.approx(1 / 3, rel=1e-12)
+    assert np.sum(w * x * x * y * y) == pytest.approx(1 / 15, rel=1e-12)
+    assert np.sum(w * y**4) == pytest.approx(1 / 5, rel=1e-12)
+    assert np.all(x > 0) and np.all(w > 0)

@@ -24,6 +24,7 @@ from ..kinetic.sheared_enskog import coefficients
 from ..mct import statics
 from .correlators import ShearedSolve
 from .kernel import advection_factor
+from .stress_angles import DEFAULT_NODES, angular_sums
 from .switches import Switches
 
 __all__ = ["enskog_viscosity", "tau_enskog", "bare_pressure", "kernel_integrals", "kernel_integrands", "KERNEL_TERMS",
@@ -131,53 +132,24 @@ def kernel_integrands(run: ShearedSolve, eps: float, switches: Switches | None =
     }
 
 
-#: angular quadrature of ``stress_angles="exact"``: Gauss-Legendre nodes in cos(theta), midpoints in the azimuth.
-ANGLE_NODES = (12, 24)
-
-
-def _directions(nodes=ANGLE_NODES):
-    """Unit-sphere quadrature: (x, y, weights) with weights summing to 1 (z does not enter)."""
-    u, wu = np.polynomial.legendre.leggauss(nodes[0])
-    az = (np.arange(nodes[1]) + 0.5) * 2.0 * np.pi / nodes[1]
-    sin = np.sqrt(1.0 - u * u)[:, None]
-    x, y = (sin * np.cos(az)).ravel(), (sin * np.sin(az)).ravel()
-    w = np.repeat(wu / (2.0 * nodes[1]), nodes[1])
-    return x, y, w
-
-
-def _exact_angle_integrands(run: ShearedSolve, eps: float, switches: Switches) -> dict[str, np.ndarray]:
+def _exact_angle_integrands(run: ShearedSolve, eps: float, switches: Switches,
+                            angle_nodes: int = DEFAULT_NODES) -> dict[str, np.ndarray]:
     """Integrands of :func:`kernel_integrands` with the exact angular integral (switch ``stress_angles``).
 
     With unit ``k = (x, y, z)``, ``a = |k(-t)|/k = sqrt(1 + 2 gamma x y + gamma^2 x^2)`` and
     ``F = S'(k a) Phi^2_{k a}(t) / a`` (Phi^2 interpolated on the grid at k a as in :func:`_squared_at_advected`):
     ``tau-bar^K`` takes ``15 <x^2 y (y + gamma x) F>`` and both pressure terms ``3 <x (y + gamma x) F>`` in
-    place of the isotropic ``F(sqrt(1 + gamma^2/3))`` (for which these averages are exactly 1 and gamma).
+    place of the isotropic ``F(sqrt(1 + gamma^2/3))`` (for which these averages are exactly 1 and gamma);
+    quadrature and compiled loop in :mod:`.stress_angles` (``angle_nodes`` per panel).
     """
     kern, sol = run.kernel, run.solution
-    q, dq, phi, n = kern.q, kern.grid.dq, kern.phi, kern.n
-    t = sol.t
-    strain = run.gammadot * t
-    s = kern.s
-    ds = statics.structure_factor_derivative(q, phi)
-    x, y, w = _directions()
-    cutoff = q[-1] + 0.5 * dq
-    phi2 = sol.phi * sol.phi
-    v_tau, v_p = np.empty((t.size, q.size)), np.empty((t.size, q.size))
-    for i, g in enumerate(strain):
-        a = np.sqrt(1.0 + 2.0 * g * x * y + (g * x) ** 2)
-        ka = q[:, None] * a[None, :]
-        f = statics.structure_factor_derivative(ka.ravel(), phi).reshape(ka.shape)
-        f *= np.where(ka <= cutoff, np.interp(ka.ravel(), q, phi2[i]).reshape(ka.shape), 0.0) / a[None, :]
-        v_tau[i] = f @ (15.0 * w * x * x * y * (y + g * x))
-        v_p[i] = f @ (3.0 * w * x * (y + g * x))
-    i1 = dq * np.sum((q**4 * ds / s**2)[None, :] * v_tau, axis=1)
-    i1p = dq * np.sum((q**4 * ds / s**2)[None, :] * v_p, axis=1)
-    i2p = dq * np.sum((q**3 * (s * s - s) / s**2)[None, :] * v_p, axis=1)
-    pre = (1.0 + eps) * run.gammadot / (np.pi**2 * n)
+    strain = run.gammadot * sol.t
+    sums = angular_sums(kern.q, kern.grid.dq, kern.phi, kern.s, sol.phi * sol.phi, strain, angle_nodes)
+    pre = (1.0 + eps) * run.gammadot / (np.pi**2 * kern.n)
     # the strain weight of the pressure terms is inside <x (y + gamma x) F>: no extra factor gamma here
-    return {"t": t, "strain": strain, "tau_kernel": pre / 120.0 * i1,
-            "pressure_kernel_1": pre / 72.0 * i1p,
-            "pressure_kernel_2": switches.pressure_sign * pre / 24.0 * i2p}
+    return {"t": sol.t, "strain": strain, "tau_kernel": pre / 120.0 * sums[:, 0],
+            "pressure_kernel_1": pre / 72.0 * sums[:, 1],
+            "pressure_kernel_2": switches.pressure_sign * pre / 24.0 * sums[:, 2]}
 
 
 def kernel_integrals(run: ShearedSolve, eps: float, switches: Switches | None = None) -> dict[str, float]:

@@ -1,0 +1,166 @@
+"""The exact angular integral of the ITT stress tensor (switch ``stress_angles = "exact"``, docs/liquid_gas.md §2.6).
+
+With the unit vector ``(x, y, z)`` of ``k``, the strain ``gamma = gammadot t`` and
+``a = |k(-t)|/k = sqrt(1 + 2 gamma x y + gamma^2 x^2)`` (flow along x, gradient along y), the stress and pressure
+integrands of :func:`granflow.gitt.stress.kernel_integrands` take, per wavenumber ``k`` of the grid,
+
+* ``tau-bar^K``: ``15 <x^2 y (y + gamma x) F_t(k a)>`` for the isotropic ``F_t(k sqrt(1 + gamma^2/3))``;
+* both pressure terms: ``3 <x (y + gamma x) F_t(k a)>`` for the isotropic ``gamma F_t(k sqrt(1 + gamma^2/3))``;
+
+``F_t(p) = S'(p) Phi^2_p(t) / a`` (``Phi^2`` linear between the grid midpoints, its last value up to the cutoff
+``M dq`` and zero beyond, as for the isotropic integrands; docs/numerics.md §4.1).  ``<.>`` is the average over
+the unit sphere.  Units: those of :mod:`granflow.gitt.stress` (sigma = m = T = 1).
+
+Quadrature over the directions (:func:`directions`): polar axis along the flow direction x, because ``a``
+depends on the direction mainly through x (``a ~ gamma |x|`` at large strain, the integrand lives in
+``|x| <~ 1/gamma``): composite Gauss-Legendre in x on the panels ``[0, c1, c2, 1]`` with
+``c1 = min(1/gamma, 1/4)``, ``c2 = min(4/gamma, 1/2)``, ``n`` nodes each, and the trapezoid rule (exponentially
+accurate for a smooth periodic function) with ``2n`` points in the azimuth about x.  The integrand is invariant
+under ``(x, y, z) -> (-x, -y, z)`` and ``z -> -z``, so only ``x > 0`` and the azimuths in ``[0, pi]`` are
+evaluated: ``3 n (n + 1)`` directions, ``n`` = :data:`DEFAULT_NODES` (argument ``nodes``).  On the synthetic
+structure of ``tests/gitt/test_stress_angles.py`` this rule with n = 12 is 1e-5 off at strain 2 and, with
+n = 16, 1e-3 at strain 10, where the former rule (12 Gauss-Legendre nodes in cos(theta) about z x 24 azimuths)
+was 27 % off tau at strain 2 and of no use at 10.  On real solves (``benchmarks/gitt_exact_angles.py``) it
+converges fast in the liquid (phi = 0.40: 1e-4 at n = 8, 2e-5 at n = 12) but slowly and not monotonically in
+the sheared glass (phi = 0.55: errors of a few % in tau^K and P^K1 up to n = 16, 5e-3 at n = 24): there the
+correlator lives to strains 10-50 and ``S'(k a) Phi^2_{k a}`` oscillates over the sphere.
+
+``S'`` is tabulated once per call on a uniform grid of spacing :data:`TABLE_STEP` over ``[0, M dq]`` and read
+linearly (relative error ~ TABLE_STEP^2 |S'''/S'|/8 ~ 1e-5), and so is ``S'(p) Phi^2_p`` per time (Phi^2 linear
+between the midpoints, the product then read linearly on the same fine grid); the loop over times, directions and
+wavenumbers is compiled (numba) and stops along k at the cutoff.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from ..mct import statics
+
+__all__ = ["directions", "angular_sums", "DEFAULT_NODES", "TABLE_STEP"]
+
+#: Gauss-Legendre nodes per panel in x (the knob ``stress_angle_nodes`` of the accuracy presets).
+DEFAULT_NODES = 12
+
+#: spacing of the S'(k) table (sigma^-1).
+TABLE_STEP = 0.01
+
+
+def _rules(strain: np.ndarray, nodes: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(x, y, w)`` of :func:`directions`, shape (T, 3 n (n + 1)), for every strain at once."""
+    g = np.abs(np.atleast_1d(np.asarray(strain, dtype=float)))
+    c1 = np.where(g <= 4.0, 0.25, 1.0 / np.maximum(g, 1e-300))         # panels [0, c1, c2, 1], graded at 1/strain
+    c2 = np.where(g <= 8.0, 0.5, 4.0 / np.maximum(g, 1e-300))
+    lo = np.stack([np.zeros_like(g), c1, c2], axis=1)                   # (T, 3)
+    width = np.diff(np.stack([np.zeros_like(g), c1, c2, np.ones_like(g)], axis=1), axis=1)
+    u, wu = np.polynomial.legendre.leggauss(int(nodes))
+    xs = (lo[:, :, None] + width[:, :, None] * (u + 1) / 2).reshape(g.size, -1)        # (T, 3n)
+    wx = (width[:, :, None] * wu / 2).reshape(g.size, -1)
+    k = np.arange(nodes + 1)
+    psi = k * np.pi / nodes                                             # trapezoid of 2n points on [0, 2 pi), folded
+    wpsi = np.where((k == 0) | (k == nodes), 1.0, 2.0) / (2 * nodes)
+    x = np.repeat(xs, psi.size, axis=1)
+    y = (np.sqrt(1.0 - xs * xs)[:, :, None] * np.cos(psi)).reshape(g.size, -1)
+    w = (wx[:, :, None] * wpsi).reshape(g.size, -1)                    # x in [-1, 1] folded: (wx/2) x 2
+    return x, y, w
+
+
+def directions(strain: float, nodes: int = DEFAULT_NODES) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Directions ``(x, y)`` and weights of the half-sphere rule at ``strain`` (module docstring).
+
+    The weights sum to 1: each node stands for itself and its images under ``(x, y, z) -> (-x, -y, z)`` and
+    ``z -> -z`` (the azimuths 0 and pi are their own images in z).
+    """
+    x, y, w = _rules(np.array([strain]), nodes)
+    return x[0], y[0], w[0]
+
+
+@numba.njit(cache=True)
+def _product_table(dq, phi2_row, table, step, n_fine, out):  # pragma: no cover - compiled
+    """``S'(p) Phi^2_p`` at ``p = (l + 1/2) step``: S' from its table, Phi^2 linear between the midpoints."""
+    m = phi2_row.size
+    for l in range(n_fine):
+        v = (l + 0.5) * step / dq - 0.5
+        if v <= 0.0:
+            f = phi2_row[0]
+        elif v >= m - 1:
+            f = phi2_row[m - 1]
+        else:
+            j = int(v)
+            f = phi2_row[j] + (v - j) * (phi2_row[j + 1] - phi2_row[j])
+        out[l] = table[l] * f
+
+
+@numba.njit(cache=True)
+def _sums(q, dq, cutoff, phi2, strains, xs, ys, ws, table, step, v1, v2):  # pragma: no cover - compiled
+    nt, nd = xs.shape
+    m = q.size
+    n_fine = table.size
+    last = n_fine - 1
+    prod = np.empty(n_fine)
+    out = np.zeros((nt, 3))
+    for i in range(nt):
+        _product_table(dq, phi2[i], table, step, n_fine, prod)
+        g = strains[i]
+        tot_t = 0.0
+        tot_p1 = 0.0
+        tot_p2 = 0.0
+        for j in range(nd):
+            x = xs[i, j]
+            y = ys[i, j]
+            a = np.sqrt(1.0 + 2.0 * g * x * y + g * g * x * x)
+            s1 = 0.0
+            s2 = 0.0
+            for k in range(m):
+                p = q[k] * a
+                if p > cutoff:
+                    break
+                u = p / step - 0.5
+                if u <= 0.0:
+                    gk = prod[0]
+                else:
+                    l = int(u)
+                    gk = prod[last] if l >= last else prod[l] + (u - l) * (prod[l + 1] - prod[l])
+                s1 += v1[k] * gk
+                s2 += v2[k] * gk
+            w = ws[i, j] / a
+            tot_t += w * 15.0 * x * x * y * (y + g * x) * s1
+            tot_p1 += w * 3.0 * x * (y + g * x) * s1
+            tot_p2 += w * 3.0 * x * (y + g * x) * s2
+        out[i, 0] = tot_t
+        out[i, 1] = tot_p1
+        out[i, 2] = tot_p2
+    return out
+
+
+def angular_sums(q: np.ndarray, dq: float, phi: float, s: np.ndarray, phi2: np.ndarray, strain: np.ndarray,
+                 nodes: int = DEFAULT_NODES) -> np.ndarray:
+    """The k-sums of the three integrands with the exact angular average, per time.
+
+    Parameters
+    ----------
+    q, dq : midpoint grid (sigma^-1); phi : packing fraction (for S'); s : S(q) on the grid;
+    phi2 : ``Phi_q(t)^2``, shape (T, M); strain : ``gammadot t``, shape (T,); nodes : per x panel.
+
+    Returns
+    -------
+    ndarray (T, 3)
+        ``dq sum_k k^4 S'(k)/S^2 15 <x^2 y (y + gamma x) F>``, ``dq sum_k k^4 S'(k)/S^2 3 <x (y + gamma x) F>`` and
+        ``dq sum_k k^3 (S^2 - S)/S^2 3 <x (y + gamma x) F>`` (``F`` of the module docstring): the ``I1`` of tau-bar^K
+        and the ``gamma I1``, ``gamma I2`` of the pressure terms of :mod:`granflow.gitt.stress`, each direction with
+        its own ``1/a`` (the isotropic ``1/sqrt(1 + gamma^2/3)``).
+    """
+    q = np.ascontiguousarray(q, dtype=float)
+    cutoff = float(q[-1] + 0.5 * dq)
+    n_table = int(np.ceil(cutoff / TABLE_STEP)) + 1
+    table = np.ascontiguousarray(statics.structure_factor_derivative((np.arange(n_table) + 0.5) * TABLE_STEP, phi),
+                                 dtype=float)
+    ds = statics.structure_factor_derivative(q, phi)
+    v1 = np.ascontiguousarray(q**4 * ds / s**2, dtype=float)
+    v2 = np.ascontiguousarray(q**3 * (s * s - s) / s**2, dtype=float)
+    strain = np.ascontiguousarray(strain, dtype=float)
+    xs, ys, ws = (np.ascontiguousarray(r) for r in _rules(strain, nodes))
+    out = _sums(q, float(dq), cutoff, np.ascontiguousarray(phi2, dtype=float), strain, xs, ys, ws, table,
+                TABLE_STEP, v1, v2)
+    return dq * out

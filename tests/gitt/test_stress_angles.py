@@ -135,10 +135,11 @@ def test_exact_angle_integrands_against_the_brute_force_integral(synthetic, stra
     got = stress.kernel_integrands(fake_run([0.0, t]), EPS, Switches(stress_angles="exact"))
     ref = brute_force(strain, t)
     for name in stress.KERNEL_TERMS:
-        # what remains is the code's quadrature: its directions and Phi^2 linear on dq = 0.05 (O(dq^2) ~ 1e-4)
+        # what remains is the code's quadrature: its directions (7e-4 at strain 2 with the default 8 nodes per
+        # panel, 1e-5 with 12) and Phi^2 linear on dq = 0.05 (O(dq^2) ~ 1e-4)
         print(f"strain {strain} {name}: code {got[name][1]:.8e} brute force {ref[name]:.8e} "
               f"rel {got[name][1] / ref[name] - 1:+.2e}")
-        assert got[name][1] == pytest.approx(ref[name], rel=5e-4), name
+        assert got[name][1] == pytest.approx(ref[name], rel=5e-4 if strain < 1 else 2e-3), name
 
 
 def _limit(strain):

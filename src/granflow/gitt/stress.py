@@ -24,7 +24,7 @@ from ..kinetic.sheared_enskog import coefficients
 from ..mct import statics
 from .correlators import ShearedSolve
 from .kernel import advection_factor
-from .stress_angles import DEFAULT_NODES, angular_sums
+from . import stress_angles
 from .switches import Switches
 
 __all__ = ["enskog_viscosity", "tau_enskog", "bare_pressure", "kernel_integrals", "kernel_integrands", "KERNEL_TERMS",
@@ -133,18 +133,20 @@ def kernel_integrands(run: ShearedSolve, eps: float, switches: Switches | None =
 
 
 def _exact_angle_integrands(run: ShearedSolve, eps: float, switches: Switches,
-                            angle_nodes: int = DEFAULT_NODES) -> dict[str, np.ndarray]:
+                            angle_nodes: int | None = None) -> dict[str, np.ndarray]:
     """Integrands of :func:`kernel_integrands` with the exact angular integral (switch ``stress_angles``).
 
     With unit ``k = (x, y, z)``, ``a = |k(-t)|/k = sqrt(1 + 2 gamma x y + gamma^2 x^2)`` and
     ``F = S'(k a) Phi^2_{k a}(t) / a`` (Phi^2 interpolated on the grid at k a as in :func:`_squared_at_advected`):
     ``tau-bar^K`` takes ``15 <x^2 y (y + gamma x) F>`` and both pressure terms ``3 <x (y + gamma x) F>`` in
     place of the isotropic ``F(sqrt(1 + gamma^2/3))`` (for which these averages are exactly 1 and gamma);
-    quadrature and compiled loop in :mod:`.stress_angles` (``angle_nodes`` per panel).
+    quadrature and compiled loop in :mod:`.stress_angles` (``angle_nodes`` per panel, default
+    :data:`.stress_angles.DEFAULT_NODES` read at the call).
     """
     kern, sol = run.kernel, run.solution
     strain = run.gammadot * sol.t
-    sums = angular_sums(kern.q, kern.grid.dq, kern.phi, kern.s, sol.phi * sol.phi, strain, angle_nodes)
+    sums = stress_angles.angular_sums(kern.q, kern.grid.dq, kern.phi, kern.s, sol.phi * sol.phi, strain,
+                                      angle_nodes or stress_angles.DEFAULT_NODES)
     pre = (1.0 + eps) * run.gammadot / (np.pi**2 * kern.n)
     # the strain weight of the pressure terms is inside <x (y + gamma x) F>: no extra factor gamma here
     return {"t": sol.t, "strain": strain, "tau_kernel": pre / 120.0 * sums[:, 0],

@@ -41,7 +41,7 @@ from ..mct import statics
 __all__ = ["directions", "angular_sums", "DEFAULT_NODES", "TABLE_STEP"]
 
 #: Gauss-Legendre nodes per panel in x (the knob ``stress_angle_nodes`` of the accuracy presets).
-DEFAULT_NODES = 12
+DEFAULT_NODES = 8
 
 #: spacing of the S'(k) table (sigma^-1).
 TABLE_STEP = 0.01

@@ -1,0 +1,77 @@
+"""Benchmark: a Bagnold point with the exact angular integral (``stress_angles = "exact"``) against the printed one.
+
+Times are CPU seconds of this process (``time.process_time``; the solver and the angular loop are single-threaded),
+so that a busy machine does not inflate them.  ``ratio``: the median CPU time of the Bagnold search with ``stress_angles = "exact"`` over the median of the
+printed search at the same (phi, eps), both measured in this run (target: <= 2 at the ``standard`` preset).
+``--nodes``: the angular-node convergence, the Bagnold mu, P and Pe_max with ``n`` Gauss-Legendre nodes per x
+panel of :mod:`granflow.gitt.stress_angles` (``3 n (n + 1)`` directions) against ``n = --reference-nodes``, and
+the median time of the search.
+
+Run: ``nice -n 10 python benchmarks/gitt_exact_angles.py [--repeats 3] [--preset standard] [--nodes 6 8 12 16 24]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+from granflow.gitt import stress_angles
+from granflow.gitt.bagnold import bagnold_point
+from granflow.gitt.rheology import Accuracy, point, to_accuracy
+from granflow.gitt.switches import Switches
+from granflow.presets import resolve
+
+POINTS = [(0.3, 0.85), (0.4, 0.85), (0.5, 0.85), (0.55, 0.85)]
+EXACT = Switches(stress_angles="exact")
+
+
+def _timed(repeats, fn):
+    walls, out = [], None
+    for _ in range(repeats):
+        start = time.process_time()
+        out = fn()
+        walls.append(time.process_time() - start)
+    return statistics.median(walls), out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--preset", default=None, help="accuracy preset (default: granflow.presets.DEFAULT_PRESET)")
+    parser.add_argument("--nodes", type=int, nargs="*", default=[], help="angular nodes per panel to compare")
+    parser.add_argument("--reference-nodes", type=int, default=32)
+    parser.add_argument("--phi", type=float, nargs="*", default=None)
+    args = parser.parse_args()
+    accuracy, rtol = (to_accuracy(resolve(args.preset)) if args.preset else (Accuracy(), None))
+    points = [(p, 0.85) for p in args.phi] if args.phi else POINTS
+    point(0.3, 0.85, 0.05, switches=EXACT)  # warm-up (numba cache, imports)
+    print(f"nodes per panel {stress_angles.DEFAULT_NODES} (default)")
+    print(f"{'phi':>5} {'eps':>5} {'mu printed':>10} {'mu exact':>9} {'solves p/e':>10} {'printed s':>9} {'exact s':>8} {'ratio':>6}")
+    for phi, eps in points:
+        wp, rp = _timed(args.repeats, lambda: bagnold_point(phi, eps, accuracy=accuracy, rtol=rtol))
+        we, re_ = _timed(args.repeats, lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy, rtol=rtol))
+        print(f"{phi:5.2f} {eps:5.2f} {rp['mu']:10.4g} {re_['mu']:9.4g} {rp['n_solves']:4d}/{re_['n_solves']:<5d} "
+              f"{wp:9.2f} {we:8.2f} {we / wp:6.2f}", flush=True)
+    if not args.nodes:
+        return
+    default = stress_angles.DEFAULT_NODES
+    print(f"\nangular-node convergence against n = {args.reference_nodes} (relative errors; time: median CPU s of the Bagnold search)")
+    print(f"{'phi':>5} {'n':>3} {'dirs':>5} {'mu':>9} {'P':>9} {'Pe_max':>9} {'tau_K':>9} {'s':>7}")
+    try:
+        for phi, eps in points:
+            stress_angles.DEFAULT_NODES = args.reference_nodes
+            ref = bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy, rtol=rtol)
+            for n in args.nodes:
+                stress_angles.DEFAULT_NODES = n
+                wall, got = _timed(args.repeats, lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy,
+                                                                       rtol=rtol))
+                err = {k: got[k] / ref[k] - 1 for k in ("mu", "pressure", "pe_max", "tau_kernel")}
+                print(f"{phi:5.2f} {n:3d} {3 * n * (n + 1):5d} {err['mu']:+9.1e} {err['pressure']:+9.1e} "
+                      f"{err['pe_max']:+9.1e} {err['tau_kernel']:+9.1e} {wall:7.2f}", flush=True)
+    finally:
+        stress_angles.DEFAULT_NODES = default
+
+
+if __name__ == "__main__":
+    main()

@@ -92,7 +92,7 @@ def _product_table(dq, phi2_row, table, step, n_fine, out):  # pragma: no cover 
         out[l] = table[l] * f
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath=True)
 def _sums(q, dq, cutoff, phi2, strains, xs, ys, ws, table, step, v1, v2):  # pragma: no cover - compiled
     nt, nd = xs.shape
     m = q.size
@@ -110,18 +110,17 @@ def _sums(q, dq, cutoff, phi2, strains, xs, ys, ws, table, step, v1, v2):  # pra
             x = xs[i, j]
             y = ys[i, j]
             a = np.sqrt(1.0 + 2.0 * g * x * y + g * g * x * x)
+            # the wavenumbers with k a inside the cutoff: q ascending, so a prefix of the grid
+            top = min(m, int((cutoff / a) / dq + 0.5) + 1)
+            while top > 0 and q[top - 1] * a > cutoff:
+                top -= 1
             s1 = 0.0
             s2 = 0.0
-            for k in range(m):
-                p = q[k] * a
-                if p > cutoff:
-                    break
-                u = p / step - 0.5
-                if u <= 0.0:
-                    gk = prod[0]
-                else:
-                    l = int(u)
-                    gk = prod[last] if l >= last else prod[l] + (u - l) * (prod[l + 1] - prod[l])
+            for k in range(top):
+                u = q[k] * a / step - 0.5
+                l = min(max(int(u), 0), last - 1)
+                r = min(max(u - l, 0.0), 1.0)
+                gk = prod[l] + r * (prod[l + 1] - prod[l])
                 s1 += v1[k] * gk
                 s2 += v2[k] * gk
             w = ws[i, j] / a

@@ -7,7 +7,8 @@ printed search at the same (phi, eps), both measured in this run (target: <= 2 a
 panel of :mod:`granflow.gitt.stress_angles` (``3 n (n + 1)`` directions) against ``n = --reference-nodes``, and
 the median time of the search.
 
-Run: ``nice -n 10 python benchmarks/gitt_exact_angles.py [--repeats 3] [--preset standard] [--nodes 6 8 12 16 24]``.
+Run: ``nice -n 10 python benchmarks/gitt_exact_angles.py [--repeats 3] [--preset standard] [--nodes 4 6 8 12 16 24]
+[--reference-nodes 32] [--phi 0.4 0.55]``.
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ def main() -> None:
     parser.add_argument("--preset", default=None, help="accuracy preset (default: granflow.presets.DEFAULT_PRESET)")
     parser.add_argument("--nodes", type=int, nargs="*", default=[], help="angular nodes per panel to compare")
     parser.add_argument("--reference-nodes", type=int, default=32)
+    parser.add_argument("--node-repeats", type=int, default=1, help="repeats of each search of the node table")
     parser.add_argument("--phi", type=float, nargs="*", default=None)
     args = parser.parse_args()
     accuracy, rtol = (to_accuracy(resolve(args.preset)) if args.preset else (Accuracy(), None))
@@ -64,7 +66,7 @@ def main() -> None:
             ref = bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy, rtol=rtol)
             for n in args.nodes:
                 stress_angles.DEFAULT_NODES = n
-                wall, got = _timed(args.repeats, lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy,
+                wall, got = _timed(args.node_repeats, lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy,
                                                                        rtol=rtol))
                 err = {k: got[k] / ref[k] - 1 for k in ("mu", "pressure", "pe_max", "tau_kernel")}
                 print(f"{phi:5.2f} {n:3d} {3 * n * (n + 1):5d} {err['mu']:+9.1e} {err['pressure']:+9.1e} "

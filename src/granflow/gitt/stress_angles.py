@@ -26,7 +26,7 @@ the sheared glass (phi = 0.55: errors of a few % in tau^K and P^K1 up to n = 16,
 correlator lives to strains 10-50 and ``S'(k a) Phi^2_{k a}`` oscillates over the sphere.
 
 ``S'`` is tabulated once per call on a uniform grid of spacing :data:`TABLE_STEP` over ``[0, M dq]`` and read
-linearly (relative error ~ TABLE_STEP^2 |S'''/S'|/8 ~ 1e-5), and so is ``S'(p) Phi^2_p`` per time (Phi^2 linear
+linearly (relative error ~ ``TABLE_STEP^2 |S'''/S'| / 8`` ~ 1e-5), and so is ``S'(p) Phi^2_p`` per time (Phi^2 linear
 between the midpoints, the product then read linearly on the same fine grid); the loop over times, directions and
 wavenumbers is compiled (numba) and stops along k at the cutoff.
 """

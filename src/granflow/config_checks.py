@@ -173,7 +173,7 @@ def _check_accuracy(config: Mapping) -> None:
     from .pipeline.checks import _module_names
 
     table = config.get("presets") or None
-    study_keys = set(_module_names("granflow.accuracy.measurement", "STUDY") or ())
+    study_keys = set(_module_names("granflow.accuracy.measurement", "STUDY_KEYS") or ())
     allowed = study_keys | {"parts", "presets_compared", "gas"}
     unknown = sorted(set(acc) - allowed)
     if study_keys and unknown:
@@ -225,7 +225,7 @@ def _check_accuracy(config: Mapping) -> None:
             raise ValueError(f"config accuracy.presets_compared: {entry!r} is neither a preset name nor "
                              "{name: {preset: ..., knob: value}}")
     gas = acc.get("gas") or {}
-    gas_keys = set(_module_names("granflow.accuracy.measurement", "GAS_STUDY") or ())
+    gas_keys = set(_module_names("granflow.accuracy.measurement", "GAS_KEYS") or ())
     if gas_keys and set(gas) - gas_keys:
         raise ValueError(f"config accuracy.gas: unknown key(s) {sorted(set(gas) - gas_keys)}; it takes {sorted(gas_keys)}")
     for n in gas.get("n_scan", []):

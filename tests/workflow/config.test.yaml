@@ -16,6 +16,10 @@ scenes:
   figPhig: {phi: [0.1, 0.3]}
   figMu85: {phi: [0.2, 0.4, 0.55]}
   figMu99: {phi: [0.2, 0.4, 0.55]}
+  figMu85_consistent: {phi: [0.2, 0.4, 0.55]}
+  figMu99_consistent: {phi: [0.2, 0.4, 0.55]}
+  figPeMax85: {phi: [0.2, 0.4, 0.55]}
+  figPeMax85_consistent: {phi: [0.2, 0.4, 0.55]}
   figMuSto: {phi: [0.05, 0.2]}
   figPeSto: {phi: [0.05, 0.2]}
   figPeMath: {phi: [0.05, 0.2]}

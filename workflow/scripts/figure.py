@@ -2,8 +2,10 @@
 
 from granflow.io import check_inputs
 from granflow.plotting.figure import render_datasets, render_scene
+from granflow.progress import configure_logging
 
 smk = snakemake  # noqa: F821 (injected by the script directive)
+configure_logging(smk.log[0], "figure")  # the refusal of a corrupt input reaches the job's log with its traceback
 check_inputs(smk.input)  # a corrupt input is named and moved aside: the next run rebuilds it
 outputs = [smk.output.png, smk.output.pdf]
 if smk.params.get("scene"):

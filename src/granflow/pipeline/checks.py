@@ -8,6 +8,8 @@ from the models' sources (:func:`_module_names`): the models are not imported at
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import functools
 from typing import Mapping
 
@@ -51,7 +53,12 @@ def _module_names(module: str, name: str) -> tuple[str, ...] | None:
     import ast
     import importlib.util
 
-    path = importlib.util.find_spec(module).origin
+    # the file from the package directory: find_spec of a submodule would import its parent packages
+    root = Path(importlib.util.find_spec("granflow").origin).parent
+    parts = module.split(".")[1:]
+    path = root.joinpath(*parts).with_suffix(".py")
+    if not path.exists():
+        path = root.joinpath(*parts, "__init__.py")
     tree = ast.parse(open(path, encoding="utf-8").read())
     for node in tree.body:
         target = node.targets[0] if isinstance(node, ast.Assign) else getattr(node, "target", None)

@@ -20,7 +20,7 @@ from collections.abc import Mapping
 import numpy as np
 import xarray as xr
 
-from .dem.comparison import extrema
+from .dem.comparison import at_eps, extrema
 from .gitt.bagnold import pe_max_enskog
 
 __all__ = ["judge_with_grains", "GRAIN_CHECKS"]
@@ -29,18 +29,14 @@ _NOT_JUDGED = (np.nan, "-", "")
 
 
 def _eps(ref: xr.Dataset, eps: float) -> xr.Dataset | None:
-    match = np.flatnonzero(np.abs(ref["eps"].values - eps) < 1e-9)
-    if not match.size:
-        return None
-    one = ref.isel(eps=int(match[0]))
-    return one.where(one["valid"].astype(bool), drop=True)
+    """The valid states of one eps (exactly that eps), or None."""
+    one = at_eps(ref, eps)
+    return None if one is None else one.where(one["valid"].astype(bool), drop=True)
 
 
 def _extrema(ref, eps):
     one = _eps(ref, eps)
-    if one is None or one.sizes["phi"] < 3:
-        return None
-    return extrema(one[["mu", "mu_err"]].assign(homogeneous=one["valid"], steady=one["valid"]))
+    return None if one is None or one.sizes["phi"] < 3 else extrema(one)
 
 
 def _maximum_near_040(eps_values):

@@ -26,7 +26,7 @@ from ..extrema import locate_maximum
 from ..hard_spheres import chi_cs
 from ..io import read_dataset
 
-__all__ = ["REGIMES", "model_curves", "extrema", "model_distance", "comparison_table"]
+__all__ = ["REGIMES", "at_eps", "model_curves", "extrema", "model_distance", "comparison_table"]
 
 #: phi ranges [lo, hi) of the regimes compared.
 REGIMES = {"gas": (0.0, 0.2), "dense_gas": (0.2, 0.4), "liquid": (0.4, 0.64)}
@@ -43,7 +43,7 @@ def _gas_pe(model: str, ds: xr.Dataset) -> xr.DataArray:
     return np.sqrt(np.pi) / (24.0 * phi * chi_cs(phi) * np.sqrt(ds["temperature"]))
 
 
-def _at_eps(ds: xr.Dataset, eps: float) -> xr.Dataset | None:
+def at_eps(ds: xr.Dataset, eps: float) -> xr.Dataset | None:
     """``ds`` at exactly this eps (to 1e-9), or None when the dataset does not hold it."""
     match = np.flatnonzero(np.abs(np.atleast_1d(ds["eps"].values) - eps) < 1e-9)
     return ds.isel(eps=int(match[0])) if match.size else None
@@ -61,7 +61,7 @@ def model_curves(paths: Mapping[str, str], eps: float) -> dict[str, xr.Dataset]:
     for model, variant in _GAS.items():
         if model not in paths:
             continue
-        ds = _at_eps(read_dataset(paths[model]), eps)
+        ds = at_eps(read_dataset(paths[model]), eps)
         if ds is None:
             continue
         ds = ds.sel(variant=variant)
@@ -69,10 +69,10 @@ def model_curves(paths: Mapping[str, str], eps: float) -> dict[str, xr.Dataset]:
             one = ds.sel(convention=convention)
             curves[f"{model} ({convention})"] = xr.Dataset({"mu": one["mu"], "pe": _gas_pe(model, one)})
     for key, name in (("gitt", "GITT (reproduction)"), ("gitt_consistent", "GITT (consistent, kappa = 3/2)")):
-        if key in paths and (ds := _at_eps(read_dataset(paths[key]), eps)) is not None:
+        if key in paths and (ds := at_eps(read_dataset(paths[key]), eps)) is not None:
             ok = ds["converged"].astype(bool)
             curves[name] = xr.Dataset({"mu": ds["mu"].where(ok), "pe": ds["pe_max"].where(ok)})
-    if "reconstructions" in paths and (ds := _at_eps(read_dataset(paths["reconstructions"]), eps)) is not None:
+    if "reconstructions" in paths and (ds := at_eps(read_dataset(paths["reconstructions"]), eps)) is not None:
         for name in ds["reconstruction"].values:
             if name == "printed" and "gitt" in paths:
                 continue                        # the reproduction setting itself, already drawn as such
@@ -82,12 +82,15 @@ def model_curves(paths: Mapping[str, str], eps: float) -> dict[str, xr.Dataset]:
 
 
 def _good(dem: xr.Dataset) -> xr.Dataset:
-    ok = dem["homogeneous"].astype(bool) & dem["steady"].astype(bool)
+    """The states a verdict uses: ``valid`` where the dataset has it (the reference: steady, homogeneous,
+    size-converged), else homogeneous and steady; missing flags (NaN padding) count as not usable."""
+    ok = dem["valid"].fillna(False).astype(bool) if "valid" in dem else \
+        dem["homogeneous"].fillna(False).astype(bool) & dem["steady"].fillna(False).astype(bool)
     return dem.where(ok, drop=True)
 
 
 def extrema(dem: xr.Dataset) -> dict[str, dict]:
-    """Interior extrema of mu(phi) over the homogeneous steady runs (one eps).
+    """Interior extrema of mu(phi) over the usable states (one eps; :func:`_good`).
 
     The maximum is the highest interior local maximum (:func:`granflow.analysis.liquid_gas.locate_maximum`,
     the finder of the GITT liquid-gas maximum, refined by a parabola), the minimum the lowest interior

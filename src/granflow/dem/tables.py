@@ -58,7 +58,7 @@ def _extrema_lines(one: xr.Dataset) -> list[str]:
     good = one.where(one["valid"].astype(bool), drop=True)
     if good.sizes["phi"] < 3:
         return ["- fewer than three valid states: no extrema"]
-    found = extrema(good[["mu", "mu_err"]].assign(homogeneous=good["valid"], steady=good["valid"]))
+    found = extrema(good)
     lines = []
     for kind in ("maximum", "minimum"):
         f = found[kind]
@@ -101,8 +101,7 @@ def size_extrema(ref: xr.Dataset) -> dict[str, dict]:
     out = {}
     for name, (m, e) in curves.items():
         good = np.isfinite(m) & np.isfinite(e)
-        data = xr.Dataset({"mu": ("phi", m[good]), "mu_err": ("phi", e[good]),
-                           "homogeneous": ("phi", np.ones(good.sum(), bool)), "steady": ("phi", np.ones(good.sum(), bool))},
+        data = xr.Dataset({"mu": ("phi", m[good]), "mu_err": ("phi", e[good]), "valid": ("phi", np.ones(good.sum(), bool))},
                           coords={"phi": phi[pick][good]})
         out[name] = extrema(data) if data.sizes["phi"] >= 3 else None
     return out
@@ -143,7 +142,7 @@ def summary(ref: xr.Dataset) -> str:
         if n < 3:
             lines.append(f"| {float(eps):g} | {n} | - | - | - | - |")
             continue
-        found = extrema(good[["mu", "mu_err"]].assign(homogeneous=good["valid"], steady=good["valid"]))
+        found = extrema(good)
         cells = []
         for kind in ("maximum", "minimum"):
             f = found[kind]

@@ -23,9 +23,9 @@ def _reference():
 
 
 def _at_eps(eps: float):
-    ref = _reference()
-    match = np.flatnonzero(np.abs(ref["eps"].values - eps) < 1e-9)
-    return ref.isel(eps=int(match[0])) if match.size else None
+    from ..dem.comparison import at_eps
+
+    return at_eps(_reference(), eps)
 
 
 def draw_grains(ax, eps: float, variable: str, color: str = "k", phi_range=None, label: str | None = GRAINS_LABEL) -> bool:
@@ -71,9 +71,7 @@ def grain_extrema(eps: float) -> dict | None:
         return None
     from ..dem.comparison import extrema
 
-    good = ref[["mu", "mu_err", "valid"]]
-    good = good.assign(homogeneous=good["valid"], steady=good["valid"])
-    return extrema(good)
+    return extrema(ref)
 
 
 def draw_grain_transitions(ax, kinds=("maximum", "minimum")) -> None:

@@ -92,8 +92,7 @@ def knob_study(nominal: Sequence[xr.Dataset], variants: Mapping[str, Sequence[xr
             rows.append(("box", float(box), [{"mu": float(one["mu"].values[k]), "mu_err": float(one["mu_err"].values[k]),
                                               "pe": float(one["pe"].values[k]), "pe_err": float(one["pe_err"].values[k]),
                                               "wall_time": np.nan} for k in range(phi.size)]))
-    # the converged setting of each knob: the largest kn, the smallest dt, the largest box, the whole sample
-    finest = {"kn": max, "steps_per_contact": max, "box": max, "sampled_strain": max}
+    # the converged setting of each knob is its largest value: kn, steps per contact (smallest dt), box, sample
     knobs = np.array([r[0] for r in rows])
     values = np.array([r[1] for r in rows])
     table = {k: np.array([[e[k] for e in r[2]] for r in rows]) for k in ("mu", "mu_err", "pe", "pe_err", "wall_time")}
@@ -103,7 +102,7 @@ def knob_study(nominal: Sequence[xr.Dataset], variants: Mapping[str, Sequence[xr
         err_sd = np.full_like(table[q], np.nan)
         for knob in set(knobs):
             idx = np.flatnonzero(knobs == knob)
-            ref = idx[np.argmax(values[idx])] if finest[knob] is max else idx[np.argmin(values[idx])]
+            ref = idx[np.argmax(values[idx])]
             err[idx] = np.abs(table[q][idx] / table[q][ref] - 1.0)
             err_sd[idx] = np.hypot(table[f"{q}_err"][idx], table[f"{q}_err"][ref]) / np.abs(table[q][ref])
             err_sd[ref] = table[f"{q}_err"][ref] / np.abs(table[q][ref])

@@ -137,10 +137,9 @@ def draw_accuracy(datasets) -> "Figure":
             rows = np.flatnonzero(ds["knob"].values == knob)
             for j, phi in enumerate(ds.phi.values):
                 wall = ds["wall_time"].values[rows, j]
-                if not np.isfinite(wall).any():
-                    wall = np.full(rows.size, np.nan)
+                x = wall if np.isfinite(wall).any() else ds["value"].values[rows]   # box: no wall time, its edge
                 err = ds[f"{q}_error"].values[rows, j]
-                ax.errorbar(wall if np.isfinite(wall).any() else ds["value"].values[rows], np.maximum(err, 1e-5),
+                ax.errorbar(x, np.maximum(err, 1e-5),
                             yerr=ds[f"{q}_error_err"].values[rows, j], fmt=markers[j % 4] + "-", color=f"C{i}", ms=5,
                             capsize=2, label=f"{knob}, phi = {phi:g}" if q == "mu" else None)
         ax.set_xscale("log")

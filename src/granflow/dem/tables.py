@@ -39,8 +39,10 @@ def liquid_power_balance(ref: xr.Dataset, phi_min: float = 0.4) -> tuple[float, 
 
 
 def _state_table(one: xr.Dataset) -> list[str]:
-    lines = ["| phi | N | mu | Pe_max | T | P/(nT) | power balance | dashpot alone | valid (steady, homogeneous, size) |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    # cooling rate of T in units of omega_c (physics.md §4.6); tau and Pe of the same (production) box
+    gamma_d = (1.0 - float(one["eps"]) ** 2) / 3.0
+    lines = ["| phi | N | mu | Pe_max | T | P/(nT) | tau-bar Pe / Gamma_d | power balance | dashpot alone | "
+             "valid (steady, homogeneous, size) |", "|---|---|---|---|---|---|---|---|---|---|"]
     size = one["size_converged"].values
     for k in range(one.sizes["phi"]):
         r = one.isel(phi=k)
@@ -49,6 +51,7 @@ def _state_table(one: xr.Dataset) -> list[str]:
         flags = f"{bool(r.valid)} ({bool(r.steady)}, {bool(r.homogeneous)}, {bool(size[k])})"
         lines.append(f"| {float(r.phi):g} | {int(r.n_particles)} | {_pm(float(r.mu), float(r.mu_err))} | "
                      f"{_pm(float(r.pe), float(r.pe_err))} | {float(r.temperature):.3f} | {float(r.pressure):.3f} | "
+                     f"{float(r.tau) * float(r['pe_production'] if 'pe_production' in r else r.pe) / gamma_d:.2f} | "
                      f"{_pm(float(r.power_balance), float(r.power_balance_err), 3)} | "
                      f"{_pm(float(r.power_balance_dashpot), float(r.power_balance_dashpot_err), 3)} | {flags} |")
     return lines

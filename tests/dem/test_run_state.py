@@ -5,6 +5,7 @@ import json
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,7 +17,7 @@ PROTOCOL = {"box": 7.0, "kn": 4.0e5, "transient_strain": 3.0, "sample_strain": 9
 
 
 def _mpiexec():
-    found = shutil.which("mpiexec", path=str(__import__("pathlib").Path(sys.executable).parent)) or shutil.which("mpiexec")
+    found = shutil.which("mpiexec", path=str(Path(sys.executable).parent)) or shutil.which("mpiexec")
     if found is None:
         pytest.fail("mpiexec (from the mpich wheel of the dem extra) is not on PATH")
     return found

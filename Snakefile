@@ -29,6 +29,7 @@ include: "workflow/rules/claims.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/dem.smk"
+include: "workflow/rules/dem_flow.smk"
 
 
 rule all:

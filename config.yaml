@@ -126,6 +126,12 @@ dem:
     eps: 0.85
     phi: [0.1, 0.3, 0.55]
     variants: {kn2: {kn_factor: 2.0}, spc25: {steps_per_contact: 25}, spc100: {steps_per_contact: 100}}
+  flow_curves:             # below the Bagnold point: driven states at Pe = ratio Pe_max (docs/dem.md §13); `snakemake -j2 dem_flow`
+    eps: [0.85, 0.99]
+    phi: [0.1, 0.2, 0.3, 0.4, 0.5]
+    ratios: [0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    settings: {damping_collisions: 50, transient_collisions: 40, sample_collisions: 200, chunks: 200}
+    driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4], ratio: 0.3, damping_collisions: [20, 100]}
 
 # The liquid-gas study (docs/liquid_gas.md; rules in workflow/rules/liquid_gas.smk): the mechanism of the GITT
 # Bagnold mu (results/gitt/mu_decomposition.nc, figure mu_decomposition) and the Bagnold mu(phi) of every

@@ -32,8 +32,11 @@ def _file_digest(path):
     return hashlib.sha256(p.read_bytes()).hexdigest()[:16] if p.exists() else "absent"
 
 
-#: The versioned DEM reference the figures and the claims draw (params `grains`: a new reference redraws them).
-GRAINS_DATA = _file_digest("src/granflow/data/dem_reference.nc")
+#: The versioned DEM Bagnold reference (the driven DEM states take their Pe_max from it).
+GRAINS_BAGNOLD = _file_digest("src/granflow/data/dem_reference.nc")
+#: The versioned DEM files the figures and the claims draw, Bagnold states and flow curves (params `grains`:
+#: a new reference redraws them).
+GRAINS_DATA = GRAINS_BAGNOLD + "-" + _file_digest("src/granflow/data/dem_flow_curves.nc")
 
 
 def code_hash(*modules):

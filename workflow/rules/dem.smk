@@ -14,6 +14,7 @@ DEM_BOX = gf_dem.production_box(DEM) if DEM else 10.0
 DEM_RUN_EXCLUDED = ("granflow.dem.steady_state", "granflow.gitt.bagnold")
 DEM_RUN_CODE = CODE.modules("granflow.dem.run_state", exclude=DEM_RUN_EXCLUDED)
 DEM_ANALYSIS_CODE = CODE.modules("dem_assemble.py", "dem_compare.py", "dem_size.py", "dem_knobs.py", "dem_reference.py")
+DEM_FLOW_CODE = CODE.modules("dem_flow.py")
 
 
 rule dem:

@@ -266,6 +266,37 @@ properties:
               properties:
                 kn_factor: {type: number, exclusiveMinimum: 0}
                 steps_per_contact: {type: integer, minimum: 10}
+      flow_curves:
+        description: >
+          Driven states below the Bagnold point (granflow.dem.flow_curve, docs/dem.md §13; target `dem_flow`):
+          Pe = ratio x the simulated Pe_max of the DEM reference, at the production box.
+        type: object
+        additionalProperties: false
+        required: [eps, phi, ratios]
+        properties:
+          eps: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, minItems: 1}
+          phi: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}, minItems: 1}
+          ratios: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, minItems: 2}
+          settings:
+            description: granflow.dem.flow_curve.DrivenSettings fields
+            type: object
+            additionalProperties: false
+            properties:
+              damping_collisions: {type: number, exclusiveMinimum: 0}
+              transient_collisions: {type: number, exclusiveMinimum: 0}
+              sample_collisions: {type: number, exclusiveMinimum: 0}
+              chunks: {type: integer, minimum: 100}
+              temperature: {type: number, exclusiveMinimum: 0}
+          driving_check:
+            description: flow-curve states run again with other drag times of the driving (collision times)
+            type: object
+            additionalProperties: false
+            required: [eps, phi, ratio, damping_collisions]
+            properties:
+              eps: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, minItems: 1}
+              phi: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}, minItems: 1}
+              ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
+              damping_collisions: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
       protocol:
         $ref: "#/$defs/dem_protocol"
         default: {}

@@ -15,7 +15,7 @@ from importlib import resources
 import numpy as np
 import xarray as xr
 
-__all__ = ["load", "build", "path", "REFERENCE_VARIABLES"]
+__all__ = ["load", "build", "path", "flow_path", "load_flow", "REFERENCE_VARIABLES"]
 
 #: state variables copied from the production datasets (each with its ``_err``).
 REFERENCE_VARIABLES = ("mu", "pe", "pressure", "temperature", "tau", "tau_kinetic", "tau_contact",
@@ -37,6 +37,21 @@ def load() -> xr.Dataset:
     """
     with resources.as_file(path()) as p, xr.open_dataset(p) as ds:
         return ds.load()
+
+
+def flow_path():
+    """Location of the versioned flow curves below the Bagnold point (:mod:`granflow.dem.flow_curve`)."""
+    return resources.files("granflow") / "data" / "dem_flow_curves.nc"
+
+
+@lru_cache(maxsize=1)
+def load_flow() -> xr.Dataset | None:
+    """The simulated flow curves (dims ``eps``, ``phi``, ``ratio``; ``snakemake -j2 dem_flow``), or None if absent."""
+    with resources.as_file(flow_path()) as p:
+        if not p.exists():
+            return None
+        with xr.open_dataset(p) as ds:
+            return ds.load()
 
 
 def _size_converged(size: xr.Dataset, phi: np.ndarray) -> np.ndarray:

@@ -44,6 +44,7 @@ from scipy.spatial import cKDTree
 from ..gitt.bagnold import pe_max_enskog
 from ..mct.dynamics import collision_frequency
 from .contact import HookeanContact
+from .driving import FIX_ID, LangevinDriving
 from .engine import open_lammps
 from .sampling import mser_truncation
 from .validity import check_protocol
@@ -162,6 +163,11 @@ class ShearRun:
     particle_steps_per_second : float
     extensions : int
         Number of times the run was extended by ``sample_strain`` because T was not yet stationary.
+    ranks : int
+        MPI ranks of the run.
+    power_driving : ndarray (chunks,)
+        Power per volume the random driving added over each chunk (:mod:`granflow.dem.driving`), measured
+        from the driving's own energy tally; zeros for an undriven (Bagnold) run.
     """
 
     phi: float
@@ -184,6 +190,11 @@ class ShearRun:
     particle_steps_per_second: float
     extensions: int = 0
     ranks: int = 1
+    power_driving: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.power_driving is None:       # an undriven run (and the files written before the driving existed)
+            self.power_driving = np.zeros_like(np.asarray(self.temperature, dtype=float))
 
     _SERIES: ClassVar[dict] = {
         "temperature": (("strain",), "granular temperature T (chunk means)", "m sigma^2/t^2"),
@@ -197,6 +208,8 @@ class ShearRun:
         "density_profile": (("strain", "bin"), "particle counts per y bin (summed over snapshots)", "1"),
         "y_profile": (("strain", "bin"), "summed heights per y bin", "sigma"),
         "velocity_profile": (("strain", "bin"), "summed streaming velocities u_x per y bin", "sigma/t"),
+        "power_driving": (("strain",), "power per volume the random driving adds (chunk means; 0 undriven)",
+                          "m/(sigma t^3)"),
     }
     _SCALARS: ClassVar[tuple] = ("phi", "eps", "gammadot", "n", "volume", "wall_time", "particle_steps_per_second",
                                  "extensions", "ranks")
@@ -217,7 +230,7 @@ class ShearRun:
         scalars = {k: ds.attrs[f"run_{k}"] for k in cls._SCALARS if f"run_{k}" in ds.attrs}
         scalars["n"], scalars["extensions"] = int(scalars["n"]), int(scalars.get("extensions", 0))
         scalars["ranks"] = int(scalars.get("ranks", 1))
-        series = {name: np.asarray(ds[prefix + name].values) for name in cls._SERIES}
+        series = {name: np.asarray(ds[prefix + name].values) for name in cls._SERIES if prefix + name in ds}
         return cls(strain=np.asarray(ds["strain"].values), **scalars, **series)
 
 
@@ -426,7 +439,8 @@ unfix hold
     return n
 
 
-def run_shear(phi: float, eps: float, protocol: ShearProtocol | None = None, progress: bool = True) -> ShearRun:
+def run_shear(phi: float, eps: float, protocol: ShearProtocol | None = None, progress: bool = True,
+              gammadot: float | None = None, driving: LangevinDriving | None = None) -> ShearRun:
     """Shear one state (phi, eps) in LAMMPS and return its raw series (see the module docstring).
 
     Parameters
@@ -438,12 +452,17 @@ def run_shear(phi: float, eps: float, protocol: ShearProtocol | None = None, pro
     protocol : ShearProtocol, optional
     progress : bool
         Log a line per 10 % of the run with elapsed time and ETA.
+    gammadot : float, optional
+        Shear rate; default :func:`target_shear_rate` (the Bagnold state at T ~ 1).
+    driving : LangevinDriving, optional
+        A random driving on the peculiar velocities (a state below the Bagnold point,
+        :mod:`granflow.dem.driving`); its power is recorded per chunk.
     """
     protocol = protocol or ShearProtocol()
     check_protocol(protocol, phi, eps)  # the hard-sphere Bagnold problem only (granflow.dem.validity)
     contact = HookeanContact(eps, protocol.kn)
     dt = contact.contact_time / protocol.steps_per_contact
-    gammadot = target_shear_rate(phi, eps)
+    gammadot = target_shear_rate(phi, eps) if gammadot is None else float(gammadot)
     steps_per_chunk = max(10, int(round(protocol.chunk_strain / (gammadot * dt))))
     steps_per_chunk -= steps_per_chunk % 10
     n_chunks = int(math.ceil((protocol.transient_strain + protocol.sample_strain) / (gammadot * dt * steps_per_chunk)))
@@ -461,9 +480,11 @@ velocity all ramp vx 0 {gammadot * L} y 0 {L} sum yes units box
 fix shear all deform 1 xy erate {gammadot} remap v flip yes
 fix sample all ave/time 10 {steps_per_chunk // 10} {steps_per_chunk} c_tpec c_pkin[*] c_pcon[*]
 """)
+        if driving is not None:
+            lmp.commands_string(driving.commands("tpec"))
         volume = L**3
         sub_steps = _split(steps_per_chunk, _snapshots(protocol, n, phi, contact))
-        sampler = _ChunkSampler(lmp, n, volume, gammadot, contact, dt, protocol.bins, sub_steps)
+        sampler = _ChunkSampler(lmp, n, volume, gammadot, contact, dt, protocol.bins, sub_steps, driving is not None)
         label = f"phi={phi:.3f} eps={eps:.3f}"
         start = time.perf_counter()
         sampler.sample(n_chunks, label if progress else None, start)
@@ -497,9 +518,9 @@ class _ChunkSampler:
     Every rank runs the same Python: the snapshots are gathered (collective) and analysed on each.
     """
 
-    def __init__(self, lmp, n, volume, gammadot, contact, dt, bins, sub_steps):
+    def __init__(self, lmp, n, volume, gammadot, contact, dt, bins, sub_steps, driven=False):
         self.lmp, self.n, self.volume, self.gammadot, self.contact, self.dt = lmp, n, volume, gammadot, contact, dt
-        self.bins, self.sub_steps = bins, sub_steps
+        self.bins, self.sub_steps, self.driven = bins, sub_steps, driven
         self.rows: dict[str, list] = {k: [] for k in ShearRun._SERIES}
 
     @property
@@ -511,10 +532,12 @@ class _ChunkSampler:
         lmp, n, eta = self.lmp, self.n, self.contact.damping
         report_every = max(1, count // 10)
         for c in range(count):
-            full = integrator = overlap = energy = 0.0
+            full = integrator = overlap = energy = driven = 0.0
             counts, heights, speeds = np.zeros(self.bins), np.zeros(self.bins), np.zeros(self.bins)
             for steps in self.sub_steps:
                 lmp.command(f"run {steps}")
+                if self.driven:   # the fix's tally restarts at every run and counts the energy it removed
+                    driven -= float(lmp.extract_fix(FIX_ID, 0, 0))
                 lo, hi, xy, yz, xz, _, _ = lmp.extract_box()
                 h = np.array([[hi[0] - lo[0], xy, xz], [0.0, hi[1] - lo[1], yz], [0.0, 0.0, hi[2] - lo[2]]])
                 x, v, f = (_gather(lmp, name, n) for name in ("x", "v", "f"))
@@ -535,7 +558,8 @@ class _ChunkSampler:
                                ("pressure_contact", values[7:13]), ("dissipation", full / snaps),
                                ("dissipation_integrator", integrator / snaps), ("energy", energy),
                                ("overlap_max", overlap), ("density_profile", counts),
-                               ("y_profile", heights), ("velocity_profile", speeds)):
+                               ("y_profile", heights), ("velocity_profile", speeds),
+                               ("power_driving", driven / (sum(self.sub_steps) * self.dt * self.volume))):
                 self.rows[key].append(value)
             if label and ((c + 1) % report_every == 0 or c + 1 == count):
                 elapsed = time.perf_counter() - start

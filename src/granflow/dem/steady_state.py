@@ -10,8 +10,10 @@ stress), in the reductions the models use (docs/dem.md):
   frequency of granflow's models, Carnahan-Starling chi, sigma = m = 1): the simulated Pe_max;
 * the Bagnold coefficient ``pressure_bagnold = P/(rho_p sigma^2 gammadot^2)`` and the inertial number
   ``I = gammadot sigma sqrt(rho_p / P)``;
-* ``power_balance = D / (-P_xy gammadot)`` with the dissipation from the exact energy balance of the
-  discrete dynamics, ``D = -P_xy gammadot - dE/dt`` per block (E the peculiar kinetic plus spring
+* ``power_fluidisation = P_D/(n T omega_c)``: the power of a random driving (a state below the Bagnold
+  point, :mod:`granflow.dem.driving`) from the driving's own energy tally, 0 undriven;
+* ``power_balance = D / W``, ``W = -P_xy gammadot + P_D``, with the dissipation from the exact energy
+  balance of the discrete dynamics, ``D = W - dE/dt`` per block (E the peculiar kinetic plus spring
   energy): 1 in a steady state (docs/dem.md §8). Two estimators of the dashpot power alone are kept as
   diagnostics: ``power_balance_dashpot`` (the integrator's dashpot, half-step velocities) and
   ``power_balance_snapshot`` (the continuous ``eta v_n^2`` at full-step velocities); in dense states
@@ -40,8 +42,8 @@ __all__ = ["summarise", "state_dataset", "resummarise", "assemble_states", "stif
 
 #: measured quantities, each stored with an ``_err`` twin (standard error).
 MEASURED = ("mu", "pe", "temperature", "tau", "pressure", "tau_kinetic", "tau_contact",
-            "pressure_kinetic", "pressure_contact", "pressure_bagnold", "inertial_number", "power_balance",
-            "power_balance_dashpot", "power_balance_snapshot")
+            "pressure_kinetic", "pressure_contact", "pressure_bagnold", "inertial_number", "power_fluidisation",
+            "power_balance", "power_balance_dashpot", "power_balance_snapshot")
 
 METADATA = {
     "mu": Variable("effective friction mu", "1", "mu = -P_xy/P, kinetic + contact parts (LAMMPS compute pressure)"),
@@ -58,15 +60,18 @@ METADATA = {
     "pressure_bagnold": Variable("Bagnold pressure coefficient P/(rho_p sigma^2 gammadot^2)", "1",
                                  "pressure over rho_p sigma^2 gammadot^2, rho_p = 6 m/(pi sigma^3); reduction rho_p sigma^2 gammadot^2"),
     "inertial_number": Variable("inertial number I", "1", "gammadot sigma sqrt(rho_p/P)"),
-    "power_balance": Variable("dissipation over shear heating", "1",
-                              "(-P_xy gammadot - dE/dt) / (-P_xy gammadot) per block, E the peculiar kinetic + spring "
-                              "energy per volume at the block ends: the exact energy balance, 1 in the steady state "
-                              "(docs/dem.md)"),
-    "power_balance_dashpot": Variable("dashpot dissipation over shear heating", "1",
-                                      "eta sum_contacts v_n(t - dt/2) v_n(t) / (-P_xy gammadot V): the dashpot power of "
-                                      "the velocity-Verlet integrator; above 1 at first order in dt in dense states"),
-    "power_balance_snapshot": Variable("snapshot dashpot dissipation over shear heating", "1",
-                                       "eta sum_contacts v_n(t)^2 / (-P_xy gammadot V) at full-step velocities"),
+    "power_fluidisation": Variable("fluidisation power P_D/(n T omega_c)", "1",
+                                  "power per volume of the random driving (its own energy tally) over n T omega_c: "
+                                  "the simulated eqPow term; 0 in an undriven Bagnold state (docs/dem.md)"),
+    "power_balance": Variable("dissipation over power input", "1",
+                              "(W - dE/dt) / W per block, W = -P_xy gammadot + P_D the shear heating plus the driving "
+                              "power, E the peculiar kinetic + spring energy per volume at the block ends: the exact "
+                              "energy balance, 1 in the steady state (docs/dem.md)"),
+    "power_balance_dashpot": Variable("dashpot dissipation over power input", "1",
+                                      "eta sum_contacts v_n(t - dt/2) v_n(t) / (W V): the dashpot power of the "
+                                      "velocity-Verlet integrator; above 1 at first order in dt in dense states"),
+    "power_balance_snapshot": Variable("snapshot dashpot dissipation over power input", "1",
+                                       "eta sum_contacts v_n(t)^2 / (W V) at full-step velocities"),
     "relaxation_strain": Variable("relaxation strain of T", "1",
                                   "integrated autocorrelation time of the chunk means of T over the steady part, "
                                   "times the chunk strain (Sokal window)"),
@@ -99,17 +104,19 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
     t = block_means(run.temperature[part], nb)
     pk = block_means(run.pressure_kinetic[part], nb)
     pc = block_means(run.pressure_contact[part], nb)
-    heat_series = shear_heating(run)
-    heat = block_means(heat_series[part], nb)
+    supply_series = shear_heating(run) + run.power_driving
+    supply = block_means(supply_series[part], nb)
+    driving = block_means(run.power_driving[part], nb)
     diss = block_means(run.dissipation[part], nb)
     diss_int = block_means(run.dissipation_integrator[part], nb)
-    bookkeeping = _bookkeeping_blocks(run, heat_series, max(start, 1), nb)
+    bookkeeping = _bookkeeping_blocks(run, supply_series, max(start, 1), nb)
     density = run.n / run.volume
     nt = density * t
     p_tot = (pk[:, :3].sum(axis=1) + pc[:, :3].sum(axis=1)) / 3.0
+    omega = collision_frequency(run.phi) * np.sqrt(t)
     blocks = {
         "mu": -(pk[:, 3] + pc[:, 3]) / p_tot,
-        "pe": run.gammadot / (collision_frequency(run.phi) * np.sqrt(t)),
+        "pe": run.gammadot / omega,
         "temperature": t,
         "tau": -(pk[:, 3] + pc[:, 3]) / nt,
         "pressure": p_tot / nt,
@@ -119,9 +126,10 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
         "pressure_contact": pc[:, :3].sum(axis=1) / (3.0 * nt),
         "pressure_bagnold": p_tot / (GRAIN_DENSITY * run.gammadot**2),
         "inertial_number": run.gammadot * np.sqrt(GRAIN_DENSITY / p_tot),
+        "power_fluidisation": driving / (nt * omega),
         "power_balance": bookkeeping,
-        "power_balance_dashpot": diss_int / heat,
-        "power_balance_snapshot": diss / heat,
+        "power_balance_dashpot": diss_int / supply,
+        "power_balance_snapshot": diss / supply,
     }
     out = {}
     for name, values in blocks.items():
@@ -150,10 +158,11 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
 
 
 def _bookkeeping_blocks(run: ShearRun, heat: np.ndarray, start: int, n_blocks: int) -> np.ndarray:
-    """Per-block ``(W - dE/dt)/W``: the dissipation from the energy balance over the shear heating W.
+    """Per-block ``(W - dE/dt)/W``: the dissipation from the energy balance over the power input W.
 
-    ``dE/dt = W - D`` for the peculiar kinetic plus spring energy E (docs/dem.md §8), so each block's
-    dissipation is its mean shear heating minus its energy change over its duration; E is sampled at
+    W is the shear heating plus the driving power (0 undriven). ``dE/dt = W - D`` for the peculiar kinetic
+    plus spring energy E (docs/dem.md §8), so each block's
+    dissipation is its mean power input minus its energy change over its duration; E is sampled at
     the chunk ends, so block b spans the chunks ``k0 .. k1 - 1`` and ``dE = E[k1 - 1] - E[k0 - 1]``
     (hence ``start >= 1``).
     """

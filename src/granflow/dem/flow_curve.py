@@ -1,0 +1,235 @@
+"""Simulated flow curves below the Bagnold point: driven states at ``Pe = ratio Pe_max`` and their assembly.
+
+Each state of a flow curve (docs/dem.md §13) is a sheared run at temperature ``T ~ 1`` with the shear
+rate of ``Pe = ratio Pe_max`` (:func:`~granflow.dem.driving.driven_shear_rate`) and the random driving
+of :mod:`granflow.dem.driving` that supplies the rest of the dissipated power. ``Pe_max`` and the
+Bagnold stress ``tau-bar_B`` that sets the driving's bath temperature are the simulated Bagnold values
+of the versioned reference (:mod:`granflow.dem.reference`). The run length is counted in collision
+times ``1/omega_c`` (a strain of ``collisions x Pe``): at a fixed shear rate the strain of a low-Pe
+state is small, but its collisions are not.
+
+The assembled flow curves (:func:`flow_curve_dataset`) carry the names of the GITT flow curves
+(``pe``, ``mu``, ``tau``, ``pressure``, ``power_fluidisation``, dims ``phi``, ``ratio``) plus the
+temperature, the standard errors and the steady and homogeneous flags, so that the master-curve
+analysis runs on both unchanged.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from .driving import LangevinDriving, langevin_driving, driven_shear_rate
+
+__all__ = ["DrivenSettings", "driven_state", "driven_protocol", "flow_curve_dataset", "FLOW_VARIABLES"]
+
+#: state variables of a flow curve (each with its ``_err``), as in the GITT flow curves where they exist.
+FLOW_VARIABLES = ("pe", "mu", "tau", "pressure", "power_fluidisation", "temperature", "tau_kinetic",
+                  "tau_contact", "pressure_kinetic", "pressure_contact", "power_balance", "power_balance_dashpot")
+_FLAGS = ("steady", "homogeneous", "n_particles", "sampled_strain", "relaxation_strain", "wall_time", "gammadot")
+
+
+@dataclass(frozen=True)
+class DrivenSettings:
+    """How one driven state runs (the config's ``dem.flow_curves``; docs/dem.md §13).
+
+    Attributes
+    ----------
+    damping_collisions : float
+        Drag time of the driving in collision times, ``tau_L omega_c``: the free parameter of the driving.
+    transient_collisions, sample_collisions : float
+        Collision times before and after the nominal end of the transient (MSER decides the actual start).
+    chunks : int
+        Chunks of the sampled part (the strain per chunk is ``sample_strain / chunks``).
+    temperature : float
+        Temperature the driving holds (m sigma^2/t^2): ``T ~ 1`` keeps the stiffness ``kn sigma^2 / T`` of the
+        Bagnold states.
+    """
+
+    damping_collisions: float = 50.0
+    transient_collisions: float = 40.0
+    sample_collisions: float = 200.0
+    chunks: int = 200
+    temperature: float = 1.0
+
+    @classmethod
+    def from_config(cls, options: Mapping) -> "DrivenSettings":
+        known = {k: options[k] for k in cls.__dataclass_fields__ if k in options}
+        return cls(**known)
+
+
+def driven_protocol(options: Mapping, pe: float, settings: DrivenSettings) -> dict:
+    """The :class:`~granflow.dem.shear.ShearProtocol` keywords of a driven state at Pe ``pe``.
+
+    The strains are ``collisions x pe`` (at the temperature the driving holds, strain = Pe x collision times);
+    the preparation starts at that temperature.
+    """
+    sample = settings.sample_collisions * pe
+    return {**dict(options), "transient_strain": settings.transient_collisions * pe, "sample_strain": sample,
+            "chunk_strain": sample / settings.chunks, "start_temperature": settings.temperature}
+
+
+def driven_state(phi: float, eps: float, ratio: float, reference: xr.Dataset, settings: DrivenSettings,
+                 seed: int = 4242) -> tuple[float, float, LangevinDriving]:
+    """``(Pe, gammadot, driving)`` of the state ``Pe = ratio Pe_max(phi, eps)``, Pe_max and tau-bar_B from ``reference``.
+
+    Raises
+    ------
+    KeyError
+        If the reference has no valid Bagnold state at (phi, eps).
+    """
+    state = reference.sel(eps=eps, phi=phi, method="nearest")
+    if abs(float(state.eps) - eps) > 1e-9 or abs(float(state.phi) - phi) > 1e-9 or not bool(state["valid"]):
+        raise KeyError(f"no valid simulated Bagnold state at phi={phi:g}, eps={eps:g} in the DEM reference")
+    pe_max, tau_b = float(state["pe"]), float(state["tau"])
+    gammadot = driven_shear_rate(phi, ratio, pe_max, settings.temperature)
+    driving = langevin_driving(phi, ratio, pe_max, tau_b, settings.damping_collisions, seed, settings.temperature)
+    return ratio * pe_max, gammadot, driving
+
+
+def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> xr.Dataset:
+    """Driven state files of one eps -> a flow-curve Dataset with dims ``(phi, ratio)``.
+
+    ``pe_max`` and ``mu_max`` are the simulated Bagnold values of ``reference`` (with errors);
+    ``ratio_measured = pe / pe_max`` is the ratio the run reached (the driving's T_b is an estimate).
+    """
+    if not states:
+        raise ValueError("no driven states")
+    eps = float(states[0].attrs["driven_eps"])
+    phis = sorted({float(ds.attrs["driven_phi"]) for ds in states})
+    ratios = sorted({float(ds.attrs["driven_ratio"]) for ds in states})
+    shape = (len(phis), len(ratios))
+    names = [*FLOW_VARIABLES, *(f"{v}_err" for v in FLOW_VARIABLES), *_FLAGS]
+    data = {name: np.full(shape, False if name in ("steady", "homogeneous") else np.nan) for name in names}
+    attrs = {}
+    for ds in states:
+        i, j = phis.index(float(ds.attrs["driven_phi"])), ratios.index(float(ds.attrs["driven_ratio"]))
+        for name in names:
+            if name in ds:
+                data[name][i, j] = ds[name].values.squeeze()
+                attrs.setdefault(name, dict(ds[name].attrs))
+    ref = reference.sel(eps=eps, method="nearest").sel(phi=phis, method="nearest")
+    out = xr.Dataset(
+        {name: (("phi", "ratio"), values, attrs.get(name, {})) for name, values in data.items()},
+        coords={"phi": ("phi", phis, {"long_name": "packing fraction", "units": "1"}),
+                "ratio": ("ratio", ratios, {"long_name": "nominal Pe / Pe_max", "units": "1",
+                                            "description": "Pe_max of the simulated Bagnold reference"}),
+                "eps": ((), eps, {"long_name": "restitution coefficient", "units": "1"})})
+    out["pe"].attrs.update(long_name="Peclet number", description="gammadot/omega_c with omega_c = 24 phi chi_CS "
+                           "sqrt(T/pi) from the measured T")
+    for name, src, long in (("pe_max", "pe", "simulated Bagnold Peclet number"), ("mu_max", "mu", "mu at Pe_max")):
+        out[name] = ("phi", ref[src].values, {"long_name": long, "units": "1", "description": "DEM reference"})
+        out[f"{name}_err"] = ("phi", ref[f"{src}_err"].values, {"long_name": f"standard error of {name}", "units": "1"})
+    out["ratio_measured"] = (("phi", "ratio"), out["pe"].values / out["pe_max"].values[:, None],
+                             {"long_name": "measured Pe / Pe_max", "units": "1"})
+    out.attrs = {"title": f"granflow DEM flow curves below the Bagnold point, eps = {eps:g}", "model": "dem",
+                 **{k: v for k, v in states[0].attrs.items() if k.startswith(("protocol_kn", "driven_", "lammps_version"))
+                    and k not in ("driven_phi", "driven_ratio")}}
+    return out
+
+
+def _interpolate_log(x, xs, ys):
+    """Linear interpolation of ``ln y`` in ``ln x`` (NaN outside ``xs`` or where ``y <= 0``)."""
+    xs, ys = np.asarray(xs, float), np.asarray(ys, float)
+    ok = np.isfinite(xs) & np.isfinite(ys) & (xs > 0) & (ys > 0)
+    if ok.sum() < 2:
+        return np.nan
+    order = np.argsort(xs[ok])
+    lx, ly = np.log(xs[ok][order]), np.log(ys[ok][order])
+    if not lx[0] <= np.log(x) <= lx[-1]:
+        return np.nan
+    return float(np.exp(np.interp(np.log(x), lx, ly)))
+
+
+def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], nominal: float) -> xr.Dataset:
+    """mu of the driving-check runs against the nominal flow curve at the same measured Pe/Pe_max.
+
+    A check run reaches a slightly different ``Pe/Pe_max`` than the nominal one (the bath temperature is an
+    estimate), so the nominal mu is interpolated to its measured ratio (``ln mu`` linear in ``ln ratio``, its
+    error likewise). ``within_error``: ``|mu - mu_nominal| <= 2 x`` the combined standard error.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dims ``(eps, phi, damping_collisions)`` (the nominal drag included, difference 0).
+    """
+    by_eps = {float(c.eps): c for c in curves}
+    eps = sorted({float(ds.attrs["driven_eps"]) for ds in checks})
+    phis = sorted({float(ds.attrs["driven_phi"]) for ds in checks})
+    damping = sorted({float(ds.attrs["driven_damping_collisions"]) for ds in checks} | {float(nominal)})
+    shape = (len(eps), len(phis), len(damping))
+    out = {k: np.full(shape, np.nan) for k in ("mu", "mu_err", "ratio_measured", "mu_nominal", "mu_nominal_err",
+                                               "power_fluidisation", "power_balance", "power_balance_err")}
+    ratio = float(checks[0].attrs["driven_ratio"])
+    for a, e in enumerate(eps):
+        for b, p in enumerate(phis):
+            curve = by_eps[e].sel(phi=p)
+            k = damping.index(float(nominal))
+            for name in ("mu", "mu_err", "ratio_measured", "power_fluidisation", "power_balance", "power_balance_err"):
+                out[name][a, b, k] = float(curve[name].sel(ratio=ratio))
+    for ds in checks:
+        a, b = eps.index(float(ds.attrs["driven_eps"])), phis.index(float(ds.attrs["driven_phi"]))
+        k = damping.index(float(ds.attrs["driven_damping_collisions"]))
+        pe_max = float(by_eps[eps[a]]["pe_max"].sel(phi=phis[b]))
+        for name in ("mu", "mu_err", "power_fluidisation", "power_balance", "power_balance_err"):
+            out[name][a, b, k] = float(ds[name].squeeze())
+        out["ratio_measured"][a, b, k] = float(ds["pe"].squeeze()) / pe_max
+    for a, e in enumerate(eps):
+        for b, p in enumerate(phis):
+            curve = by_eps[e].sel(phi=p)
+            for k in range(len(damping)):
+                x = out["ratio_measured"][a, b, k]
+                out["mu_nominal"][a, b, k] = _interpolate_log(x, curve["ratio_measured"], curve["mu"])
+                out["mu_nominal_err"][a, b, k] = _interpolate_log(x, curve["ratio_measured"], curve["mu_err"])
+    diff = out["mu"] - out["mu_nominal"]
+    k = damping.index(float(nominal))
+    diff[:, :, k] = 0.0
+    combined = np.hypot(out["mu_err"], out["mu_nominal_err"])
+    combined[:, :, k] = out["mu_err"][:, :, k]
+    meta = {
+        "mu": ("effective friction mu", "the run at this drag time"),
+        "mu_err": ("standard error of mu", ""),
+        "ratio_measured": ("measured Pe / Pe_max", "Pe_max of the DEM reference"),
+        "mu_nominal": ("mu of the nominal flow curve at the same Pe/Pe_max", "ln mu interpolated in ln ratio"),
+        "mu_nominal_err": ("standard error of mu_nominal", "interpolated like mu_nominal"),
+        "power_fluidisation": ("fluidisation power P_D/(n T omega_c)", "the driving's own energy tally"),
+        "power_balance": ("dissipation over power input", "exact energy balance (docs/dem.md)"),
+        "power_balance_err": ("standard error of power_balance", ""),
+    }
+    data = {name: (("eps", "phi", "damping_collisions"), values, {"long_name": meta[name][0], "units": "1",
+                                                                   "description": meta[name][1]})
+            for name, values in out.items()}
+    data["mu_difference"] = (("eps", "phi", "damping_collisions"), diff,
+                             {"long_name": "mu - mu_nominal", "units": "1"})
+    data["mu_difference_err"] = (("eps", "phi", "damping_collisions"), combined,
+                                 {"long_name": "combined standard error of mu and mu_nominal", "units": "1"})
+    within = np.abs(diff) <= 2.0 * combined
+    data["within_error"] = (("eps", "phi", "damping_collisions"), within,
+                            {"long_name": "|mu - mu_nominal| within 2 combined standard errors", "units": "1"})
+    return xr.Dataset(data, coords={
+        "eps": ("eps", eps, {"long_name": "restitution coefficient", "units": "1"}),
+        "phi": ("phi", phis, {"long_name": "packing fraction", "units": "1"}),
+        "damping_collisions": ("damping_collisions", damping,
+                               {"long_name": "drag time of the driving", "units": "collision times 1/omega_c"}),
+        "ratio": ((), ratio, {"long_name": "nominal Pe / Pe_max", "units": "1"})},
+        attrs={"title": "granflow DEM driving check: mu against the drag time of the driving",
+               "nominal_damping_collisions": float(nominal)})
+
+
+def flow_reference(curves: Sequence[xr.Dataset], check: xr.Dataset | None = None) -> xr.Dataset:
+    """The versioned flow-curve file: the flow curves of every eps along ``eps``, and the driving check
+    (its dims renamed ``check_eps``, ``check_phi``, its variables prefixed ``check_``)."""
+    curves = sorted(curves, key=lambda c: float(c.eps))
+    out = xr.concat([c.expand_dims("eps") for c in curves], dim="eps", combine_attrs="drop_conflicts")
+    out = out.drop_vars([v for v in ("gammadot",) if v in out])
+    out["valid"] = out["steady"] & out["homogeneous"]
+    out["valid"].attrs = {"long_name": "steady and homogeneous driven state", "units": "1"}
+    if check is not None:
+        renamed = check.rename({"eps": "check_eps", "phi": "check_phi", "ratio": "check_ratio"})
+        renamed = renamed.rename({v: f"check_{v}" for v in renamed.data_vars})
+        out = xr.merge([out, renamed], combine_attrs="drop_conflicts")
+    out.attrs["title"] = "granflow DEM flow curves below the Bagnold point (versioned reference)"
+    return out

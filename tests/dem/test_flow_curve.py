@@ -1,0 +1,69 @@
+"""Assembling driven DEM states into flow curves, the driving check and the versioned flow-curve file."""
+
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from granflow.dem.flow_curve import (DrivenSettings, driven_protocol, driven_state, driving_check, flow_curve_dataset,
+                                     flow_reference)
+from granflow.dem.study import driven_json, driven_path, driving_check_states, flow_curve_states
+
+from synthetic_flow import PE_MAX, RATIOS, curves as _curves, reference as _reference, state as _state
+
+def test_flow_curve_dataset_has_the_gitt_names_on_phi_and_ratio():
+    ds = _curves()
+    assert ds["mu"].dims == ("phi", "ratio") and ds.ratio.values.tolist() == list(RATIOS)
+    for name in ("pe", "mu", "tau", "pressure", "power_fluidisation", "temperature", "steady", "homogeneous"):
+        assert name in ds and ds[name].notnull().all(), name
+    np.testing.assert_allclose(ds["ratio_measured"], np.broadcast_to(RATIOS, (2, 4)), rtol=1e-12)
+    assert float(ds.eps) == 0.85 and ds["pe_max"].values.tolist() == [0.2, 0.1]
+
+
+def test_driving_check_is_zero_on_the_nominal_curve_and_sees_a_shift():
+    """A check run on the nominal law at another measured ratio agrees (interpolation), a run 10 % off does not."""
+    curves = _curves()
+    on = _state(0.3, 0.5, damping=20.0, shift=1.1)                  # reaches x = 0.55, mu on the law
+    off = _state(0.1, 0.5, damping=20.0)
+    off["mu"] = off["mu"] * 1.10
+    ds = driving_check([curves], [on, off], nominal=50.0).sel(eps=0.85)
+    assert ds["damping_collisions"].values.tolist() == [20.0, 50.0]
+    assert bool(ds["within_error"].sel(phi=0.3, damping_collisions=20.0))
+    # ln-linear interpolation of a smooth law between x = 0.5 and 0.7: far below the 1 % errors
+    assert abs(float(ds["mu_difference"].sel(phi=0.3, damping_collisions=20.0))) < 2e-3
+    assert not bool(ds["within_error"].sel(phi=0.1, damping_collisions=20.0))
+    assert float(ds["mu_difference"].sel(phi=0.1, damping_collisions=50.0)) == 0.0
+
+
+def test_flow_reference_stacks_eps_and_keeps_the_check_apart():
+    curves = [_curves(0.85), _curves(0.99)]
+    check = driving_check([curves[0]], [_state(0.3, 0.5, damping=20.0)], nominal=50.0)
+    ref = flow_reference(curves, check)
+    assert ref["mu"].dims == ("eps", "phi", "ratio") and ref.eps.values.tolist() == [0.85, 0.99]
+    assert ref["valid"].all() and "check_mu" in ref and ref["check_mu"].dims == ("check_eps", "check_phi",
+                                                                                  "damping_collisions")
+
+
+def test_driven_state_uses_the_reference_and_refuses_unknown_states():
+    settings = DrivenSettings(damping_collisions=30.0)
+    pe, gammadot, driving = driven_state(0.3, 0.85, 0.5, _reference(), settings)
+    assert pe == pytest.approx(0.05) and driving.bath_temperature > 1.0
+    with pytest.raises(KeyError):
+        driven_state(0.2, 0.85, 0.5, _reference(), settings)
+    options = driven_protocol({"kn": 4e5}, pe, DrivenSettings(transient_collisions=10, sample_collisions=100, chunks=100))
+    assert options["sample_strain"] == pytest.approx(5.0) and options["chunk_strain"] == pytest.approx(0.05)
+    assert options["transient_strain"] == pytest.approx(0.5) and options["kn"] == 4e5
+
+
+def test_study_paths_of_the_flow_curves():
+    dem = {"box": 10, "flow_curves": {"eps": [0.85], "phi": [0.1, 0.3], "ratios": [0.5, 1.0],
+                                      "settings": {"damping_collisions": 50},
+                                      "driving_check": {"eps": [0.85], "phi": [0.3], "ratio": 0.5,
+                                                        "damping_collisions": [20]}}}
+    assert flow_curve_states(dem, 0.85)[0] == driven_path(10, 0.85, 0.1, 0.5) == \
+        "results/dem/driven/L10/eps0.85_phi0.1_r0.5.nc"
+    assert driving_check_states(dem) == [(0.85, 0.3, 0.5, "c20")]
+    assert json.loads(driven_json(dem, 0.5, "c20")) == {"ratio": 0.5, "damping_collisions": 20.0}
+    with pytest.raises(ValueError):
+        driven_json(dem, 0.5, "kn2")

@@ -148,6 +148,82 @@ def _normalisation(ref, row, models):
         f"{ratio:.3f} (simulated relative error {err:.3f})")
 
 
+def _master(models, eps: float):
+    """The master-curve analysis of the simulated flow curves at eps (``models["grain_master"][eps]``), or None."""
+    return models.get("grain_master", {}).get(eps)
+
+
+def _collapsed(mc) -> np.ndarray:
+    """Per phi: collapse metric within the threshold combined in quadrature with the metric of the statistical
+    errors alone (a curve at the threshold, seen through independent noise, shows that metric)."""
+    thr = float(mc.attrs.get("threshold", 0.05))
+    return mc.collapse_metric.values <= np.hypot(thr, mc.collapse_noise.values)
+
+
+def _metrics_text(mc, mask) -> str:
+    return ", ".join(f"{float(p):.2f}: {float(m):.3f} (noise {float(n):.3f})" for p, m, n in
+                     zip(mc.phi.values[mask], mc.collapse_metric.values[mask], mc.collapse_noise.values[mask]))
+
+
+def _grain_collapse_085(ref, row, models):
+    """The simulated curves collapse for phi in [0.10, 0.35] at eps = 0.85 (:func:`_collapsed`)."""
+    mc = _master(models, 0.85)
+    if mc is None:
+        return _NOT_JUDGED
+    inside = (mc.phi.values >= 0.10 - 1e-9) & (mc.phi.values <= 0.35 + 1e-9) & np.isfinite(mc.collapse_metric.values)
+    if not inside.any():
+        return _NOT_JUDGED
+    ok = bool(_collapsed(mc)[inside].all())
+    return float(np.max(mc.collapse_metric.values[inside])), ok, (
+        f"simulated collapse metric per phi in [0.10, 0.35] (threshold {float(mc.attrs.get('threshold', 0.05)):g} "
+        f"combined with each curve's statistical floor): {_metrics_text(mc, inside)}; grains' x0 = "
+        f"{float(mc.x0_global):.3g} +- {float(mc.x0_global_err):.2g}")
+
+
+def _grain_collapse_099(ref, row, models):
+    """At eps = 0.99 the simulated curves below phi = 0.40 collapse and the phi = 0.40 curve is worse than each."""
+    mc = _master(models, 0.99)
+    if mc is None:
+        return _NOT_JUDGED
+    phi, metric = mc.phi.values, mc.collapse_metric.values
+    interior = (phi < 0.40 - 1e-9) & np.isfinite(metric)
+    end = np.abs(phi - 0.40) < 1e-9
+    if not interior.any() or not end.any():
+        return _NOT_JUDGED
+    ok = bool(_collapsed(mc)[interior].all() and metric[end][0] > metric[interior].max())
+    return float(metric[interior].max()), ok, (
+        f"simulated collapse metric below phi = 0.40: {_metrics_text(mc, interior)}; at 0.40: "
+        f"{_metrics_text(mc, end)} (must be worse than every one below)")
+
+
+def _grain_mu_increasing(eps: float):
+    """mu rises with Pe/Pe_max along every simulated flow curve: no step falls by more than two combined
+    errors, and each curve rises from its first to its last point by more than two."""
+    def check(ref, row, models):
+        mc = _master(models, eps)
+        if mc is None:
+            return _NOT_JUDGED
+        good, bad = 0, []
+        for phi in mc.phi.values:
+            one = mc.sel(phi=phi)
+            ok = np.isfinite(one.mu.values)
+            mu, err = one.mu.values[ok], one.mu_err.values[ok]
+            if mu.size < 2:
+                continue
+            steps = np.diff(mu) / np.hypot(err[1:], err[:-1])
+            rises = bool(steps.min() > -2.0 and (mu[-1] - mu[0]) > 2.0 * np.hypot(err[-1], err[0]))
+            good += rises
+            if not rises:
+                bad.append(f"{float(phi):g}")
+        total = good + len(bad)
+        if not total:
+            return _NOT_JUDGED
+        return good / total, not bad, (f"fraction of simulated flow curves at eps = {eps:g} whose mu rises with "
+                                       "Pe/Pe_max (no step down by 2 errors, overall rise above 2)"
+                                       + (f"; not at phi = {', '.join(bad)}" if bad else ""))
+    return check
+
+
 #: claim key -> check(reference, table row, model datasets) -> (value, passed, detail).
 GRAIN_CHECKS = {
     "lun_minimum": _minimum_near_020,
@@ -159,6 +235,10 @@ GRAIN_CHECKS = {
     "gitt_mu_max_reconstructions": _maximum_near_040((0.85, 0.99)),
     "gitt_pe_decreasing": _pe_decreasing,
     "gitt_enskog_meets_full": _enskog_point_dilute,
+    "master_collapse_085": _grain_collapse_085,
+    "master_collapse_099": _grain_collapse_099,
+    "mu_increasing_085": _grain_mu_increasing(0.85),
+    "mu_increasing_099": _grain_mu_increasing(0.99),
 }
 
 
@@ -170,7 +250,11 @@ def _check_for(key: str):
 
 
 def judge_with_grains(table: xr.Dataset, reference: xr.Dataset, models: Mapping[str, xr.Dataset]) -> xr.Dataset:
-    """``table`` (:func:`granflow.claims.claims_table`) with the columns ``dem_value``, ``dem_result``, ``dem_detail``."""
+    """``table`` (:func:`granflow.claims.claims_table`) with the columns ``dem_value``, ``dem_result``, ``dem_detail``.
+
+    ``models`` holds the model datasets a check compares with (``sheared_enskog``) and, under ``grain_master``,
+    the master-curve analyses of the simulated flow curves by eps
+    (:func:`granflow.analysis.grain_master_curve.grain_master_curve`)."""
     values, results, details = [], [], []
     names = [n for n in table.data_vars]
     for i in range(table.sizes["claim"]):

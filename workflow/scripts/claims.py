@@ -6,6 +6,7 @@ import xarray as xr
 
 from granflow.claims import (ANALYSIS_CLAIMS, GAS_CLAIMS, GITT_CLAIMS, claims_table, reconstruction_claims, setting_claims,
                              write_claims_csv)
+from granflow.analysis.grain_master_curve import grain_master_curve
 from granflow.claims_grains import judge_with_grains
 from granflow.dem.reference import load as load_grains
 from granflow.io import check_inputs, read_dataset, write_dataset
@@ -17,7 +18,9 @@ paths = dict(snakemake.input.items())  # noqa: F821
 claims = (GAS_CLAIMS + GITT_CLAIMS + ANALYSIS_CLAIMS + setting_claims(snakemake.params.settings)  # noqa: F821
           + reconstruction_claims(snakemake.params.reconstructions))  # noqa: F821
 table = claims_table(paths, claims, conventions=tuple(snakemake.params.conventions))  # noqa: F821 (raises MissingInput)
-table = judge_with_grains(table, load_grains(), {"sheared_enskog": read_dataset(paths["sheared_enskog"])})
+grain_master = {eps: grain_master_curve(eps) for eps in (0.85, 0.99)}
+table = judge_with_grains(table, load_grains(), {"sheared_enskog": read_dataset(paths["sheared_enskog"]),
+                                                 "grain_master": {e: m for e, m in grain_master.items() if m is not None}})
 judged = [r for r in table["dem_result"].values.tolist() if r != "-"]
 log.info("simulated grains judge %d rows: %d PASS, %d FAIL", len(judged), judged.count("PASS"), judged.count("FAIL"))
 results = table["result"].values.tolist()

@@ -7,11 +7,13 @@ import numpy as np
 from matplotlib import colormaps
 
 from ..analysis.fitting import is_constrained
+from ..analysis.grain_master_curve import grain_master_curve
 from ..analysis.master_curve import rescaled_law
 from ..analysis.timescale import mu_of_i
 from ..pipeline.paths import analysis_path
 from ..pipeline.scenes import scene_master_curves
 from .base import PHI_LABEL, PHI_TOL, SceneData, eps_text, legend_outside, new_figure, wrap
+from .grains import GRAINS_LABEL
 
 __all__ = ["draw_master_curve", "draw_toy_model_fit"]
 
@@ -24,20 +26,26 @@ def draw_master_curve(data: SceneData):
     ``y/x`` (left): the master law ``y = (1 + x0)/(1 + x0/x)`` is then ``y/x = (1 + x0)/(x + x0)``, a
     plateau ``(1 + x0)/x0`` below ``x0`` falling to 1 at the Bagnold point, so the collapse (or not)
     of the curves and the crossover ``x0`` are visible instead of the trivial slope-1 tail of ``y``.
-    Right: the collapse metric per phi with the threshold and the measured collapse range."""
+    Right: the collapse metric per phi with the threshold and the measured collapse range.
+    The simulated grains (the driven DEM flow curves, :mod:`granflow.analysis.grain_master_curve`) are
+    drawn at the scene's eps where they exist: diamonds with one standard error, their own master law,
+    and on the right their collapse metric beside its statistical floor."""
     scene = data.scene
     fig = new_figure((11.5, 4.8))
     left, right = fig.subplots(1, 2, width_ratios=(1.6, 1))
     cmap = colormaps["viridis"]
+    lo_phi, hi_phi = min(scene.phi), max(scene.phi)
+
+    def color(phi):
+        return cmap(0.9 * (phi - lo_phi) / max(hi_phi - lo_phi, 1e-12))
+
     for (effect, eps), path in scene_master_curves(scene).items():
         mc = data.results[path].sel(phi=scene.phi, method="nearest", tolerance=PHI_TOL)
         thr = float(mc.attrs["threshold"])
-        n = mc.sizes["phi"]
-        for i, phi in enumerate(mc.phi.values):
+        for phi in mc.phi.values:
             row = mc.sel(phi=phi)
             good = bool(row.in_collapse_range)
-            color = cmap(0.9 * i / max(1, n - 1))
-            left.plot(row.x, row.y / row.x, "o-" if good else "s--", ms=3.5, lw=1.3 if good else 0.9, color=color,
+            left.plot(row.x, row.y / row.x, "o-" if good else "s--", ms=3.5, lw=1.3 if good else 0.9, color=color(phi),
                       label=rf"$\varphi$ = {phi:g}" + ("" if good else r" (outside the collapse)"))
         x = np.geomspace(float(np.nanmin(mc.x)), 1.0, 200)
         x0, x0e = float(mc.x0_global), float(mc.x0_global_err)
@@ -48,8 +56,8 @@ def draw_master_curve(data: SceneData):
         metric = mc.collapse_metric.values
         inside = mc.in_collapse_range.values.astype(bool)
         right.plot(mc.phi, metric, "-", color="0.6", lw=0.8, zorder=1)
-        right.scatter(mc.phi.values, metric, c=[cmap(0.9 * i / max(1, n - 1)) for i in range(n)], s=36, zorder=3,
-                      edgecolors=np.where(inside, "k", "r"))
+        right.scatter(mc.phi.values, metric, c=[color(p) for p in mc.phi.values], s=36, zorder=3,
+                      edgecolors=np.where(inside, "k", "r"), label="GITT")
         if "collapse_metric_empirical" in mc:
             right.plot(mc.phi, mc.collapse_metric_empirical, "^:", color="0.5", ms=4,
                        label=r"model-free twin (distance to the other curves)")
@@ -60,6 +68,8 @@ def draw_master_curve(data: SceneData):
                           label=rf"measured collapse range $\varphi \in$ [{lo:.2f}, {hi:.2f}]")
         else:
             right.plot([], [], " ", label=f"no phi with {COLLAPSE} below {thr:g}")
+    for eps in scene.eps:
+        _draw_grain_master_curve(left, right, float(eps), color)
     left.set_xscale("log")
     ratios = np.concatenate([line.get_ydata() for line in left.get_lines()])
     ratios = ratios[np.isfinite(ratios) & (ratios > 0)]
@@ -79,6 +89,31 @@ def draw_master_curve(data: SceneData):
     right.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
     fig.suptitle(wrap(scene.title, 100) + f", {eps_text(scene.eps)}", fontsize=10)
     return fig
+
+
+def _draw_grain_master_curve(left, right, eps: float, color) -> bool:
+    """The simulated flow curves of one eps on both panels of the master-curve figure; False if none."""
+    mc = grain_master_curve(eps)
+    if mc is None:
+        return False
+    for phi in mc.phi.values:
+        row = mc.sel(phi=phi)
+        ok = np.isfinite(row.y.values)
+        if not ok.any():
+            continue
+        left.errorbar(row.x.values[ok], (row.y / row.x).values[ok], yerr=(row.y_err / row.x).values[ok], fmt="D:",
+                      ms=4.5, lw=0.8, capsize=2, color=color(phi), mec="k", mew=0.6, zorder=6,
+                      label=rf"{GRAINS_LABEL}, $\varphi$ = {phi:g}")
+    x0 = float(mc.x0_global)
+    if np.isfinite(x0):
+        x = np.geomspace(float(np.nanmin(mc.x)), 1.0, 100)
+        left.plot(x, rescaled_law(x, x0) / x, "k--", lw=1.4, zorder=6,
+                  label=rf"grains' master law, $x_0$ = {x0:.3g} $\pm$ {float(mc.x0_global_err):.2g}")
+    right.errorbar(mc.phi.values, mc.collapse_metric.values, fmt="kD", ms=5, mfc="w", zorder=4,
+                   label=f"{GRAINS_LABEL}")
+    right.plot(mc.phi.values, mc.collapse_noise.values, "_", color="k", ms=12, mew=1.5, zorder=4,
+               label=r"grains: $\delta_c$ of their statistical errors alone")
+    return True
 
 
 def _fit_text(ds, prefix: str, names, symbols) -> str:

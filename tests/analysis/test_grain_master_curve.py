@@ -1,0 +1,29 @@
+"""The master-curve analysis on simulated flow curves: a known law is recovered, invalid states are left out."""
+
+import numpy as np
+import pytest
+
+from granflow.analysis.grain_master_curve import grain_flow_curves, grain_master_curve
+from granflow.dem.flow_curve import flow_reference
+
+from synthetic_flow import PE_MAX, RATIOS, curves as _curves, law
+
+
+def test_grain_master_curve_recovers_the_law_of_the_curves():
+    flow = flow_reference([_curves(0.85)])
+    mc = grain_master_curve(0.85, flow=flow)
+    assert float(mc.x0_global) == pytest.approx(0.5, rel=1e-3)        # the x0 the synthetic curves follow
+    assert (mc.collapse_metric.values < 1e-3).all()
+    # mu errors 0.01 mu + 1e-4 (synthetic_flow.state), mu_max errors 0.003, in quadrature, RMS over each curve
+    for phi, mu_max in ((0.1, 0.36), (0.3, 0.34)):
+        mu = np.array([law(phi, r * PE_MAX[phi]) for r in RATIOS])
+        expected = np.sqrt(np.mean((0.01 + 1e-4 / mu) ** 2 + (0.003 / mu_max) ** 2))
+        assert float(mc.collapse_noise.sel(phi=phi)) == pytest.approx(expected, rel=1e-9)
+    assert grain_master_curve(0.7, flow=flow) is None
+
+
+def test_invalid_states_are_left_out():
+    flow = flow_reference([_curves(0.85)])
+    flow["valid"][0, 0, 1] = False
+    curves = grain_flow_curves(0.85, flow)
+    assert np.isnan(float(curves.mu[0, 1])) and np.isfinite(float(curves.mu[0, 0]))

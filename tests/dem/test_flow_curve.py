@@ -8,7 +8,7 @@ import xarray as xr
 
 from granflow.dem.flow_curve import (DrivenSettings, driven_protocol, driven_state, driving_check, flow_curve_dataset,
                                      flow_reference)
-from granflow.dem.study import driven_json, driven_path, driving_check_states, flow_curve_states
+from granflow.dem.study import bagnold_values, driven_json, driven_path, driving_check_states, flow_curve_states
 
 from synthetic_flow import PE_MAX, RATIOS, curves as _curves, reference as _reference, state as _state
 
@@ -67,3 +67,10 @@ def test_study_paths_of_the_flow_curves():
     assert json.loads(driven_json(dem, 0.5, "c20")) == {"ratio": 0.5, "damping_collisions": 20.0}
     with pytest.raises(ValueError):
         driven_json(dem, 0.5, "kn2")
+
+
+def test_bagnold_values_name_the_state_a_driven_run_is_built_from(tmp_path):
+    path = tmp_path / "ref.nc"
+    _reference().to_netcdf(path)
+    assert bagnold_values(str(path), 0.85, 0.3) == "pe_max=0.1,tau=1.3,valid=True"
+    assert bagnold_values(str(path), 0.85, 0.2) == "absent"

@@ -18,7 +18,7 @@ rule dem_driven_run:
     """One driven state (box, eps, phi, ratio, drag variant) in LAMMPS on `threads` MPI ranks.
 
     Pe_max and the Bagnold stress that sets the driving come from the versioned DEM reference (params
-    `grains`: a new reference reruns the driven states)."""
+    `bagnold`: the values of this state, so that a new reference reruns only the states whose values changed)."""
     output:
         "results/dem/driven/L{box}/eps{eps}_phi{phi}_r{ratio}{variant}.nc",
     wildcard_constraints:
@@ -30,7 +30,7 @@ rule dem_driven_run:
     params:
         protocol=lambda wc: gf_dem.protocol_json(DEM, float(wc.eps), float(wc.box)),
         driven=lambda wc: gf_dem.driven_json(DEM, float(wc.ratio), wc.variant.lstrip("_")),
-        grains=GRAINS_BAGNOLD,
+        bagnold=lambda wc: gf_dem.bagnold_values(gf_dem.REFERENCE_PATH, float(wc.eps), float(wc.phi)),
         code=code_hash(*DEM_RUN_CODE),
     log:
         "results/logs/dem/driven/L{box}/eps{eps}_phi{phi}_r{ratio}{variant}.log",

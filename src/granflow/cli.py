@@ -20,8 +20,9 @@ claims-table [--claims results/claims.csv] [--write]
     Which of the paper's statements hold (the summary of the claims table), as Markdown; ``--write``
     regenerates the summary blocks of README.md and workflow/report/workflow.rst.
 dem-tables [--write] [--doc docs/dem.md] [--readme README.md]
-    The measured tables of the simulated grains (states per eps, extrema, size study, power balance) from
-    the versioned DEM reference; ``--write`` regenerates the generated blocks of docs/dem.md and README.md.
+    The measured tables of the simulated grains (states per eps, extrema, size study, power balance; the
+    flow curves below the Bagnold point) from the versioned DEM files; ``--write`` regenerates the generated
+    blocks of docs/dem.md and README.md.
 figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
     Redraw one scene's figure from existing results without Snakemake: the config files are merged
     and validated as Snakemake does (:func:`granflow.workflow_config.load_config`) and the scene is
@@ -169,10 +170,14 @@ def _cmd_claims_table(args) -> int:
 
 
 def _cmd_dem_tables(args) -> int:
+    from .analysis import grain_flow_tables
+    from .dem.reference import load, load_flow
     from .dem.tables import markdown, write
-    from .dem.reference import load
 
+    flow = load_flow()
     print(write(args.doc, readme=args.readme) if args.write else markdown(load()))
+    if flow is not None:
+        print(grain_flow_tables.write(args.doc, flow) if args.write else grain_flow_tables.markdown(flow))
     return 0
 
 

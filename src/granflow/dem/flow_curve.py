@@ -223,8 +223,10 @@ def flow_reference(curves: Sequence[xr.Dataset], check: xr.Dataset | None = None
     """The versioned flow-curve file: the flow curves of every eps along ``eps``, and the driving check
     (its dims renamed ``check_eps``, ``check_phi``, its variables prefixed ``check_``)."""
     curves = sorted(curves, key=lambda c: float(c.eps))
-    out = xr.concat([c.expand_dims("eps") for c in curves], dim="eps", combine_attrs="drop_conflicts")
+    out = xr.concat([c.expand_dims("eps") for c in curves], dim="eps", join="outer", combine_attrs="drop_conflicts")
     out = out.drop_vars([v for v in ("gammadot",) if v in out])
+    for flag in ("steady", "homogeneous"):          # a (phi, ratio) one eps has and another has not: False
+        out[flag] = out[flag].fillna(False).astype(bool)
     out["valid"] = out["steady"] & out["homogeneous"]
     out["valid"].attrs = {"long_name": "steady and homogeneous driven state", "units": "1"}
     if check is not None:

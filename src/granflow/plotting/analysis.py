@@ -31,8 +31,14 @@ def draw_master_curve(data: SceneData):
     drawn at the scene's eps where they exist: diamonds with one standard error, their own master law,
     and on the right their collapse metric beside its statistical floor."""
     scene = data.scene
-    fig = new_figure((11.5, 4.8))
-    left, right = fig.subplots(1, 2, width_ratios=(1.6, 1))
+    grains = {float(eps): grain_master_curve(float(eps)) for eps in scene.eps}
+    grains = {eps: mc for eps, mc in grains.items() if mc is not None}
+    if grains:
+        fig = new_figure((16.0, 4.8))
+        left, zoom, right = fig.subplots(1, 3, width_ratios=(1.5, 1.1, 1))
+    else:
+        fig = new_figure((11.5, 4.8))
+        left, right = fig.subplots(1, 2, width_ratios=(1.6, 1))
     cmap = colormaps["viridis"]
     lo_phi, hi_phi = min(scene.phi), max(scene.phi)
 
@@ -68,8 +74,10 @@ def draw_master_curve(data: SceneData):
                           label=rf"measured collapse range $\varphi \in$ [{lo:.2f}, {hi:.2f}]")
         else:
             right.plot([], [], " ", label=f"no phi with {COLLAPSE} below {thr:g}")
-    for eps in scene.eps:
-        _draw_grain_master_curve(left, right, float(eps), color)
+    for eps, mc in grains.items():
+        gitt = data.results[scene_master_curves(scene)[next(k for k in scene_master_curves(scene) if
+                                                             abs(k[1] - eps) < 1e-9)]]
+        _draw_grain_master_curve(left, zoom, right, mc, gitt, color)
     left.set_xscale("log")
     ratios = np.concatenate([line.get_ydata() for line in left.get_lines()])
     ratios = ratios[np.isfinite(ratios) & (ratios > 0)]
@@ -91,29 +99,40 @@ def draw_master_curve(data: SceneData):
     return fig
 
 
-def _draw_grain_master_curve(left, right, eps: float, color) -> bool:
-    """The simulated flow curves of one eps on both panels of the master-curve figure; False if none."""
-    mc = grain_master_curve(eps)
-    if mc is None:
-        return False
+def _draw_grain_master_curve(left, zoom, right, mc, gitt, color) -> None:
+    """The simulated flow curves ``mc`` (:func:`~granflow.analysis.grain_master_curve.grain_master_curve`) on the
+    three panels: beside every GITT curve (left), zoomed on their x range with the GITT curves of the same phi
+    (middle, linear), and their collapse metric beside its statistical floor (right)."""
     for phi in mc.phi.values:
         row = mc.sel(phi=phi)
         ok = np.isfinite(row.y.values)
         if not ok.any():
             continue
-        left.errorbar(row.x.values[ok], (row.y / row.x).values[ok], yerr=(row.y_err / row.x).values[ok], fmt="D:",
-                      ms=4.5, lw=0.8, capsize=2, color=color(phi), mec="k", mew=0.6, zorder=6,
-                      label=rf"{GRAINS_LABEL}, $\varphi$ = {phi:g}")
+        x, yx, err = row.x.values[ok], (row.y / row.x).values[ok], (row.y_err / row.x).values[ok]
+        style = dict(fmt="D:", ms=4.5, lw=0.8, capsize=2, color=color(phi), mec="k", mew=0.6, zorder=6)
+        left.errorbar(x, yx, yerr=err, label=rf"{GRAINS_LABEL}, $\varphi$ = {phi:g}", **style)
+        zoom.errorbar(x, yx, yerr=err, label=rf"grains $\varphi$ = {phi:g}", **style)
+        near = np.abs(gitt.phi.values - phi) < PHI_TOL
+        if near.any():
+            g = gitt.isel(phi=int(np.flatnonzero(near)[0]))
+            inside = g.x.values >= 0.8 * float(np.nanmin(mc.x))
+            zoom.plot(g.x.values[inside], (g.y / g.x).values[inside], "-", color=color(phi), lw=1.6,
+                      label=rf"GITT $\varphi$ = {phi:g}")
     x0 = float(mc.x0_global)
     if np.isfinite(x0):
         x = np.geomspace(float(np.nanmin(mc.x)), 1.0, 100)
-        left.plot(x, rescaled_law(x, x0) / x, "k--", lw=1.4, zorder=6,
-                  label=rf"grains' master law, $x_0$ = {x0:.3g} $\pm$ {float(mc.x0_global_err):.2g}")
+        for ax in (left, zoom):
+            ax.plot(x, rescaled_law(x, x0) / x, "k--", lw=1.4, zorder=6,
+                    label=rf"grains' master law, $x_0$ = {x0:.3g} $\pm$ {float(mc.x0_global_err):.2g}")
+    zoom.set_xlabel(r"$x = \mathrm{Pe}/\mathrm{Pe}_{\max}$")
+    zoom.set_ylabel(r"$y/x$")
+    zoom.set_title("simulated grains (diamonds, one standard error) beside GITT at the same phi", fontsize=9)
+    zoom.grid(alpha=0.3)
+    zoom.legend(fontsize=6.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
     right.errorbar(mc.phi.values, mc.collapse_metric.values, fmt="kD", ms=5, mfc="w", zorder=4,
                    label=f"{GRAINS_LABEL}")
     right.plot(mc.phi.values, mc.collapse_noise.values, "_", color="k", ms=12, mew=1.5, zorder=4,
                label=r"grains: $\delta_c$ of their statistical errors alone")
-    return True
 
 
 def _fit_text(ds, prefix: str, names, symbols) -> str:

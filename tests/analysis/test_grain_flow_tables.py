@@ -1,0 +1,30 @@
+"""The generated tables of the simulated flow curves."""
+
+import numpy as np
+
+from granflow.analysis.grain_flow_tables import MARKERS, bagnold_match, lowest_ratio, markdown, write
+from granflow.dem.flow_curve import flow_reference
+
+from synthetic_flow import curves
+
+
+def test_lowest_ratio_is_where_every_state_up_to_one_has_five_percent():
+    one = flow_reference([curves(0.85)]).sel(eps=0.85)
+    assert lowest_ratio(one).tolist() == [0.3, 0.3]             # 1 % errors everywhere
+    one["mu_err"][0, 1] = 0.2 * float(one["mu"][0, 1])           # phi 0.1, ratio 0.5 too noisy
+    one["valid"][1, 3] = False                                  # phi 0.3, ratio 1 flagged
+    low = lowest_ratio(one)
+    assert low[0] == 0.7 and np.isnan(low[1])
+
+
+def test_ratio_one_match_and_markdown(tmp_path):
+    flow = flow_reference([curves(0.85)])
+    match = bagnold_match(flow.sel(eps=0.85))
+    assert [round(m[0], 3) for m in match] == [0.1, 0.3]
+    assert all(abs(m[1]) < 1e-12 for m in match)                # the synthetic law meets mu_max at x = 1
+    text = markdown(flow)
+    assert "**eps = 0.85**" in text and "| 0.3 | 0.5 | 0.500 | 0.2550 ± 0.0027 |" in text and "global x0 = 0.5" in text
+    doc = tmp_path / "dem.md"
+    doc.write_text(f"a\n{MARKERS[0]}\nold\n{MARKERS[1]}\nb\n")
+    write(doc, flow)
+    assert "\nold\n" not in doc.read_text() and "**eps = 0.85**" in doc.read_text()

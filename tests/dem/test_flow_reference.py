@@ -1,0 +1,72 @@
+"""The versioned flow curves below the Bagnold point: their contract, their checks, and a short fresh run."""
+
+import numpy as np
+import pytest
+
+from granflow.dem.reference import flow_path, load, load_flow
+
+
+@pytest.fixture(scope="module")
+def flow():
+    ds = load_flow()
+    if ds is None:
+        pytest.fail("src/granflow/data/dem_flow_curves.nc is missing: snakemake -j2 dem_flow")
+    return ds
+
+
+def test_flow_file_contract(flow):
+    assert flow_path().stat().st_size < 300_000
+    assert flow["mu"].dims == ("eps", "phi", "ratio") and flow["ratio"].values.max() == 1.0
+    for name in ("pe", "mu", "tau", "pressure", "power_fluidisation", "temperature"):
+        assert flow[name].attrs["units"] and flow[name].attrs["long_name"], name
+        assert f"{name}_err" in flow, name
+    valid = flow["valid"].values
+    assert valid.mean() >= 0.9
+    ref = load()
+    for eps in flow.eps.values:    # Pe_max and mu_max are the simulated Bagnold values of the reference
+        np.testing.assert_allclose(flow["pe_max"].sel(eps=eps), ref["pe"].sel(eps=eps, phi=flow.phi.values))
+
+
+def test_the_energy_balance_closes_with_the_driving(flow):
+    """(W + P_D - dE/dt)/(W + P_D) = 1 within three errors in every valid state, two in nine of ten."""
+    ok = flow["valid"].values
+    z = np.abs(flow["power_balance"].values - 1.0)[ok] / flow["power_balance_err"].values[ok]
+    assert (z <= 3.0).all() and (z <= 2.0).mean() >= 0.9
+
+
+def test_ratio_one_meets_the_bagnold_state(flow):
+    """At Pe = Pe_max the driving supplies no net power and mu is the simulated Bagnold mu, within 3 errors."""
+    top = flow.sel(ratio=1.0)
+    ok = top["valid"].values
+    pd = np.abs(top["power_fluidisation"].values)[ok] / top["power_fluidisation_err"].values[ok]
+    dmu = np.abs(top["mu"] - top["mu_max"]).values[ok] / np.hypot(top["mu_err"], top["mu_max_err"]).values[ok]
+    assert (pd <= 3.0).all() and (dmu <= 3.0).all()
+
+
+def test_the_driving_supplies_what_the_shear_does_not(flow):
+    """Below the Bagnold point P_D > 0 and falls towards the Bagnold point along every curve (eqPow)."""
+    below = flow.where(flow.ratio < 0.8)
+    ok = below["valid"].values & np.isfinite(below["power_fluidisation"].values)
+    assert (below["power_fluidisation"].values[ok] > 0).all()
+    first, last = flow["power_fluidisation"].isel(ratio=0), flow["power_fluidisation"].sel(ratio=1.0)
+    assert (first > last).all()
+
+
+def test_a_short_fresh_driven_run_agrees_with_the_file(flow):
+    """phi = 0.4, eps = 0.85, ratio 0.45, a third of the sampled collisions and another seed: mu, P_D and the
+    reached Pe within 3 combined errors of the shipped state."""
+    pytest.importorskip("lammps")
+    from granflow.dem.flow_curve import DrivenSettings, driven_protocol, driven_state
+    from granflow.dem.shear import ShearProtocol, run_shear
+    from granflow.dem.steady_state import summarise
+
+    phi, eps, ratio = 0.4, 0.85, 0.45
+    shipped = flow.sel(eps=eps, phi=phi, ratio=ratio)
+    settings = DrivenSettings(damping_collisions=float(flow.attrs.get("driven_damping_collisions", 50.0)),
+                              transient_collisions=20.0, sample_collisions=70.0, chunks=100)
+    pe, gammadot, driving = driven_state(phi, eps, ratio, load(), settings, seed=991)
+    protocol = ShearProtocol(**driven_protocol({"max_extensions": 0, "seed": 2025}, pe, settings))
+    fresh = summarise(run_shear(phi, eps, protocol, progress=False, gammadot=gammadot, driving=driving), protocol)
+    for name in ("mu", "power_fluidisation", "pe"):
+        err = float(np.hypot(fresh[f"{name}_err"], shipped[f"{name}_err"]))
+        assert abs(fresh[name] - float(shipped[name])) < 3.0 * err, (name, fresh[name], float(shipped[name]), err)

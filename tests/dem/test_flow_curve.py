@@ -27,7 +27,7 @@ def test_driving_check_is_zero_on_the_nominal_curve_and_sees_a_shift():
     on = _state(0.3, 0.5, damping=20.0, shift=1.1)                  # reaches x = 0.55, mu on the law
     off = _state(0.1, 0.5, damping=20.0)
     off["mu"] = off["mu"] * 1.10
-    ds = driving_check([curves], [on, off], nominal=50.0).sel(eps=0.85)
+    ds = driving_check([curves], [on, off], nominal=50.0).sel(eps=0.85, ratio=0.5)
     assert ds["damping_collisions"].values.tolist() == [20.0, 50.0]
     assert bool(ds["within_error"].sel(phi=0.3, damping_collisions=20.0))
     # ln-linear interpolation of a smooth law between x = 0.5 and 0.7: far below the 1 % errors
@@ -41,8 +41,8 @@ def test_flow_reference_stacks_eps_and_keeps_the_check_apart():
     check = driving_check([curves[0]], [_state(0.3, 0.5, damping=20.0)], nominal=50.0)
     ref = flow_reference(curves, check)
     assert ref["mu"].dims == ("eps", "phi", "ratio") and ref.eps.values.tolist() == [0.85, 0.99]
-    assert ref["valid"].all() and "check_mu" in ref and ref["check_mu"].dims == ("check_eps", "check_phi",
-                                                                                  "damping_collisions")
+    assert ref["valid"].all() and "check_mu" in ref
+    assert ref["check_mu"].dims == ("check_eps", "check_phi", "check_ratio", "damping_collisions")
 
 
 def test_driven_state_uses_the_reference_and_refuses_unknown_states():
@@ -59,7 +59,7 @@ def test_driven_state_uses_the_reference_and_refuses_unknown_states():
 def test_study_paths_of_the_flow_curves():
     dem = {"box": 10, "flow_curves": {"eps": [0.85], "phi": [0.1, 0.3], "ratios": [0.5, 1.0],
                                       "settings": {"damping_collisions": 50},
-                                      "driving_check": {"eps": [0.85], "phi": [0.3], "ratio": 0.5,
+                                      "driving_check": {"eps": [0.85], "phi": [0.3], "ratios": [0.5],
                                                         "damping_collisions": [20]}}}
     assert flow_curve_states(dem, 0.85)[0] == driven_path(10, 0.85, 0.1, 0.5) == \
         "results/dem/driven/L10/eps0.85_phi0.1_r0.5.nc"
@@ -74,3 +74,12 @@ def test_bagnold_values_name_the_state_a_driven_run_is_built_from(tmp_path):
     _reference().to_netcdf(path)
     assert bagnold_values(str(path), 0.85, 0.3) == "pe_max=0.1,tau=1.3,valid=True"
     assert bagnold_values(str(path), 0.85, 0.2) == "absent"
+
+
+def test_log_interpolation_is_a_local_power_law():
+    from granflow.dem.flow_curve import _interpolate_log
+
+    xs, ys = np.array([0.3, 0.5, 1.0]), 2.0 * np.array([0.3, 0.5, 1.0]) ** 1.5
+    assert _interpolate_log(0.4, xs, ys) == pytest.approx(2.0 * 0.4**1.5)          # exact for a power law
+    assert _interpolate_log(0.29, xs, ys) == pytest.approx(2.0 * 0.29**1.5)        # within 10 % beyond the end
+    assert np.isnan(_interpolate_log(0.2, xs, ys)) and np.isnan(_interpolate_log(0.4, xs[:1], ys[:1]))

@@ -291,11 +291,11 @@ properties:
             description: flow-curve states run again with other drag times of the driving (collision times)
             type: object
             additionalProperties: false
-            required: [eps, phi, ratio, damping_collisions]
+            required: [eps, phi, ratios, damping_collisions]
             properties:
               eps: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, minItems: 1}
               phi: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}, minItems: 1}
-              ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
+              ratios: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, minItems: 1}
               damping_collisions: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
       protocol:
         $ref: "#/$defs/dem_protocol"

@@ -85,21 +85,27 @@ def _master_lines(flow: xr.Dataset, eps: float) -> list[str]:
 
 
 def _check_table(flow: xr.Dataset) -> list[str]:
-    lines = [f"**Driving check** (ratio {float(flow['check_ratio']):g}: mu against the nominal flow curve interpolated "
-             "to the measured x)", "",
-             "| eps | phi | drag time (collision times) | x measured | mu | mu nominal | difference / error | "
-             "P_D/(nT omega_c) |", "|---|---|---|---|---|---|---|---|"]
+    lines = ["**Driving check** (mu against the drag time of the driving: the nominal flow curve interpolated to the "
+             "measured x; at ratio 1 also the undriven Bagnold state, the limit of an infinite drag time)", "",
+             "| eps | phi | ratio | drag time (collision times) | x measured | mu | mu nominal | difference / error | "
+             "(mu - mu_Bagnold) / error | P_D/(nT omega_c) |", "|---|---|---|---|---|---|---|---|---|---|"]
     for e in flow["check_eps"].values:
         for p in flow["check_phi"].values:
-            for c in flow["damping_collisions"].values:
-                r = flow.sel(check_eps=e, check_phi=p, damping_collisions=c)
-                if not np.isfinite(float(r.check_mu)):
-                    continue
-                err = float(r.check_mu_difference_err)
-                lines.append(f"| {float(e):g} | {float(p):g} | {float(c):g} | {float(r.check_ratio_measured):.3f} | "
-                             f"{_pm(float(r.check_mu), float(r.check_mu_err))} | {float(r.check_mu_nominal):.4f} | "
-                             f"{float(r.check_mu_difference) / err if err > 0 else 0.0:+.1f} | "
-                             f"{float(r.check_power_fluidisation):.4f} |")
+            for q in flow["check_ratio"].values:
+                for c in flow["damping_collisions"].values:
+                    r = flow.sel(check_eps=e, check_phi=p, check_ratio=q, damping_collisions=c)
+                    if not np.isfinite(float(r.check_mu)):
+                        continue
+                    err = float(r.check_mu_difference_err)
+                    bagnold = "-"
+                    if np.isclose(float(q), 1.0):
+                        b_err = float(np.hypot(r.check_mu_err, r.check_mu_bagnold_err))
+                        bagnold = f"{float(r.check_mu - r.check_mu_bagnold) / b_err:+.1f}"
+                    lines.append(f"| {float(e):g} | {float(p):g} | {float(q):g} | {float(c):g} | "
+                                 f"{float(r.check_ratio_measured):.3f} | {_pm(float(r.check_mu), float(r.check_mu_err))} | "
+                                 f"{float(r.check_mu_nominal):.4f} | "
+                                 f"{float(r.check_mu_difference) / err if err > 0 else 0.0:+.1f} | {bagnold} | "
+                                 f"{float(r.check_power_fluidisation):.4f} |")
     return lines
 
 

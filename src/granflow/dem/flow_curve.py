@@ -131,17 +131,21 @@ def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> x
     return out
 
 
-def _interpolate_log(x, xs, ys):
-    """Linear interpolation of ``ln y`` in ``ln x`` (NaN outside ``xs`` or where ``y <= 0``)."""
+def _interpolate_log(x, xs, ys, reach: float = 1.1):
+    """``ln y`` linear in ``ln x`` through the points ``(xs, ys)`` (a local power law), extended from the end
+    segments to a factor ``reach`` beyond the ends; NaN farther out or with fewer than two positive points."""
     xs, ys = np.asarray(xs, float), np.asarray(ys, float)
     ok = np.isfinite(xs) & np.isfinite(ys) & (xs > 0) & (ys > 0)
-    if ok.sum() < 2:
+    if ok.sum() < 2 or not np.isfinite(x) or x <= 0:
         return np.nan
     order = np.argsort(xs[ok])
     lx, ly = np.log(xs[ok][order]), np.log(ys[ok][order])
-    if not lx[0] <= np.log(x) <= lx[-1]:
+    t = np.log(x)
+    if not lx[0] - np.log(reach) <= t <= lx[-1] + np.log(reach):
         return np.nan
-    return float(np.exp(np.interp(np.log(x), lx, ly)))
+    k = int(np.clip(np.searchsorted(lx, t) - 1, 0, lx.size - 2))
+    slope = (ly[k + 1] - ly[k]) / (lx[k + 1] - lx[k])
+    return float(np.exp(ly[k] + slope * (t - lx[k])))
 
 
 def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], nominal: float) -> xr.Dataset:
@@ -149,46 +153,48 @@ def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], no
 
     A check run reaches a slightly different ``Pe/Pe_max`` than the nominal one (the bath temperature is an
     estimate), so the nominal mu is interpolated to its measured ratio (``ln mu`` linear in ``ln ratio``, its
-    error likewise). ``within_error``: ``|mu - mu_nominal| <= 2 x`` the combined standard error.
+    error likewise). ``within_error``: ``|mu - mu_nominal| <= 2 x`` the combined standard error. At ratio 1 the
+    limit of an infinite drag time is the undriven Bagnold state: ``mu_bagnold`` (the curves' ``mu_max``).
 
     Returns
     -------
     xarray.Dataset
-        Dims ``(eps, phi, damping_collisions)`` (the nominal drag included, difference 0).
+        Dims ``(eps, phi, ratio, damping_collisions)`` (the nominal drag included, difference 0).
     """
     by_eps = {float(c.eps): c for c in curves}
     eps = sorted({float(ds.attrs["driven_eps"]) for ds in checks})
     phis = sorted({float(ds.attrs["driven_phi"]) for ds in checks})
+    ratios = sorted({float(ds.attrs["driven_ratio"]) for ds in checks})
     damping = sorted({float(ds.attrs["driven_damping_collisions"]) for ds in checks} | {float(nominal)})
-    shape = (len(eps), len(phis), len(damping))
-    out = {k: np.full(shape, np.nan) for k in ("mu", "mu_err", "ratio_measured", "mu_nominal", "mu_nominal_err",
-                                               "power_fluidisation", "power_balance", "power_balance_err")}
-    ratio = float(checks[0].attrs["driven_ratio"])
+    shape = (len(eps), len(phis), len(ratios), len(damping))
+    names = ("mu", "mu_err", "ratio_measured", "mu_nominal", "mu_nominal_err", "power_fluidisation", "power_balance",
+             "power_balance_err")
+    out = {k: np.full(shape, np.nan) for k in names}
+    k0 = damping.index(float(nominal))
     for a, e in enumerate(eps):
         for b, p in enumerate(phis):
             curve = by_eps[e].sel(phi=p)
-            k = damping.index(float(nominal))
-            for name in ("mu", "mu_err", "ratio_measured", "power_fluidisation", "power_balance", "power_balance_err"):
-                out[name][a, b, k] = float(curve[name].sel(ratio=ratio))
+            for c, r in enumerate(ratios):
+                for name in ("mu", "mu_err", "ratio_measured", "power_fluidisation", "power_balance",
+                             "power_balance_err"):
+                    out[name][a, b, c, k0] = float(curve[name].sel(ratio=r))
     for ds in checks:
         a, b = eps.index(float(ds.attrs["driven_eps"])), phis.index(float(ds.attrs["driven_phi"]))
-        k = damping.index(float(ds.attrs["driven_damping_collisions"]))
-        pe_max = float(by_eps[eps[a]]["pe_max"].sel(phi=phis[b]))
+        c, k = ratios.index(float(ds.attrs["driven_ratio"])), damping.index(float(ds.attrs["driven_damping_collisions"]))
         for name in ("mu", "mu_err", "power_fluidisation", "power_balance", "power_balance_err"):
-            out[name][a, b, k] = float(ds[name].squeeze())
-        out["ratio_measured"][a, b, k] = float(ds["pe"].squeeze()) / pe_max
+            out[name][a, b, c, k] = float(ds[name].squeeze())
+        out["ratio_measured"][a, b, c, k] = float(ds["pe"].squeeze()) / float(by_eps[eps[a]]["pe_max"].sel(phi=phis[b]))
     for a, e in enumerate(eps):
         for b, p in enumerate(phis):
             curve = by_eps[e].sel(phi=p)
-            for k in range(len(damping)):
-                x = out["ratio_measured"][a, b, k]
-                out["mu_nominal"][a, b, k] = _interpolate_log(x, curve["ratio_measured"], curve["mu"])
-                out["mu_nominal_err"][a, b, k] = _interpolate_log(x, curve["ratio_measured"], curve["mu_err"])
+            for idx in np.ndindex(len(ratios), len(damping)):
+                x = out["ratio_measured"][(a, b, *idx)]
+                out["mu_nominal"][(a, b, *idx)] = _interpolate_log(x, curve["ratio_measured"], curve["mu"])
+                out["mu_nominal_err"][(a, b, *idx)] = _interpolate_log(x, curve["ratio_measured"], curve["mu_err"])
     diff = out["mu"] - out["mu_nominal"]
-    k = damping.index(float(nominal))
-    diff[:, :, k] = 0.0
+    diff[..., k0] = 0.0
     combined = np.hypot(out["mu_err"], out["mu_nominal_err"])
-    combined[:, :, k] = out["mu_err"][:, :, k]
+    combined[..., k0] = out["mu_err"][..., k0]
     meta = {
         "mu": ("effective friction mu", "the run at this drag time"),
         "mu_err": ("standard error of mu", ""),
@@ -199,22 +205,25 @@ def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], no
         "power_balance": ("dissipation over power input", "exact energy balance (docs/dem.md)"),
         "power_balance_err": ("standard error of power_balance", ""),
     }
-    data = {name: (("eps", "phi", "damping_collisions"), values, {"long_name": meta[name][0], "units": "1",
-                                                                   "description": meta[name][1]})
+    dims = ("eps", "phi", "ratio", "damping_collisions")
+    data = {name: (dims, values, {"long_name": meta[name][0], "units": "1", "description": meta[name][1]})
             for name, values in out.items()}
-    data["mu_difference"] = (("eps", "phi", "damping_collisions"), diff,
-                             {"long_name": "mu - mu_nominal", "units": "1"})
-    data["mu_difference_err"] = (("eps", "phi", "damping_collisions"), combined,
-                                 {"long_name": "combined standard error of mu and mu_nominal", "units": "1"})
-    within = np.abs(diff) <= 2.0 * combined
-    data["within_error"] = (("eps", "phi", "damping_collisions"), within,
+    data["mu_difference"] = (dims, diff, {"long_name": "mu - mu_nominal", "units": "1"})
+    data["mu_difference_err"] = (dims, combined, {"long_name": "combined standard error of mu and mu_nominal",
+                                                  "units": "1"})
+    data["within_error"] = (dims, np.abs(diff) <= 2.0 * combined,
                             {"long_name": "|mu - mu_nominal| within 2 combined standard errors", "units": "1"})
+    for name in ("mu_max", "mu_max_err"):
+        values = np.array([[float(by_eps[e][name].sel(phi=p)) for p in phis] for e in eps])
+        data[name.replace("mu_max", "mu_bagnold")] = (("eps", "phi"), values, {
+            "long_name": ("undriven Bagnold mu" if name == "mu_max" else "standard error of mu_bagnold"), "units": "1",
+            "description": "DEM reference: the limit of an infinite drag time at ratio 1"})
     return xr.Dataset(data, coords={
         "eps": ("eps", eps, {"long_name": "restitution coefficient", "units": "1"}),
         "phi": ("phi", phis, {"long_name": "packing fraction", "units": "1"}),
+        "ratio": ("ratio", ratios, {"long_name": "nominal Pe / Pe_max", "units": "1"}),
         "damping_collisions": ("damping_collisions", damping,
-                               {"long_name": "drag time of the driving", "units": "collision times 1/omega_c"}),
-        "ratio": ((), ratio, {"long_name": "nominal Pe / Pe_max", "units": "1"})},
+                               {"long_name": "drag time of the driving", "units": "collision times 1/omega_c"})},
         attrs={"title": "granflow DEM driving check: mu against the drag time of the driving",
                "nominal_damping_collisions": float(nominal)})
 

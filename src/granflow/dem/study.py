@@ -194,8 +194,8 @@ def driving_check_states(dem: Mapping) -> list[tuple[float, float, float, str]]:
     check = dem.get("flow_curves", {}).get("driving_check")
     if not check:
         return []
-    return [(float(eps), float(phi), float(check["ratio"]), f"c{_tag(c)}")
-            for eps in check["eps"] for phi in check["phi"] for c in check["damping_collisions"]]
+    return [(float(eps), float(phi), float(ratio), f"c{_tag(c)}") for eps in check["eps"] for phi in check["phi"]
+            for ratio in check["ratios"] for c in check["damping_collisions"]]
 
 
 def driven_json(dem: Mapping, ratio: float, variant: str = "") -> str:

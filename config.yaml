@@ -108,6 +108,10 @@ dem:
   eps: [0.7, 0.85, 0.9, 0.99]
   phi: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.5, 0.55, 0.58]
   box: 10                # production box edge (the size study shows it converged)
+  extra_phi:              # finer phi around the resolved extrema of mu(phi) (docs/dem.md §7)
+    0.7: [0.34, 0.37]
+    0.85: [0.15, 0.26, 0.46, 0.48]
+    0.9: [0.46, 0.48, 0.52]
   stiffness_factors: [2.0]
   mpi_min_particles: 3000  # 2 MPI ranks per state from this many spheres on, else 1
   protocol: {kn: 4.0e+5, transient_strain: 8.0, sample_strain: 24.0, compress_time: 5.0, start_temperature: 0.6}
@@ -119,9 +123,6 @@ dem:
     by_box:                # the same error bars with fewer strain units in larger boxes (N x strain)
       15: {sample_strain: 12.0}
       20: {transient_strain: 6.0, sample_strain: 6.0}
-    phi_by_box:            # what this machine's budget allowed (docs/dem.md §9): L = 15 without 0.5 and 0.55, L = 20 in the gas
-      15: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.58]
-      20: [0.05, 0.1, 0.2]
   knobs:                   # protocol knobs against error and wall time (gas, dense gas, liquid)
     eps: 0.85
     phi: [0.1, 0.3, 0.55]
@@ -131,7 +132,7 @@ dem:
     phi: [0.1, 0.2, 0.3, 0.4, 0.5]
     ratios: [0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
     settings: {damping_collisions: 50, transient_collisions: 40, sample_collisions: 200, chunks: 200}
-    driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4], ratio: 0.3, damping_collisions: [20, 100]}
+    driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4], ratios: [0.3, 1.0], damping_collisions: [20, 100, 200]}
 
 # The liquid-gas study (docs/liquid_gas.md; rules in workflow/rules/liquid_gas.smk): the mechanism of the GITT
 # Bagnold mu (results/gitt/mu_decomposition.nc, figure mu_decomposition) and the Bagnold mu(phi) of every

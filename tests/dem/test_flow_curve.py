@@ -10,7 +10,7 @@ from granflow.dem.flow_curve import (DrivenSettings, driven_protocol, driven_sta
                                      flow_reference)
 from granflow.dem.study import bagnold_values, driven_json, driven_path, driving_check_states, flow_curve_states
 
-from synthetic_flow import PE_MAX, RATIOS, curves as _curves, reference as _reference, state as _state
+from synthetic_flow import MU_MAX, PE_MAX, RATIOS, curves as _curves, reference as _reference, state as _state
 
 def test_flow_curve_dataset_has_the_gitt_names_on_phi_and_ratio():
     ds = _curves()
@@ -83,3 +83,28 @@ def test_log_interpolation_is_a_local_power_law():
     assert _interpolate_log(0.4, xs, ys) == pytest.approx(2.0 * 0.4**1.5)          # exact for a power law
     assert _interpolate_log(0.29, xs, ys) == pytest.approx(2.0 * 0.29**1.5)        # within 10 % beyond the end
     assert np.isnan(_interpolate_log(0.2, xs, ys)) and np.isnan(_interpolate_log(0.4, xs[:1], ys[:1]))
+
+
+def test_drag_fit_recovers_a_one_over_c_bias():
+    """mu(c) = mu_B (1 - 2/c) at ratio 1, on the law's x: the fit through c = 20, 50, 100 and the undriven Bagnold
+    point (c = infinity) gives mu_inf = mu_B and the bias -2/50 at the nominal c = 50."""
+    curves = _curves()
+    mu_b = MU_MAX[0.3]
+    checks = []
+    for c in (20.0, 100.0):
+        st = _state(0.3, 1.0, damping=c)
+        st["mu"] = st["mu"] * (1 - 2.0 / c)
+        checks.append(st)
+    curves["mu"].loc[{"phi": 0.3, "ratio": 1.0}] = mu_b * (1 - 2.0 / 50.0)
+    ds = driving_check([curves], checks, nominal=50.0).sel(eps=0.85, phi=0.3, ratio=1.0)
+    assert float(ds["mu_infinite_drag"]) == pytest.approx(mu_b, rel=1e-6)
+    assert float(ds["drag_bias"]) == pytest.approx(-2.0 / 50.0, rel=1e-4)
+
+
+def test_the_production_box_bagnold_mu_is_kept_beside_the_extrapolated_one():
+    ref = _reference()
+    ref["mu_production"] = ref["mu"] * 1.02
+    ref["mu_err_production"] = ref["mu_err"]
+    ds = flow_curve_dataset([_state(p, r) for p in PE_MAX for r in RATIOS], ref)
+    np.testing.assert_allclose(ds["mu_max_box"], ds["mu_max"] * 1.02)
+    np.testing.assert_allclose(_curves()["mu_max_box"], _curves()["mu_max"])

@@ -106,6 +106,18 @@ def _check_table(flow: xr.Dataset) -> list[str]:
                                  f"{float(r.check_mu_nominal):.4f} | "
                                  f"{float(r.check_mu_difference) / err if err > 0 else 0.0:+.1f} | {bagnold} | "
                                  f"{float(r.check_power_fluidisation):.4f} |")
+    if "check_drag_bias" in flow:
+        nominal = float(flow.attrs.get("nominal_damping_collisions", flow.attrs.get("driven_damping_collisions", 50)))
+        parts = []
+        for e in flow["check_eps"].values:
+            for p in flow["check_phi"].values:
+                for q in flow["check_ratio"].values:
+                    r = flow.sel(check_eps=e, check_phi=p, check_ratio=q)
+                    if np.isfinite(float(r.check_drag_bias)):
+                        parts.append(f"eps {float(e):g}, phi {float(p):g}, ratio {float(q):g}: "
+                                     f"{100 * float(r.check_drag_bias):+.1f} ± {100 * float(r.check_drag_bias_err):.1f} %")
+        lines += ["", f"- bias of mu at the nominal drag time ({nominal:g} collision times) from the fit mu = mu_inf + a/c: "
+                  + "; ".join(parts)]
     return lines
 
 

@@ -123,6 +123,11 @@ def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> x
     for name, src, long in (("pe_max", "pe", "simulated Bagnold Peclet number"), ("mu_max", "mu", "mu at Pe_max")):
         out[name] = ("phi", ref[src].values, {"long_name": long, "units": "1", "description": "DEM reference"})
         out[f"{name}_err"] = ("phi", ref[f"{src}_err"].values, {"long_name": f"standard error of {name}", "units": "1"})
+    box = "mu_production" if "mu_production" in ref else "mu"     # at the size study's eps mu is extrapolated
+    out["mu_max_box"] = ("phi", ref[box].values, {"long_name": "mu at Pe_max in the production box", "units": "1",
+                                                  "description": "DEM reference, the box of the driven states"})
+    out["mu_max_box_err"] = ("phi", ref[box.replace("mu", "mu_err")].values,
+                             {"long_name": "standard error of mu_max_box", "units": "1"})
     out["ratio_measured"] = (("phi", "ratio"), out["pe"].values / out["pe_max"].values[:, None],
                              {"long_name": "measured Pe / Pe_max", "units": "1"})
     out.attrs = {"title": f"granflow DEM flow curves below the Bagnold point, eps = {eps:g}", "model": "dem",
@@ -213,11 +218,23 @@ def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], no
                                                   "units": "1"})
     data["within_error"] = (dims, np.abs(diff) <= 2.0 * combined,
                             {"long_name": "|mu - mu_nominal| within 2 combined standard errors", "units": "1"})
-    for name in ("mu_max", "mu_max_err"):
-        values = np.array([[float(by_eps[e][name].sel(phi=p)) for p in phis] for e in eps])
+    source = {"mu_max": "mu_max_box", "mu_max_err": "mu_max_box_err"}      # the box of the driven states
+    bagnold = {name: np.array([[float(by_eps[e][box if box in by_eps[e] else name].sel(phi=p)) for p in phis]
+                               for e in eps]) for name, box in source.items()}
+    for name, values in bagnold.items():
         data[name.replace("mu_max", "mu_bagnold")] = (("eps", "phi"), values, {
             "long_name": ("undriven Bagnold mu" if name == "mu_max" else "standard error of mu_bagnold"), "units": "1",
-            "description": "DEM reference: the limit of an infinite drag time at ratio 1"})
+            "description": "DEM reference in the production box: the limit of an infinite drag time at ratio 1"})
+    fits = _drag_fits(out, damping, k0, ratios, bagnold)
+    fit_meta = {
+        "mu_infinite_drag": ("mu extrapolated to an infinite drag time", "weighted fit mu = mu_inf + a/c over the drag "
+                             "times c (the undriven Bagnold state at c = infinity for ratio 1), each mu moved to the "
+                             "nominal x along the nominal curve"),
+        "drag_bias": ("relative bias of mu at the nominal drag time", "a / (c_nominal mu_inf) of the same fit"),
+    }
+    for name, (long, desc) in fit_meta.items():
+        data[name] = (dims[:3], fits[name], {"long_name": long, "units": "1", "description": desc})
+        data[f"{name}_err"] = (dims[:3], fits[f"{name}_err"], {"long_name": f"standard error of {name}", "units": "1"})
     return xr.Dataset(data, coords={
         "eps": ("eps", eps, {"long_name": "restitution coefficient", "units": "1"}),
         "phi": ("phi", phis, {"long_name": "packing fraction", "units": "1"}),
@@ -226,6 +243,38 @@ def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], no
                                {"long_name": "drag time of the driving", "units": "collision times 1/omega_c"})},
         attrs={"title": "granflow DEM driving check: mu against the drag time of the driving",
                "nominal_damping_collisions": float(nominal)})
+
+
+def _drag_fits(out: dict, damping: Sequence[float], k0: int, ratios: Sequence[float], bagnold: dict) -> dict:
+    """Per (eps, phi, ratio): the weighted straight line of mu against 1/c (see :func:`driving_check`).
+
+    Each check mu is moved to the x of the nominal run along the nominal curve (ratio of the interpolated nominal
+    mu at the two x), so that only the drag time differs between the points.
+    """
+    shape = out["mu"].shape[:3]
+    fits = {k: np.full(shape, np.nan) for k in ("mu_infinite_drag", "mu_infinite_drag_err", "drag_bias",
+                                                 "drag_bias_err")}
+    inv = 1.0 / np.asarray(damping, dtype=float)
+    for idx in np.ndindex(*shape):
+        mu, err = out["mu"][idx].copy(), out["mu_err"][idx].copy()
+        scale = out["mu_nominal"][idx][k0] / out["mu_nominal"][idx]
+        mu, err = mu * scale, err * scale
+        x, y, w = list(inv), list(mu), list(err)
+        if np.isclose(ratios[idx[2]], 1.0):
+            x.append(0.0)
+            y.append(bagnold["mu_max"][idx[:2]])
+            w.append(bagnold["mu_max_err"][idx[:2]])
+        x, y, w = map(np.asarray, (x, y, w))
+        ok = np.isfinite(y) & np.isfinite(w) & (w > 0)
+        if ok.sum() < 3:
+            continue
+        (slope, intercept), cov = np.polyfit(x[ok], y[ok], 1, w=1.0 / w[ok], cov="unscaled")
+        c0 = damping[k0]
+        bias = slope / (c0 * intercept)
+        jac = np.array([1.0 / (c0 * intercept), -slope / (c0 * intercept**2)])
+        fits["mu_infinite_drag"][idx], fits["mu_infinite_drag_err"][idx] = intercept, np.sqrt(cov[1, 1])
+        fits["drag_bias"][idx], fits["drag_bias_err"][idx] = bias, float(np.sqrt(jac @ cov @ jac))
+    return fits
 
 
 def flow_reference(curves: Sequence[xr.Dataset], check: xr.Dataset | None = None) -> xr.Dataset:

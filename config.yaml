@@ -123,6 +123,9 @@ dem:
     by_box:                # the same error bars with fewer strain units in larger boxes (N x strain)
       15: {sample_strain: 12.0}
       20: {transient_strain: 6.0, sample_strain: 6.0}
+    phi_by_box:            # what this machine's budget allowed (docs/dem.md §9): L = 15 without 0.5, L = 20 without 0.3, 0.4, 0.5
+      15: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.55, 0.58]
+      20: [0.05, 0.1, 0.2, 0.23, 0.43, 0.55, 0.58]
   knobs:                   # protocol knobs against error and wall time (gas, dense gas, liquid)
     eps: 0.85
     phi: [0.1, 0.3, 0.55]

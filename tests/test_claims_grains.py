@@ -56,3 +56,26 @@ def test_summary_shows_both_columns():
     assert "| verdict (theory) | simulated grains |" in text
     assert "| **fails** | holds |" in text and text.rstrip().endswith("| **fails** | - |")
     assert "The simulated grains (docs/dem.md) judge 1: 1 hold and 0 fail" in text
+
+
+def test_master_curve_statements_are_judged_on_the_simulated_flow_curves():
+    """Synthetic simulated curves on one master law: they collapse (PASS) and mu rises; with a statistical floor
+    above the threshold the collapse gets no verdict, and a curve off the law fails."""
+    from granflow.analysis.grain_master_curve import grain_master_curve
+    from granflow.dem.flow_curve import flow_reference
+
+    from synthetic_flow import curves
+
+    flow = flow_reference([curves(0.85)])
+    keys = ["master_collapse_085", "mu_increasing_085"]
+    good = judge_with_grains(_table(keys), _reference(MAX_040), {"grain_master": {0.85: grain_master_curve(0.85, flow=flow)}})
+    assert good["dem_result"].values.tolist() == ["PASS", "PASS"]
+    noisy = flow.copy(deep=True)
+    noisy["mu_err"] = noisy["mu"] * 0.2
+    table = judge_with_grains(_table(keys), _reference(MAX_040), {"grain_master": {0.85: grain_master_curve(0.85, flow=noisy)}})
+    assert table["dem_result"].values.tolist()[0] == "-"
+    off = flow.copy(deep=True)
+    off["mu"].loc[{"phi": 0.3, "ratio": 0.3}] = off["mu"].sel(phi=0.3, ratio=0.3) * 1.5
+    bad = judge_with_grains(_table(keys), _reference(MAX_040), {"grain_master": {0.85: grain_master_curve(0.85, flow=off)}})
+    assert bad["dem_result"].values.tolist()[0] == "FAIL"
+    assert judge_with_grains(_table(keys), _reference(MAX_040), {})["dem_result"].values.tolist() == ["-", "-"]

@@ -160,6 +160,12 @@ def _collapsed(mc) -> np.ndarray:
     return mc.collapse_metric.values <= np.hypot(thr, mc.collapse_noise.values)
 
 
+def _unresolved(mc, mask) -> bool:
+    """The statistical floor of the collapse metric exceeds the threshold on one of the curves: a collapse at the
+    threshold's level cannot be resolved by these simulations (no verdict)."""
+    return bool(np.any(mc.collapse_noise.values[mask] > float(mc.attrs.get("threshold", 0.05))))
+
+
 def _metrics_text(mc, mask) -> str:
     return ", ".join(f"{float(p):.2f}: {float(m):.3f} (noise {float(n):.3f})" for p, m, n in
                      zip(mc.phi.values[mask], mc.collapse_metric.values[mask], mc.collapse_noise.values[mask]))
@@ -173,11 +179,12 @@ def _grain_collapse_085(ref, row, models):
     inside = (mc.phi.values >= 0.10 - 1e-9) & (mc.phi.values <= 0.35 + 1e-9) & np.isfinite(mc.collapse_metric.values)
     if not inside.any():
         return _NOT_JUDGED
-    ok = bool(_collapsed(mc)[inside].all())
+    ok = "-" if _unresolved(mc, inside) else bool(_collapsed(mc)[inside].all())
     return float(np.max(mc.collapse_metric.values[inside])), ok, (
         f"simulated collapse metric per phi in [0.10, 0.35] (threshold {float(mc.attrs.get('threshold', 0.05)):g} "
         f"combined with each curve's statistical floor): {_metrics_text(mc, inside)}; grains' x0 = "
-        f"{float(mc.x0_global):.3g} +- {float(mc.x0_global_err):.2g}")
+        f"{float(mc.x0_global):.3g} +- {float(mc.x0_global_err):.2g}"
+        + ("; no verdict: a statistical floor above the threshold" if ok == "-" else ""))
 
 
 def _grain_collapse_099(ref, row, models):
@@ -190,10 +197,12 @@ def _grain_collapse_099(ref, row, models):
     end = np.abs(phi - 0.40) < 1e-9
     if not interior.any() or not end.any():
         return _NOT_JUDGED
-    ok = bool(_collapsed(mc)[interior].all() and metric[end][0] > metric[interior].max())
+    ok = "-" if _unresolved(mc, interior | end) else bool(_collapsed(mc)[interior].all()
+                                                         and metric[end][0] > metric[interior].max())
     return float(metric[interior].max()), ok, (
         f"simulated collapse metric below phi = 0.40: {_metrics_text(mc, interior)}; at 0.40: "
-        f"{_metrics_text(mc, end)} (must be worse than every one below)")
+        f"{_metrics_text(mc, end)} (must be worse than every one below)"
+        + ("; no verdict: a statistical floor above the threshold" if ok == "-" else ""))
 
 
 def _grain_mu_increasing(eps: float):

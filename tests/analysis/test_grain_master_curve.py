@@ -11,7 +11,7 @@ from synthetic_flow import PE_MAX, RATIOS, curves as _curves, law
 
 def test_grain_master_curve_recovers_the_law_of_the_curves():
     flow = flow_reference([_curves(0.85)])
-    mc = grain_master_curve(0.85, flow=flow)
+    mc = grain_master_curve(0.85, flow=flow, normalise="bagnold")
     assert float(mc.x0_global) == pytest.approx(0.5, rel=1e-3)        # the x0 the synthetic curves follow
     assert (mc.collapse_metric.values < 1e-3).all()
     # mu errors 0.01 mu + 1e-4 (synthetic_flow.state), mu_max errors 0.003, in quadrature, RMS over each curve
@@ -27,3 +27,17 @@ def test_invalid_states_are_left_out():
     flow["valid"][0, 0, 1] = False
     curves = grain_flow_curves(0.85, flow)
     assert np.isnan(float(curves.mu[0, 1])) and np.isfinite(float(curves.mu[0, 0]))
+
+
+def test_both_normalisations():
+    """Driven (default): y = 1 at ratio 1 by construction, a bias of every driven mu cancels; bagnold: the bias
+    shows as y(1) = 1 - bias."""
+    flow = flow_reference([_curves(0.85)])
+    flow["mu"] = flow["mu"] * 0.98                                       # a uniform 2 % driving bias
+    driven = grain_master_curve(0.85, flow=flow)
+    bagnold = grain_master_curve(0.85, flow=flow, normalise="bagnold")
+    np.testing.assert_allclose(driven.y.sel(ratio=1.0), 1.0)
+    np.testing.assert_allclose(bagnold.y.sel(ratio=1.0), 0.98)
+    assert float(driven.x0_global) == pytest.approx(0.5, rel=1e-3)
+    with pytest.raises(ValueError):
+        grain_master_curve(0.85, flow=flow, normalise="other")

@@ -62,8 +62,11 @@ def _state_table(one: xr.Dataset) -> list[str]:
             if not np.isfinite(float(r.mu)):
                 continue
             x = float(r.ratio_measured)
-            y = float(r.mu / r.mu_max)
-            y_err = y * float(np.hypot(r.mu_err / r.mu, r.mu_max_err / r.mu_max))
+            top = one.isel(phi=i).sel(ratio=1.0) if np.any(np.isclose(one.ratio.values, 1.0)) else None
+            norm, norm_err = ((float(top.mu), float(top.mu_err)) if top is not None and np.isfinite(float(top.mu))
+                              else (float(r.mu_max), float(r.mu_max_err)))
+            y = float(r.mu) / norm
+            y_err = y * float(np.hypot(r.mu_err / r.mu, norm_err / norm))
             lines.append(f"| {float(r.phi):g} | {float(r.ratio):g} | {x:.3f} | {_pm(float(r.mu), float(r.mu_err))} | "
                          f"{_pm(y / x, y_err / x, 3)} | {_pm(float(r.power_fluidisation), float(r.power_fluidisation_err))} | "
                          f"{_pm(float(r.power_balance), float(r.power_balance_err), 3)} | "
@@ -124,8 +127,8 @@ def _check_table(flow: xr.Dataset) -> list[str]:
 def markdown(flow: xr.Dataset) -> str:
     """The generated block of docs/dem.md §13 (module docstring)."""
     lines = [f"Generated from `src/granflow/data/dem_flow_curves.nc` (commit `{str(flow.attrs.get('git_commit', ''))[:12]}`). "
-             "Errors are one standard error; x = Pe/Pe_max and y = mu/mu(Pe_max) with the simulated Bagnold values of "
-             "the DEM reference.", ""]
+             "Errors are one standard error; x = Pe/Pe_max with the simulated Bagnold Pe_max of the DEM reference, "
+             "y = mu/mu(Pe_max) with mu of the driven state at ratio 1 (granflow.analysis.grain_master_curve).", ""]
     for eps in flow["eps"].values:
         one = flow.sel(eps=eps)
         lowest = lowest_ratio(one)

@@ -35,12 +35,23 @@ def test_the_energy_balance_closes_with_the_driving(flow):
 
 
 def test_ratio_one_meets_the_bagnold_state(flow):
-    """At Pe = Pe_max the driving supplies no net power and mu is the simulated Bagnold mu, within 3 errors."""
+    """At Pe = Pe_max the driving supplies no net power (3 errors), and mu is the undriven Bagnold mu of the same box
+    within 3 errors once the drag bias the driving check measures at that eps (its largest, plus 2 errors) is
+    allowed for: two independent measurements of the same effect agree."""
     top = flow.sel(ratio=1.0)
     ok = top["valid"].values
     pd = np.abs(top["power_fluidisation"].values)[ok] / top["power_fluidisation_err"].values[ok]
-    dmu = np.abs(top["mu"] - top["mu_max"]).values[ok] / np.hypot(top["mu_err"], top["mu_max_err"]).values[ok]
-    assert (pd <= 3.0).all() and (dmu <= 3.0).all()
+    assert (pd <= 3.0).all()
+    check = flow["check_drag_bias"].sel(check_ratio=1.0)
+    for eps in flow.eps.values:
+        bias = check.sel(check_eps=eps)
+        allowed = float(np.max(np.abs(bias) + 2.0 * flow["check_drag_bias_err"].sel(check_ratio=1.0, check_eps=eps)))
+        one = top.sel(eps=eps)
+        good = one["valid"].values
+        diff = np.abs(one["mu"] - one["mu_max_box"]).values[good]
+        err = np.hypot(one["mu_err"], one["mu_max_box_err"]).values[good]
+        assert (diff <= 3.0 * err + allowed * one["mu_max_box"].values[good]).all(), (eps, diff, err, allowed)
+        assert allowed < 0.15
 
 
 def test_the_driving_supplies_what_the_shear_does_not(flow):

@@ -12,5 +12,7 @@ Install with the ``dem`` extra (``pip install -e ".[dem]"``; the ``test`` extra 
 Modules: :mod:`~granflow.dem.engine` (loading LAMMPS), :mod:`~granflow.dem.contact` (contact law),
 :mod:`~granflow.dem.collision` (binary-collision check), :mod:`~granflow.dem.shear` (the run),
 :mod:`~granflow.dem.sampling` and :mod:`~granflow.dem.steady_state` (analysis),
-:mod:`~granflow.dem.study` (the workflow's states and paths; cheap to import).
+:mod:`~granflow.dem.study` (the workflow's states and paths; cheap to import). Below the Bagnold point:
+:mod:`~granflow.dem.driving` (the random driving that supplies the fluidisation power) and
+:mod:`~granflow.dem.flow_curve` (driven states and their flow curves).
 """

@@ -28,6 +28,8 @@ Protocol (docs/dem.md, each choice with its reason):
    the dashpots, computed here from positions and velocities, independently of the stress). The run
    lasts ``transient_strain + sample_strain``; the steady state starts where the MSER-5 rule on T
    puts it (:func:`~granflow.dem.sampling.mser_truncation`).
+7. **Below the Bagnold point** (optional): a prescribed shear rate and a random driving on the peculiar
+   velocities (:mod:`granflow.dem.driving`), whose power is recorded per chunk (docs/dem.md §13).
 """
 
 from __future__ import annotations

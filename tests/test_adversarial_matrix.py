@@ -2,7 +2,7 @@
 
 Every case asserts one of: a refusal whose message names the key and the value, a status in the
 result, or a rebuilt/refused file.  Families: the config sections (parsed as Snakemake parses them,
-:func:`granflow.workflow_config.load_config`), the DEM protocol and states (:mod:`granflow.dem.validity`),
+:func:`granflow.pipeline.workflow_config.load_config`), the DEM protocol and states (:mod:`granflow.dem.validity`),
 the API (:func:`granflow.evaluate`, :func:`granflow.bagnold`, :func:`granflow.sweep`), the command line
 (the same refusals as the API, with the same message) and the result files (:mod:`granflow.io`).
 Fast: no GITT solve beyond a draft Bagnold point, no LAMMPS, no Snakemake run (the dry runs are in
@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 import granflow
-from granflow.workflow_config import load_config
+from granflow.pipeline.workflow_config import load_config
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -157,7 +157,7 @@ def _load(tmp_path, text, whole=False):
     import yaml
     from snakemake.utils import update_config
 
-    from granflow.config_checks import check_config, check_config_files
+    from granflow.pipeline.config_checks import check_config, check_config_files
     from granflow.scenes import load_scenes
 
     path = tmp_path / "override.yaml"

@@ -142,7 +142,7 @@ def test_cli_figure_outside_the_repository_finds_the_project(tmp_path):
     import shutil
     from pathlib import Path
 
-    from granflow.workflow_config import find_project
+    from granflow.pipeline.workflow_config import find_project
 
     repo = Path(__file__).resolve().parents[1]
     assert find_project(tmp_path) == repo  # nothing above tmp_path: the checkout granflow runs from

@@ -24,7 +24,7 @@ dem-tables [--write] [--doc docs/dem.md] [--readme README.md]
     the versioned DEM reference; ``--write`` regenerates the generated blocks of docs/dem.md and README.md.
 figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
     Redraw one scene's figure from existing results without Snakemake: the config files are merged
-    and validated as Snakemake does (:func:`granflow.workflow_config.load_config`) and the scene is
+    and validated as Snakemake does (:func:`granflow.pipeline.workflow_config.load_config`) and the scene is
     drawn by :func:`granflow.plotting.figure.render_scene`, the code of the figure rules.
 """
 
@@ -146,7 +146,7 @@ def _cmd_glass_transition(args) -> int:
 
 def _cmd_figure(args) -> int:
     from .plotting.figure import render_scene
-    from .workflow_config import find_project, load_config
+    from .pipeline.workflow_config import find_project, load_config
 
     if args.config is None:  # from any directory: work in the project found from here (results/ is there)
         project = find_project()

@@ -29,7 +29,7 @@ def test_flow_curve_files_keep_coordinate_attributes_status_and_reduction(tmp_pa
     """phi and ratio carry units/long_name through the slab file and the assembly (the status variable is
     built without xr.where, which dropped them); tau and P name their reduction."""
     from granflow import io
-    from granflow.slabs import combine_slabs
+    from granflow.pipeline.slabs import combine_slabs
 
     tiny = Accuracy.from_knobs(resolve("draft", {"grid": (20, 2.0), "points_per_block": 16}), "draft")
     slabs = [io.write_dataset(flow_curves([p], 0.85, [0.1, 1.0], accuracy=tiny), tmp_path / f"s{i}.nc")

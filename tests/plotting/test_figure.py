@@ -69,7 +69,7 @@ def test_cli_figure_names_missing_results(tmp_path):
 
 
 def test_load_config_fills_the_schema_defaults():
-    from granflow.workflow_config import load_config
+    from granflow.pipeline.workflow_config import load_config
 
     config = load_config([REPO / "config.yaml"], REPO / "workflow")
     assert config["scenes"]["figMuS1"]["transitions"] is False  # default from the schema

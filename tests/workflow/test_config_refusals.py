@@ -32,7 +32,7 @@ BROKEN = [
     ("pressure_sign as a float", "gitt:\n  switches: {pressure_sign: 1.0}\n", ["pressure_sign", "1.0", "float"]),
     ("points per block not a multiple of 4", "gitt:\n  accuracy: {points_per_block: 18}\n", ["points_per_block", "18"]),
     ("transition scan past random close packing", "transitions:\n  phi_range: [0.001, 0.9]\n", ["phi_range", "0.9"]),
-    # one per section checked by granflow.config_checks (the in-process matrix: tests/test_adversarial_matrix.py)
+    # one per section checked by granflow.pipeline.config_checks (the in-process matrix: tests/test_adversarial_matrix.py)
     ("liquid_gas phi past random close packing", "liquid_gas:\n  phi: [0.3, 0.7]\n", ["liquid_gas.phi", "0.7"]),
     ("transitions eps past 1", "transitions:\n  eps: {start: 0.5, stop: 1.5, num: 5}\n", ["transitions.eps", "1.5"]),
     ("accuracy phi past random close packing", "accuracy:\n  phi: [0.9]\n", ["accuracy.phi", "0.9"]),

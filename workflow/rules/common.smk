@@ -2,7 +2,7 @@
 # Keep this cheap: it runs at every parse (no model evaluation here).
 from pathlib import Path
 
-from granflow import config_checks as gf_config_checks
+from granflow.pipeline import config_checks as gf_config_checks
 from granflow import scenes as gf_scenes  # the former names (dem.smk)
 from granflow.grids import grid_values
 from granflow.pipeline import paths as gf_paths

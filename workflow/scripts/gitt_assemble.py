@@ -2,7 +2,7 @@
 
 from granflow.io import check_inputs, write_dataset
 from granflow.progress import configure_logging
-from granflow.slabs import combine_slabs
+from granflow.pipeline.slabs import combine_slabs
 
 log = configure_logging(snakemake.log[0], "gitt_assemble")  # noqa: F821 (injected by Snakemake)
 check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)

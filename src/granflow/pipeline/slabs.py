@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import xarray as xr
 
-from .io import read_dataset
-from .mct.timedoubling import shared_times
+from ..io import read_dataset
+from ..mct.timedoubling import shared_times
 
 __all__ = ["combine_slabs", "SLAB_ATTRS"]
 

@@ -5,7 +5,7 @@ Snakemake's ``update_config`` (later files win, as ``--configfile a b``) and val
 against ``workflow/schemas/config.schema.yaml`` with ``snakemake.utils.validate``, which also fills
 the schema defaults: the same config a rule's script receives.  It refuses what the Snakefile refuses:
 a repeated key, a scene (:func:`granflow.scenes.load_scenes`) or another section
-(:func:`granflow.config_checks.check_config`) outside the domain rules.
+(:func:`granflow.pipeline.config_checks.check_config`) outside the domain rules.
 """
 
 from __future__ import annotations
@@ -67,7 +67,7 @@ def find_project(start: str | Path | None = None) -> Path:
         Naming every place looked at, if none holds the project.
     """
     start = Path(start or Path.cwd()).resolve()
-    checkout = Path(__file__).resolve().parents[2]
+    checkout = Path(__file__).resolve().parents[3]  # src/granflow/pipeline/ -> the checkout
     for candidate in (start, *start.parents, checkout):
         if (candidate / "config.yaml").is_file() and (candidate / "workflow" / SCHEMA).is_file():
             return candidate

@@ -4,7 +4,7 @@ import numpy as np
 import xarray as xr
 
 from granflow import io
-from granflow.slabs import combine_slabs
+from granflow.pipeline.slabs import combine_slabs
 
 T_ATTRS = {"units": "sigma sqrt(m/T)", "long_name": "time"}
 

@@ -6,7 +6,7 @@ that name a phi, an eps, a Peclet number, a preset, a knob or a reconstruction (
 :mod:`granflow.domain` (phi, eps, Pe, knob consistency), :func:`granflow.presets.resolve` (presets and
 knobs) and :func:`granflow.dem.validity.check_protocol` (the DEM protocol).  A refusal is a
 ``ValueError`` naming the section, the key and the value; ``snakemake -n`` stops on it before any job
-runs (``workflow/rules/common.smk``), and so does :func:`granflow.workflow_config.load_config`.
+runs (``workflow/rules/common.smk``), and so does :func:`granflow.pipeline.workflow_config.load_config`.
 
 :func:`check_config_files` refuses a config file that repeats a key in one mapping (YAML keeps the
 last silently, e.g. a scene defined twice).
@@ -21,8 +21,8 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
-from .domain import check_pe, check_phi, check_restitution
-from .errors import InputError
+from ..domain import check_pe, check_phi, check_restitution
+from ..errors import InputError
 
 __all__ = ["check_config", "check_config_files", "DuplicateKeyError", "ELASTIC_D_MAX"]
 
@@ -39,7 +39,7 @@ def _refuse(section: str, exc: Exception) -> ValueError:
 
 
 def _grid(section: str, spec) -> np.ndarray:
-    from .grids import grid_values
+    from ..grids import grid_values
 
     try:
         return grid_values(spec)
@@ -67,8 +67,8 @@ def _eps(section: str, spec) -> np.ndarray:
 
 
 def _resolve(section: str, preset, overrides=None, table=None) -> dict:
-    from .domain import check_knobs
-    from .presets import resolve
+    from ..domain import check_knobs
+    from ..presets import resolve
 
     try:
         knobs = resolve(preset, overrides, table=table)
@@ -79,7 +79,7 @@ def _resolve(section: str, preset, overrides=None, table=None) -> dict:
 
 
 def _reconstructions(section: str, names) -> None:
-    from .pipeline.checks import _module_names
+    from .checks import _module_names
 
     known = _module_names("granflow.studies.reconstructions", "RECONSTRUCTIONS")
     bad = [n for n in names if known is not None and n not in known]
@@ -88,8 +88,8 @@ def _reconstructions(section: str, names) -> None:
 
 
 def _gitt_accuracy(config: Mapping, section: str, accuracy: Mapping | None) -> dict:
-    from .domain import check_knobs
-    from .scenes import gitt_settings
+    from ..domain import check_knobs
+    from .gitt_jobs import gitt_settings
 
     try:
         resolved, switches = gitt_settings(config, {"accuracy": dict(accuracy or {})})
@@ -112,8 +112,8 @@ def _check_models(config: Mapping) -> None:
 
 
 def _check_gitt(config: Mapping, scenes: Mapping) -> None:
-    from .domain import check_knobs
-    from .gitt.switches import Switches
+    from ..domain import check_knobs
+    from ..gitt.switches import Switches
 
     switches = _gitt_accuracy(config, "gitt.accuracy", None)
     try:
@@ -169,8 +169,8 @@ def _check_accuracy(config: Mapping) -> None:
     acc = config.get("accuracy")
     if not acc:
         return
-    from .presets import KNOBS
-    from .pipeline.checks import _module_names
+    from ..presets import KNOBS
+    from .checks import _module_names
 
     table = config.get("presets") or None
     study_keys = set(_module_names("granflow.accuracy.measurement", "STUDY_KEYS") or ())
@@ -250,7 +250,7 @@ def _check_mct(config: Mapping) -> None:
                              f"elastic point; it must be <= {ELASTIC_D_MAX:g}")
     accuracy = dict(mct.get("accuracy") or {})
     if accuracy:
-        from .presets import MCT_QUIESCENT
+        from ..presets import MCT_QUIESCENT
 
         preset = accuracy.pop("preset", None)
         _resolve("mct.accuracy", preset if preset is not None else dict(MCT_QUIESCENT), accuracy,
@@ -261,8 +261,8 @@ def _check_dem(config: Mapping) -> None:
     dem = config.get("dem")
     if not dem:
         return
-    from .dem.study import kn_variant, knob_states, phi_values, production_box, protocol_options, size_phi
-    from .dem.validity import check_protocol
+    from ..dem.study import kn_variant, knob_states, phi_values, production_box, protocol_options, size_phi
+    from ..dem.validity import check_protocol
 
     box = production_box(dem)
     states = [(eps, phi, box, "") for eps in dem["eps"] for phi in phi_values(dem, eps)]

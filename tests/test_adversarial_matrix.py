@@ -158,7 +158,7 @@ def _load(tmp_path, text, whole=False):
     from snakemake.utils import update_config
 
     from granflow.pipeline.config_checks import check_config, check_config_files
-    from granflow.scenes import load_scenes
+    from granflow.pipeline.scenes import load_scenes
 
     path = tmp_path / "override.yaml"
     path.write_text(text if whole else (text + "\n" if text else "{}\n"))

@@ -74,7 +74,7 @@ LAYERS = (
     ("granflow.domain", "granflow.api", "granflow.bagnold_state", "granflow.transitions"),
     ("granflow.analysis",),
     ("granflow.studies", "granflow.accuracy", "granflow.claims", "granflow.claims_summary", "granflow.claims_grains"),
-    ("granflow.pipeline", "granflow.scenes"),
+    ("granflow.pipeline",),
     ("granflow.plotting",),
     ("granflow.cli", "granflow.__main__"),
 )

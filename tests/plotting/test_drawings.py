@@ -6,7 +6,8 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from granflow import scenes
+from granflow.pipeline.gitt_jobs import scene_default_gitt_datasets, scene_gitt_datasets
+from granflow.pipeline.scenes import load_scenes
 from granflow.analysis.liquid_gas import liquid_gas_transition
 from granflow.plotting.base import SceneData
 from granflow.plotting.gas import minimum_branches
@@ -17,9 +18,9 @@ CONFIG = yaml.safe_load((REPO / "config.yaml").read_text())
 
 
 def test_liquid_gas_map_draws_interior_and_edge_maxima():
-    scene = scenes.load_scenes(CONFIG)["regime_map_liquid_gas"]
+    scene = load_scenes(CONFIG)["regime_map_liquid_gas"]
     results, bagnold = {}, {}
-    for (effect, eps), path in scenes.scene_gitt_datasets(scene).items():
+    for (effect, eps), path in scene_gitt_datasets(scene).items():
         mu = 1.0 - (scene.phi - 0.41) ** 2 if eps < 0.9 else scene.phi ** 2
         ds = xr.Dataset({"mu": (("eps", "phi"), mu[None, :]),
                          "converged": (("eps", "phi"), np.ones((1, scene.phi.size), bool))},
@@ -66,9 +67,9 @@ def test_minimum_branches_are_cut_at_a_jump_with_the_same_count():
 def test_switch_scene_draws_the_defaults_beside_the_switched_curve():
     from granflow.plotting.gitt import draw_switch
 
-    scene = scenes.load_scenes(CONFIG)["switch_pressure_sign"]
-    (key, path), = scenes.scene_gitt_datasets(scene).items()
-    default_path = scenes.scene_default_gitt_datasets(scene)[key]
+    scene = load_scenes(CONFIG)["switch_pressure_sign"]
+    (key, path), = scene_gitt_datasets(scene).items()
+    default_path = scene_default_gitt_datasets(scene)[key]
     assert default_path != path and default_path.endswith("bagnold/full_eps0.85.nc")
     phi = scene.phi
 

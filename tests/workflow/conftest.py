@@ -53,10 +53,12 @@ PROVENANCE = ("Conventions", "title", "source", "history", "references", "config
 
 def gas_targets(config: dict) -> list[str]:
     """The gas-model datasets, the transitions and the figures of the gas-model scenes."""
-    from granflow import scenes
+    from granflow.pipeline.paths import figure_path, model_path, transitions_path
+    from granflow.pipeline.scenes import load_scenes
+    from granflow.registry import GAS_MODELS
 
-    targets = [scenes.model_path(m) for m in scenes.GAS_MODELS] + [scenes.transitions_path()]
-    for name, scene in scenes.load_scenes(config).items():
+    targets = [model_path(m) for m in GAS_MODELS] + [transitions_path()]
+    for name, scene in load_scenes(config).items():
         if scene.category == "Gas models":
-            targets += [scenes.figure_path(name, "png"), scenes.figure_path(name, "pdf")]
+            targets += [figure_path(name, "png"), figure_path(name, "pdf")]
     return targets

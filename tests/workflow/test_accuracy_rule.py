@@ -4,7 +4,10 @@ import pytest
 import xarray as xr
 import yaml
 
-from granflow import presets, scenes
+from granflow import presets
+from granflow.grids import grid_values
+from granflow.pipeline.gitt_jobs import gitt_settings, pipeline_preset
+from granflow.pipeline.scenes import load_scenes
 
 from .conftest import PROVENANCE, REPO, job_counts, run_snakemake
 
@@ -18,21 +21,21 @@ def config():
 
 
 def test_config_names_the_default_preset_and_copies_no_table(config):
-    assert config["preset"] == presets.DEFAULT_PRESET == scenes.pipeline_preset(config)
+    assert config["preset"] == presets.DEFAULT_PRESET == pipeline_preset(config)
     assert "presets" not in config
     assert not config["gitt"]["accuracy"] and not config["mct"]["accuracy"]
     assert "n_scan" not in config["transitions"]   # the preset's n_scan
 
 
 def test_preset_resolution_in_scene_settings(config):
-    acc, _ = scenes.gitt_settings(config)
+    acc, _ = gitt_settings(config)
     assert acc == {"preset": "standard", **presets.config_accuracy(presets.resolve("standard"))}
-    acc, _ = scenes.gitt_settings(config, {"accuracy": {"preset": "precise"}})
+    acc, _ = gitt_settings(config, {"accuracy": {"preset": "precise"}})
     assert acc == {"preset": "precise", **presets.config_accuracy(presets.resolve("precise"))}
-    acc, _ = scenes.gitt_settings(config, {"accuracy": {"points_per_block": 128}})
+    acc, _ = gitt_settings(config, {"accuracy": {"points_per_block": 128}})
     assert acc["points_per_block"] == 128 and acc["h0"] == presets.PRESETS["standard"]["h0"]
     with pytest.raises(ValueError, match="preset"):
-        scenes.gitt_settings(config, {"accuracy": {"preset": "fastest"}})
+        gitt_settings(config, {"accuracy": {"preset": "fastest"}})
 
 
 def test_accuracy_target_runs_only_the_study(tmp_path):
@@ -65,11 +68,11 @@ def test_a_scene_naming_a_preset_gets_its_grid_densities(config):
     raw = cfg["scenes"]["figMas99"]
     raw["gitt"]["accuracy"] = {"preset": "standard"}     # standard: phi, Pe and eps densities 0.5
     raw["phi"] = {"start": 0.05, "stop": 0.4, "num": 8}
-    scene = scenes.load_scenes(cfg)["figMas99"]
+    scene = load_scenes(cfg)["figMas99"]
     assert len(scene.phi) == 4
-    n_ratios = len(scenes.grid_values(config["scenes"]["figMas99"]["gitt"]["ratios"]))
+    n_ratios = len(grid_values(config["scenes"]["figMas99"]["gitt"]["ratios"]))
     assert len(scene.gitt.ratios) == max(2, round(n_ratios * 0.5))
     assert scene.gitt.accuracy == {"preset": "standard", **presets.config_accuracy(presets.resolve("standard"))}
     # without a scene preset the written grids stay as they are
-    plain = scenes.load_scenes(config)["figMas99"]
+    plain = load_scenes(config)["figMas99"]
     assert len(plain.gitt.ratios) == n_ratios

@@ -12,7 +12,8 @@ import pytest
 import xarray as xr
 import yaml
 
-from granflow import scenes
+from granflow.pipeline.plan import Plan
+from granflow.pipeline.scenes import load_scenes
 
 from .conftest import PROVENANCE, REPO, job_counts, run_snakemake
 
@@ -26,7 +27,7 @@ def config():
 
 
 def _slabs(config, stem):
-    return len(scenes.gitt_datasets(config)[stem].slab_paths())
+    return len(Plan(config).gitt_datasets[stem].slab_paths())
 
 
 def test_figMas99_runs_only_its_flow_curves_analysis_and_figure(tmp_path, config):
@@ -43,8 +44,8 @@ def test_figMas85_and_toy_fit_share_the_flow_curves(tmp_path, config):
     result = run_snakemake(tmp_path, "-n", "results/figures/figMas85.png", "results/figures/toy_model_fit.png")
     assert result.returncode == 0, result.stderr + result.stdout
     counts = job_counts(result.stdout)
-    ds = scenes.gitt_datasets(config)["flow_curve/full_eps0.85_x0.0001-1n11"]
-    wanted = set(scenes.load_scenes(config)["figMas85"].phi) | set(scenes.load_scenes(config)["toy_model_fit"].phi)
+    ds = Plan(config).gitt_datasets["flow_curve/full_eps0.85_x0.0001-1n11"]
+    wanted = set(load_scenes(config)["figMas85"].phi) | set(load_scenes(config)["toy_model_fit"].phi)
     assert set(ds.phi) == wanted
     # flow curves at 0.85 + the figPhi correlators (relaxation rate) for the fit
     assert counts == {"gitt_flow_curve_full": len(ds.slab_paths()),
@@ -55,7 +56,7 @@ def test_figMas85_and_toy_fit_share_the_flow_curves(tmp_path, config):
 
 def test_recap_and_regime_map_job_lists(tmp_path, config):
     # both read the liquid-gas transitions, computed from every Bagnold dataset of the full equations
-    liquid_gas = scenes.liquid_gas_inputs(config)
+    liquid_gas = Plan(config).liquid_gas_inputs
     bagnold_jobs = sum(_slabs(config, stem) for stem in liquid_gas)
     result = run_snakemake(tmp_path, "-n", "results/figures/figRecap.png")
     assert result.returncode == 0, result.stderr + result.stdout
@@ -71,8 +72,8 @@ def test_recap_and_regime_map_job_lists(tmp_path, config):
 
 
 def test_switch_settings_get_their_own_small_datasets(config):
-    ds = scenes.gitt_datasets(config)
-    paths = scenes.claims_inputs(config)
+    ds = Plan(config).gitt_datasets
+    paths = Plan(config).claims_inputs
     for name, switches in (("switch_pressure_sign", {"pressure_sign": -1}),
                            ("switch_unadvected", {"stress_correlator": "unadvected"})):
         path = paths[f"setting_{name}"]
@@ -82,16 +83,16 @@ def test_switch_settings_get_their_own_small_datasets(config):
     assert paths["bagnold_full_085"] == "results/gitt/bagnold/full_eps0.85.nc"  # the defaults: shared with figMu85
     # the switch figures draw the defaults beside the switched curve: their phi are in the default dataset
     assert {0.3, 0.4, 0.5, 0.55} <= set(ds["bagnold/full_eps0.85"].phi)
-    assert scenes.scene_inputs(config, "switch_both")[-1] == "results/gitt/bagnold/full_eps0.85.nc"
+    assert Plan(config).scene_inputs("switch_both")[-1] == "results/gitt/bagnold/full_eps0.85.nc"
 
 
 def test_flow_curve_scene_validation(config):
     cfg = copy.deepcopy(config)
     cfg["scenes"]["figMas99"]["gitt"] = {"run": "flow_curve", "effects": ["full"], "ratios": [0.01, 0.1]}
     with pytest.raises(ValueError, match="ending at 1"):
-        scenes.load_scenes(cfg)
+        load_scenes(cfg)
     cfg["scenes"]["figMas99"]["gitt"]["ratios"] = [0.01, 0.2, 1.0]
-    stem = scenes.load_scenes(cfg)["figMas99"].gitt.dataset_stem("full", 0.99)
+    stem = load_scenes(cfg)["figMas99"].gitt.dataset_stem("full", 0.99)
     assert stem.startswith("flow_curve/full_eps0.99_x0.01-1n3h")  # not log-spaced: hashed apart
 
 

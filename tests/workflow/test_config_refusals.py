@@ -1,6 +1,6 @@
 """Adversarial configs: ``snakemake -n`` refuses each broken config before any job runs, naming the key
-and the value (schema validation, or the scene parser :func:`granflow.scenes.load_scenes` /
-:func:`granflow.scenes.check_scene` / :func:`granflow.scenes.claims_inputs`)."""
+and the value (schema validation, or the scene parser :func:`granflow.pipeline.scenes.load_scenes` /
+:func:`granflow.pipeline.checks.check_scene` / :attr:`granflow.pipeline.plan.Plan.claims_inputs`)."""
 
 import pytest
 

@@ -2,7 +2,9 @@
 
 import pytest
 
-from granflow.scenes import GAS_MODELS, gitt_datasets, load_scenes
+from granflow.pipeline.plan import Plan
+from granflow.pipeline.scenes import load_scenes
+from granflow.registry import GAS_MODELS
 
 from .conftest import REPO, job_counts, run_snakemake
 
@@ -32,7 +34,7 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     assert counts.pop("mu_decomposition") == 1 and counts.pop("reconstructions") == 1
     assert counts.pop("reconstruction") == len(_config()["liquid_gas"]["reconstructions"])
     assert counts.pop("figure_mu_decomposition") == 1 and counts.pop("figure_reconstruction_map") == 1
-    datasets = gitt_datasets(_config())
+    datasets = Plan(_config()).gitt_datasets
     assert counts.pop("gitt_assemble") == len(datasets)
     for rule in [r for r in counts if r.startswith("gitt_")]:
         run_effect = rule.removeprefix("gitt_")
@@ -69,7 +71,7 @@ def test_figPeSto_runs_gitt_bagnold_full_and_kernel_only(tmp_path):
     result = run_snakemake(tmp_path, "-n", "results/figures/figPeSto.png")
     assert result.returncode == 0, result.stderr + result.stdout
     counts = job_counts(result.stdout)
-    datasets = gitt_datasets(_config())
+    datasets = Plan(_config()).gitt_datasets
     slabs = {e: len(datasets[f"bagnold/{e}_eps0.99"].slab_paths()) for e in ("full", "kernel")}
     # the sheared Enskog dataset (viscosity, for the closed-form Enskog curve) is no GITT job
     assert counts == {"gitt_bagnold_full": slabs["full"], "gitt_bagnold_kernel": slabs["kernel"],
@@ -102,7 +104,7 @@ def test_schema_rejects_a_bad_config(tmp_path):
 
 
 def test_parsing_the_snakefile_imports_neither_xarray_nor_scipy(tmp_path):
-    """``snakemake -n`` under ``python -X importtime``: the parse (Snakefile, common.smk, granflow.scenes,
+    """``snakemake -n`` under ``python -X importtime``: the parse (Snakefile, common.smk, granflow.pipeline,
     granflow.presets) stays cheap; the heavy libraries load only inside the jobs."""
     import subprocess
     import sys
@@ -113,5 +115,5 @@ def test_parsing_the_snakefile_imports_neither_xarray_nor_scipy(tmp_path):
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=300, stdin=subprocess.DEVNULL)
     assert result.returncode == 0, result.stderr[-3000:]
     imported = {line.rsplit("|", 1)[-1].strip() for line in result.stderr.splitlines() if line.startswith("import time:")}
-    assert "granflow.scenes" in imported  # the check sees the workflow's imports
+    assert "granflow.pipeline.plan" in imported  # the check sees the workflow's imports
     assert not {m for m in imported if m.split(".")[0] in ("xarray", "scipy", "matplotlib")}

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 import yaml
 
-from granflow import scenes
+from granflow.pipeline.plan import Plan
+from granflow.pipeline.scenes import load_scenes
 from granflow.gitt.bagnold import enskog_bagnold
 
 from .conftest import REPO
@@ -18,11 +19,11 @@ def config():
 
 
 def test_datasets_are_the_union_of_the_scenes_phi(config):
-    ds = scenes.gitt_datasets(config)
+    ds = Plan(config).gitt_datasets
     full99 = ds["bagnold/full_eps0.99"]
     wanted = set()
     for name in ("figMu99", "figMuSto", "figPeSto", "figPeMath", "regime_map_liquid_gas"):
-        wanted |= set(scenes.load_scenes(config)[name].phi.tolist())
+        wanted |= set(load_scenes(config)[name].phi.tolist())
     assert set(full99.phi) == wanted
     assert [p for slab in full99.slab_phi() for p in slab] == sorted(wanted)
     assert all(len(s) <= config["gitt"]["slab_size"] for s in full99.slab_phi())
@@ -34,19 +35,19 @@ def test_datasets_are_the_union_of_the_scenes_phi(config):
 def test_scene_overrides_name_their_datasets_apart(config):
     cfg = copy.deepcopy(config)
     cfg["scenes"]["figMu85"]["gitt"] = {"run": "bagnold", "effects": ["full"], "switches": {"kappa": 1.5}}
-    ds = scenes.gitt_datasets(cfg)
+    ds = Plan(cfg).gitt_datasets
     tagged = [k for k in ds if k.startswith("bagnold/full_eps0.85_s") and ds[k].switches["kappa"] == 1.5]
     assert len(tagged) == 1  # (the switch_* scenes have tagged datasets of their own)
     assert ds["bagnold/full_eps0.85"].switches["kappa"] == 1.0  # regime map keeps the defaults
-    assert tagged[0] + ".nc" in scenes.scene_inputs(cfg, "figMu85")[0]
+    assert tagged[0] + ".nc" in Plan(cfg).scene_inputs("figMu85")[0]
 
 
 def test_eps_one_only_for_mct(config):
     cfg = copy.deepcopy(config)
     cfg["scenes"]["figMu85"]["eps"] = [1.0]
     with pytest.raises(ValueError, match="eps = 1"):
-        scenes.load_scenes(cfg)
-    assert scenes.mct_grid(config)["d"] == [1e-9, 0.15]
+        load_scenes(cfg)
+    assert Plan(config).mct_grid["d"] == [1e-9, 0.15]
 
 
 def test_enskog_curve_matches_the_gitt_closed_form():

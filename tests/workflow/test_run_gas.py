@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from granflow.scenes import GAS_MODELS, load_scenes
+from granflow.pipeline.scenes import load_scenes
+from granflow.registry import GAS_MODELS
 
 from .conftest import PROVENANCE, REPO, gas_targets, run_snakemake
 

@@ -3,7 +3,6 @@
 from pathlib import Path
 
 from granflow.pipeline import config_checks as gf_config_checks
-from granflow import scenes as gf_scenes  # the former names (dem.smk)
 from granflow.grids import grid_values
 from granflow.pipeline import paths as gf_paths
 from granflow.pipeline.gitt_jobs import gitt_settings, pipeline_knobs, pipeline_preset

@@ -156,7 +156,7 @@ rule dem_reference:
 def dem_model_inputs(wildcards):
     """The model datasets the DEM is compared with at its eps (gas models, GITT Bagnold, reconstructions)."""
     eps = float(wildcards.eps)
-    inputs = {m: gf_scenes.model_path(m) for m in ("dilute_elastic", "sheared_enskog", "maxwell") if m in GAS_MODELS}
+    inputs = {m: gf_paths.model_path(m) for m in ("dilute_elastic", "sheared_enskog", "maxwell") if m in GAS_MODELS}
     stem = f"bagnold/full_eps{eps:g}"                 # the reproduction setting (no override tag)
     if stem in GITT_DATASETS:
         inputs["gitt"] = GITT_DATASETS[stem].path

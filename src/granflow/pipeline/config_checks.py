@@ -1,6 +1,6 @@
 """The domain rules applied to every section of the workflow config, when it is parsed.
 
-The scenes are checked by :func:`granflow.scenes.check_scene`; this module checks the other sections
+The scenes are checked by :func:`granflow.pipeline.checks.check_scene`; this module checks the other sections
 that name a phi, an eps, a Peclet number, a preset, a knob or a reconstruction (``models``, ``presets``,
 ``gitt``, ``transitions``, ``liquid_gas``, ``accuracy``, ``mct``, ``dem``) with the same rules as the API:
 :mod:`granflow.domain` (phi, eps, Pe, knob consistency), :func:`granflow.presets.resolve` (presets and
@@ -282,7 +282,7 @@ def _check_dem(config: Mapping) -> None:
 def check_config(config: Mapping, scenes: Mapping | None = None) -> None:
     """Every section's phi, eps, Pe, presets, knobs, reconstructions and DEM protocol (module docstring).
 
-    ``scenes`` are the parsed scenes (:func:`granflow.scenes.load_scenes`; parsed here when not given),
+    ``scenes`` are the parsed scenes (:func:`granflow.pipeline.scenes.load_scenes`; parsed here when not given),
     whose GITT accuracies are checked too.
 
     Raises

@@ -4,7 +4,7 @@
 Snakemake's ``update_config`` (later files win, as ``--configfile a b``) and validates the result
 against ``workflow/schemas/config.schema.yaml`` with ``snakemake.utils.validate``, which also fills
 the schema defaults: the same config a rule's script receives.  It refuses what the Snakefile refuses:
-a repeated key, a scene (:func:`granflow.scenes.load_scenes`) or another section
+a repeated key, a scene (:func:`granflow.pipeline.scenes.load_scenes`) or another section
 (:func:`granflow.pipeline.config_checks.check_config`) outside the domain rules.
 """
 

@@ -1,4 +1,4 @@
-"""Scene config -> grids and inputs (granflow.scenes), checked on the shipped config.yaml."""
+"""Scene config -> grids and inputs (granflow.pipeline.scenes, the Plan), checked on the shipped config.yaml."""
 
 from pathlib import Path
 
@@ -6,9 +6,11 @@ import numpy as np
 import pytest
 import yaml
 
-from granflow import scenes
+from granflow.grids import grid_values
+from granflow.pipeline.plan import Plan
+from granflow.pipeline.scenes import load_scenes
 
-CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "config.yaml").read_text())
+CONFIG = yaml.safe_load((Path(__file__).resolve().parents[2] / "config.yaml").read_text())
 
 PAPER_EPS = {
     "figLun1": [0.85], "figLun2": [0.85], "figPS1": [0.85], "figPS2": [0.85], "figMuS1": [0.85, 0.90],
@@ -18,7 +20,7 @@ PAPER_EPS = {
 
 
 def test_every_gas_figure_of_the_paper_has_a_scene_with_its_eps():
-    loaded = scenes.load_scenes(CONFIG)
+    loaded = load_scenes(CONFIG)
     for name, eps in PAPER_EPS.items():
         assert loaded[name].figure == name
         assert loaded[name].eps == tuple(eps), name
@@ -27,7 +29,7 @@ def test_every_gas_figure_of_the_paper_has_a_scene_with_its_eps():
 
 
 def test_imm_scenes_use_the_three_closures():
-    loaded = scenes.load_scenes(CONFIG)
+    loaded = load_scenes(CONFIG)
     for key, closure in (("IMMMu", "bare"), ("IMMMue", "eps_expanded"), ("IMMMuv", "virial")):
         for i in (1, 2, 3):
             scene = loaded[f"fig{key}{i}"]
@@ -36,23 +38,23 @@ def test_imm_scenes_use_the_three_closures():
 
 def test_model_eps_is_the_union_of_its_scenes_and_the_configured_extras():
     no_extra = {**CONFIG, "models": {m: {} for m in CONFIG["models"]}}
-    assert scenes.model_eps(no_extra, "sheared_enskog").tolist() == [0.85, 0.9, 0.99, 0.9999]
-    assert scenes.model_eps(no_extra, "bgk").tolist() == [0.85, 0.99]
+    assert Plan(no_extra).model_eps("sheared_enskog").tolist() == [0.85, 0.9, 0.99, 0.9999]
+    assert Plan(no_extra).model_eps("bgk").tolist() == [0.85, 0.99]
     with_extra = {**CONFIG, "models": {**no_extra["models"], "sheared_enskog": {"eps": [0.7]}}}
-    assert scenes.model_eps(with_extra, "sheared_enskog").tolist() == [0.7, 0.85, 0.9, 0.99, 0.9999]
+    assert Plan(with_extra).model_eps("sheared_enskog").tolist() == [0.7, 0.85, 0.9, 0.99, 0.9999]
 
 
 def test_transition_eps_contains_fine_grid_and_marked_scene_eps():
-    eps = scenes.transition_eps(CONFIG)
+    eps = Plan(CONFIG).transition_eps()
     assert eps.min() == 0.5 and eps.max() == 0.9999 and len(eps) >= 120
     assert {0.85, 0.99, 0.9999} <= set(eps.tolist())
 
 
 def test_scene_inputs():
-    assert scenes.scene_inputs(CONFIG, "figMuS1") == ["results/kinetic/sheared_enskog.nc"]
-    assert scenes.scene_inputs(CONFIG, "figMuMu3") == [
+    assert Plan(CONFIG).scene_inputs("figMuS1") == ["results/kinetic/sheared_enskog.nc"]
+    assert Plan(CONFIG).scene_inputs("figMuMu3") == [
         "results/kinetic/sheared_enskog.nc", "results/kinetic/dilute_elastic.nc", "results/kinetic/transitions.nc"]
-    assert scenes.scene_inputs(CONFIG, "regime_map_gas") == ["results/kinetic/transitions.nc"]
+    assert Plan(CONFIG).scene_inputs("regime_map_gas") == ["results/kinetic/transitions.nc"]
 
 
 @pytest.mark.parametrize("spec, expected", [
@@ -62,19 +64,19 @@ def test_scene_inputs():
     ({"start": 0.5, "stop": 0.99, "num": 2, "spacing": "log_d"}, [0.5, 0.99]),
 ])
 def test_grid_values(spec, expected):
-    assert scenes.grid_values(spec).tolist() == expected
+    assert grid_values(spec).tolist() == expected
 
 
 def test_grid_values_are_decimal_clean_and_log_d_dense_towards_one():
-    values = scenes.grid_values(CONFIG["phi_grids"]["paper"])
+    values = grid_values(CONFIG["phi_grids"]["paper"])
     assert len(values) == 300 and values[0] == 0.002 and values[1] == 0.004 and values[-1] == 0.6
     assert values[150] == 0.302
-    eps = scenes.grid_values({"start": 0.5, "stop": 0.9999, "num": 5, "spacing": "log_d"})
+    eps = grid_values({"start": 0.5, "stop": 0.9999, "num": 5, "spacing": "log_d"})
     np.testing.assert_allclose(np.diff(np.log(1 - eps)), np.log(1e-4 / 0.5) / 4)
 
 
 def test_curves_of_a_scene():
-    curves = list(scenes.load_scenes(CONFIG)["figPS1"].curves())
+    curves = list(load_scenes(CONFIG)["figPS1"].curves())
     assert [(c.variable, c.variant) for c in curves] == [
         ("pressure_0", "kinetic"), ("pressure_0", "collisional"), ("pressure_0", "total"),
         ("pressure", "kinetic"), ("pressure", "collisional"), ("pressure", "total")]

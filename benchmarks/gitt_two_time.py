@@ -68,7 +68,7 @@ def bagnold(phis, eps: float, n: int, grid, names) -> None:
             r = bagnold_point(phi, eps, "full", KERNELS[name], acc, rtol=1e-4)
             mus.append(r["mu"])
             print(f"{name:>13} {phi:5.2f} {r['pe_max']:9.3g} {r['mu']:7.4f} {r['pressure'] / r['pressure_0']:6.2f} "
-                  f"{r['tau_kernel'] / r['tau']:8.3f} {r['n_solves']:6d} {r['bagnold_status']:>10} "
+                  f"{r['tau_kernel'] / r['tau']:8.3f} {r['n_solves']:6d} {r['status']:>10} "
                   f"{time.perf_counter() - start:6.1f}", flush=True)
         mus = np.asarray(mus)
         top = int(np.nanargmax(mus))

@@ -381,6 +381,31 @@ def test_evaluate_status(case, model, phi, eps, variant, status):
     assert str(granflow.evaluate(model, phi, eps, variant=variant)["status"].values) == status
 
 
+def test_status_and_solver_status_mean_the_same_in_the_solver_dicts_and_the_datasets(monkeypatch):
+    """status: the outcome behind a point's numbers, converged exactly where it is in CONVERGED_STATUSES; a
+    Bagnold point's solver_status is that of its correlator solve (docs/pipeline.md, "Status and solver_status")."""
+    from granflow.gitt import correlators
+    from granflow.gitt.bagnold import bagnold_point
+    from granflow.gitt.rheology import Accuracy, point
+    from granflow.variables import CONVERGED_STATUSES
+
+    fast = {"grid": "coarse", "points_per_block": 32}
+    # a search out of solves after one converged solve: the point failed, its solve did not
+    one = bagnold_point(0.2, 0.85, "full", accuracy=Accuracy.from_options(fast)[0], max_solves=1)
+    ds = granflow.bagnold("gitt", 0.2, 0.85, max_solves=1, **fast)
+    assert (one["status"], one["converged"]) == (str(ds.status.values), bool(ds.converged)) == ("max_solves", False)
+    assert one["solver_status"] == str(ds.solver_status.values) in ("converged", "decayed")
+    # a solve that reaches t_max before its correlators decay (the strain horizon disabled): not_decayed
+    monkeypatch.setattr(correlators, "STRAIN_HORIZON", 0.0)
+    short = {**fast, "h0": 1e-6, "t_max": 1e-3}
+    r = point(0.55, 0.85, 1e-3, accuracy=Accuracy.from_options(short)[0])
+    ds = granflow.evaluate("gitt", 0.55, 0.85, 1e-3, **short)
+    assert (r["status"], r["converged"]) == (str(ds.status.values), bool(ds.converged)) == ("not_decayed", False)
+    assert "not_decayed" in ds.status.attrs["description"]
+    for case in BAGNOLD_STATUS:  # every status of the Bagnold table: converged exactly in CONVERGED_STATUSES
+        assert (case[5] in CONVERGED_STATUSES) is case[6], case[0]
+
+
 def test_gitt_bagnold_outputs_belong_to_the_returned_pe():
     """One draft Bagnold search at the loosest tolerance allowed: mu, tau and P are those of a solve at Pe_max."""
     b = granflow.bagnold("gitt", 0.3, 0.85, pe_max_rtol=0.05, preset="draft")

@@ -174,15 +174,15 @@ def bagnold(model: str, phi, eps=None, *, d=None, effect: str | None = None, pe_
     for name, meta in {**_META, **_GITT_REDUCED, **_GITT_EXTRA}.items():
         arr = np.zeros(shape, dtype=meta.dtype)
         for it, res in zip(items, results):
-            arr[it] = (res["bagnold_status"] in ("converged", "closed_form") and res["converged"]) \
-                if name == "converged" else res[name]
+            arr[it] = res[name]
         data[name] = (("eps", "phi"), arr, meta.attrs())
-    for name, key, desc in (("status", "bagnold_status", "converged, closed_form, not_bracketed, max_solves, solver_failed, "
-                             "non_finite or non_positive_pressure (a root whose outputs mean nothing)"),
-                            ("solver_status", "status", "status of the correlator solve at Pe_max")):
+    for name, desc in (("status", "the point's: outcome of the Bagnold search: converged, closed_form, not_bracketed, "
+                             "max_solves, solver_failed, non_finite or non_positive_pressure (a root whose outputs mean nothing)"),
+                       ("solver_status", "of the correlator solve the outputs come from (the one at Pe_max, or the last "
+                                         "one tried): closed_form, converged, decayed, max_iterations, non_finite, not_decayed")):
         arr = np.empty(shape, dtype=object)
         for it, res in zip(items, results):
-            arr[it] = res[key]
+            arr[it] = res[name]
         data[name] = (("eps", "phi"), arr.astype(str), {"long_name": name.replace("_", " "), "units": "1", "description": desc})
     out = xr.Dataset(data, attrs={"model": "gitt", "effect": effect, **switches.as_attrs(), **accuracy.as_attrs()})
     out = label_grid(out, phi_in, d_in)

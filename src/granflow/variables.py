@@ -8,9 +8,15 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-__all__ = ["Variable", "coordinate_attrs", "to_dataset", "grid_dataset", "reduction_of", "check_same_reduction"]
+__all__ = ["CONVERGED_STATUSES", "Variable", "coordinate_attrs", "to_dataset", "grid_dataset", "reduction_of", "check_same_reduction"]
 
 _REDUCTION = re.compile(r"/\(([^()]+)\)")
+
+#: The values of a point's ``status`` (the outcome of the computation behind its numbers, in every layer:
+#: result dicts, datasets, the command line's records) under which those numbers mean something: a point's
+#: ``converged`` is true exactly there.  ``solver_status`` is the outcome of the one correlator solve the
+#: numbers of a Bagnold point come from (docs/pipeline.md §2, "Status and solver_status").
+CONVERGED_STATUSES = ("converged", "decayed", "closed_form")
 
 
 def coordinate_attrs() -> dict[str, dict[str, str]]:

@@ -21,13 +21,13 @@ def test_root_satisfies_the_power_balance(effect):
     r = bagnold_point(0.35, 0.85, effect, accuracy=DRAFT, rtol=1e-6)
     gamma_d = (1 - 0.85**2) / 3
     print(effect, "Pe_max =", r["pe_max"], "solves:", r["n_solves"], "tau Pe / Gamma_d =", r["tau"] * r["pe_max"] / gamma_d)
-    assert r["bagnold_status"] == "converged" and r["n_solves"] <= 12
+    assert r["status"] == "converged" and r["n_solves"] <= 12
     assert r["tau"] * r["pe_max"] == pytest.approx(gamma_d, rel=1e-5)
 
 
 def test_enskog_effect_is_closed_form_and_solves_nothing():
     r = bagnold_point(0.2, 0.9, "enskog")
-    assert r["n_solves"] == 0 and r["bagnold_status"] == "closed_form"
+    assert r["n_solves"] == 0 and r["status"] == "closed_form"
     gamma_d = (1 - 0.81) / 3
     assert r["tau"] * r["pe_max"] == pytest.approx(gamma_d, rel=1e-12)
     assert r["pe_max"] == pytest.approx(float(pe_max_enskog(0.2, 0.1)), rel=1e-12)
@@ -41,7 +41,7 @@ def test_kappa_switch_scales_the_enskog_point_exactly():
 
 def test_solve_budget_is_reported_and_a_failed_point_holds_no_result():
     r = bagnold_point(0.3, 0.85, "full", accuracy=DRAFT, max_solves=2)
-    assert r["bagnold_status"] == "max_solves" and r["n_solves"] == 2
+    assert r["status"] == "max_solves" and r["n_solves"] == 2
     for key in ("pe_max", "mu", "tau", "pressure", "tau_kernel", "tau_enskog"):
         assert np.isnan(r[key]), key
     assert r["pressure_0"] > 1          # closed form, kept
@@ -91,7 +91,7 @@ def test_a_near_elastic_glass_is_bracketed_and_its_pe_max_scales_with_one_minus_
     a = bagnold_point(0.55, 1 - 1e-6, "full", accuracy=DRAFT, d=1e-6)
     b = bagnold_point(0.55, 1 - 1e-9, "full", accuracy=DRAFT, d=1e-9)
     print("Pe_max", a["pe_max"], b["pe_max"], "solves", a["n_solves"], b["n_solves"])
-    assert a["bagnold_status"] == b["bagnold_status"] == "converged"
+    assert a["status"] == b["status"] == "converged"
     ratio = b["pe_max"] / a["pe_max"] / ((1e-9 * (2 - 1e-9)) / (1e-6 * (2 - 1e-6)))
     assert ratio == pytest.approx(1.0, rel=2e-3)
 
@@ -150,7 +150,7 @@ def test_the_cheap_predictor_starts_the_search_and_changes_nothing_beyond_the_to
     cold = bagnold_chain(phi, 0.85, accuracy=fine, rtol=1e-5, continuation=False)
     print("fine solves", [r["n_solves"] for r in warm], "predictor", [r["n_predictor_solves"] for r in warm],
           "cold", [r["n_solves"] for r in cold])
-    assert all(r["bagnold_status"] == "converged" for r in warm + cold)
+    assert all(r["status"] == "converged" for r in warm + cold)
     assert all(r["n_predictor_solves"] > 0 for r in warm)
     for w, c in zip(warm, cold):
         assert w["pe_max"] == pytest.approx(c["pe_max"], rel=2e-5) and w["mu"] == pytest.approx(c["mu"], rel=2e-5)

@@ -99,7 +99,7 @@ def _measure(resolved: Mapping, cfg: Mapping, bagnold: bool = True, low_pe: bool
             if bagnold:
                 r, wall = _timed(lambda: bagnold_point(phi, eps, effect, switches, acc, pe_rtol), repeats)
                 out["pe_max"][i, j], out["n_solves"][i, j] = r["pe_max"], r["n_solves"]
-                ok = r["bagnold_status"] in ("converged", "closed_form") and r["converged"]
+                ok = bool(r["converged"])
                 _store(out, 0, i, j, r, wall, ok)
             if low_pe:
                 r, wall = _timed(lambda: point(phi, eps, float(cfg["low_pe"]), effect, switches, acc), repeats)

@@ -40,6 +40,7 @@ import xarray as xr
 from .. import presets
 from ..inelasticity import one_minus_eps2
 from ..grids import grid_from_name
+from ..variables import CONVERGED_STATUSES
 from .rheology import Accuracy, point
 from .stress import bare_pressure, enskog_viscosity, tau_enskog
 from .switches import Switches
@@ -126,12 +127,15 @@ def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switch
     Returns
     -------
     dict
-        The :func:`~granflow.gitt.rheology.point` outputs at Pe_max plus ``pe_max``, ``n_solves``,
-        ``bagnold_status`` (``converged``, ``closed_form``, ``not_bracketed``, ``max_solves``,
-        ``solver_failed``; ``non_finite`` or ``non_positive_pressure`` for a root whose outputs are not finite
-        or whose pressure is <= 0, kept as computed), ``slope`` (last secant slope of h, for the next point), ``solve_pe``
-        (the Pe of every solve, in order) and ``wall_time`` for the whole search.  A failed search
-        has NaN in :data:`FAILED_NAN`.
+        The :func:`~granflow.gitt.rheology.point` outputs at Pe_max plus ``pe_max``, ``n_solves``, ``slope``
+        (last secant slope of h, for the next point), ``solve_pe`` (the Pe of every solve, in order) and
+        ``wall_time`` for the whole search.  ``status`` is the point's: the outcome of the search
+        (``converged``, ``closed_form``, ``not_bracketed``, ``max_solves``, ``solver_failed``; ``non_finite``
+        or ``non_positive_pressure`` for a root whose outputs are not finite or whose pressure is <= 0, kept
+        as computed); ``solver_status`` is that of the correlator solve the outputs come from (the one
+        closest to the root, or the last one tried); ``converged`` is true exactly where the status is
+        ``converged`` or ``closed_form`` (docs/pipeline.md §2, "Status and solver_status").  A failed search has NaN in
+        :data:`FAILED_NAN`.
     """
     switches = switches or Switches()
     accuracy = accuracy or Accuracy()
@@ -142,9 +146,8 @@ def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switch
     pe_e = float(pe_max_enskog(phi, d, switches.kappa))
     if effect == "enskog":
         res = point(phi, eps, pe_e, "enskog", switches, accuracy)
-        res.update(pe_max=pe_e, n_solves=0, bagnold_status="closed_form", slope=math.nan, solve_pe=[],
-                   wall_time=time.perf_counter() - start)
-        return res
+        res.update(pe_max=pe_e, n_solves=0, slope=math.nan, solve_pe=[], wall_time=time.perf_counter() - start)
+        return _point_status(res, "closed_form")
 
     lo_b, hi_b = (math.log(b) for b in pe_bounds(d, switches.kappa))
     x, slope = (math.log(pe_e), 2.0) if guess is None else (float(guess[0]), float(guess[1]))
@@ -221,8 +224,16 @@ def bagnold_point(phi: float, eps: float, effect: str = "full", switches: Switch
         pe_max = math.nan
         log.warning("bagnold phi=%g eps=%g effect=%s: %s after %d solves (Pe tried %s); mu, tau, pressure set to NaN",
                     phi, eps, effect, status, n, ", ".join(f"{math.exp(s[0]):.3g}" for s in solves))
-    res.update(pe_max=pe_max, n_solves=n, bagnold_status=status, slope=slope,
+    res.update(pe_max=pe_max, n_solves=n, slope=slope,
                solve_pe=[math.exp(s[0]) for s in solves], solve_h=[(s[0], s[1]) for s in solves], wall_time=time.perf_counter() - start)
+    return _point_status(res, status)
+
+
+def _point_status(res: dict, status: str) -> dict:
+    """The search's outcome becomes the point's ``status`` and ``converged``; the solve's moves to ``solver_status``."""
+    res["solver_status"] = res.pop("status")
+    res["converged"] = status in CONVERGED_STATUSES and bool(res["converged"])
+    res["status"] = status
     return res
 
 
@@ -303,16 +314,16 @@ def bagnold_chain(phis, eps: float, effect: str = "full", switches: Switches | N
         if predictor is not None:
             cg = (log_e(phi) + _extrapolate(coarse, phi), 2.0) if coarse else None
             pred = bagnold_point(phi, eps, effect, switches, predictor, min(10 * rtol, 1e-3), max_solves, guess=cg, d=d)
-            if pred["bagnold_status"] == "converged":
+            if pred["status"] == "converged":
                 coarse.append((phi, math.log(pred["pe_max"]) - log_e(phi)))
                 guess = (math.log(pred["pe_max"]) + (_extrapolate(shift, phi) if shift else 0.0), pred["slope"])
         if guess is None and continuation and fine:
             guess = (log_e(phi) + _extrapolate(fine, phi), _extrapolate(slopes, phi))
         res = bagnold_point(phi, eps, effect, switches, accuracy, rtol, max_solves, guess=guess, d=d)
-        if res["bagnold_status"] == "converged":
+        if res["status"] == "converged":
             fine.append((phi, math.log(res["pe_max"]) - log_e(phi)))
             slopes.append((phi, res["slope"]))
-            if pred is not None and pred["bagnold_status"] == "converged":
+            if pred is not None and pred["status"] == "converged":
                 shift.append((phi, math.log(res["pe_max"] / pred["pe_max"])))
         res["n_predictor_solves"] = 0 if pred is None else pred["n_solves"]
         res["wall_time"] = time.perf_counter() - start

@@ -47,7 +47,7 @@ def flow_curve(phi: float, eps: float, ratios, effect: str = "full", switches: S
     pe = ratios * bag["pe_max"]
     return {**rows, "pe": pe, "power_fluidisation": kappa_gamma - rows["tau"] * pe,
             "pe_max": bag["pe_max"], "mu_max": bag["mu"], "n_solves": bag["n_solves"],
-            "bagnold_converged": bag["bagnold_status"] in ("converged", "closed_form") and bool(bag["converged"])}
+            "bagnold_converged": bool(bag["converged"])}
 
 
 def flow_curve_chain(phis, eps: float, ratios, effect: str = "full", switches: Switches | None = None,

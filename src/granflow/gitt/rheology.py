@@ -185,7 +185,9 @@ def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Swi
     -------
     dict
         ``mu, tau, tau_kernel, tau_enskog, pressure, pressure_0, pressure_kernel`` (reduced by nT),
-        ``omega_c``, ``status`` (solver status or ``closed_form``), ``converged``, ``phi_end``
+        ``omega_c``, ``status`` (the solve's: ``closed_form``, ``converged``, ``decayed``, ``max_iterations``,
+        ``non_finite``, or ``not_decayed`` for a solve that reached ``t_max`` with ``phi_end >= DECAYED_BELOW``,
+        its stress integrals cut short), ``converged`` (true exactly for the first three), ``phi_end``
         (max_q |Phi_q| at the last time), ``blocks``, ``kernel_calls`` proxy ``iterations``,
         ``max_iterations``, ``wall_time``; with ``keep_correlators`` also ``t`` and ``phi_q``.
     """
@@ -205,14 +207,16 @@ def point(phi: float, eps: float, pe: float, effect: str = "full", switches: Swi
         rep = run.solution.report
         k = kernel_integrals(run, eps, switches)
         phi_end = run.phi_end()
+        converged = bool(rep.converged and phi_end < DECAYED_BELOW)
         out.update(tau_kernel=k["tau_kernel"], pressure_kernel=k["pressure_kernel_1"] + k["pressure_kernel_2"],
-                   status=rep.status, converged=bool(rep.converged and phi_end < DECAYED_BELOW), phi_end=phi_end,
+                   status=rep.status if converged or not rep.converged else "not_decayed", converged=converged,
+                   phi_end=phi_end,
                    blocks=rep.blocks, iterations=int(rep.iterations.sum()), max_iterations=rep.max_iterations,
                    omega_c=run.omega_c, points_per_block=settings.points_per_block, grid_m=run.kernel.q.size)
         if keep_correlators:
             out.update(t=run.solution.t, phi_q=run.solution.phi, q=run.kernel.q)
         if not out["converged"]:
-            log.warning("gitt phi=%g eps=%g Pe=%g: %s, max|Phi(t_end)| = %.2g (%s)", phi, eps, pe, rep.status,
+            log.warning("gitt phi=%g eps=%g Pe=%g: %s, max|Phi(t_end)| = %.2g (%s)", phi, eps, pe, out["status"],
                         phi_end, rep.message)
     else:
         out["omega_c"] = collision_frequency(phi, switches.chi)
@@ -321,7 +325,8 @@ def evaluate(phi, d, pe=None, *, effect: str = "full", keep_correlators: bool = 
     for it, res in zip(items, results):
         status[it[:3]] = res["status"]
     data["status"] = (dims, status.astype(str), {"long_name": "solver status", "units": "1",
-                      "description": "closed_form (effect enskog), converged, decayed, max_iterations or non_finite"})
+                      "description": "closed_form (effect enskog), converged, decayed, max_iterations, non_finite or "
+                                     f"not_decayed (t_max reached with phi_end >= {DECAYED_BELOW})"})
     coords = {}
     if keep_correlators and effect != "enskog":
         longest = shared_times(r["t"] for r in results)

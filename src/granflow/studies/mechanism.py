@@ -116,7 +116,7 @@ def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy
         start -= bag["wall_time"]
     out = {k: float(bag[k]) for k in ("mu", "pe_max", "tau", "pressure", "pressure_0", "tau_kernel", "tau_enskog",
                                       "omega_c")}
-    ok = bag["bagnold_status"] == "converged" and bool(bag["converged"])
+    ok = bag["status"] == "converged" and bool(bag["converged"])
     nan = float("nan")
     out.update(pressure_kernel_1=nan, pressure_kernel_2=nan, strain90_tau=nan, strain90_pressure=nan,
                strain_decay=nan, t_gamma=nan, strain_relax=nan, wi=nan)
@@ -139,7 +139,7 @@ def decompose(phi: float, eps: float, switches: Switches | None = None, accuracy
     out.update(mu_enskog=out["tau_enskog"] / p, mu_kernel=out["tau_kernel"] / p,
                p1_over_p0=out["pressure_kernel_1"] / out["pressure_0"],
                p2_over_p0=out["pressure_kernel_2"] / out["pressure_0"],
-               converged=ok, status=bag["bagnold_status"], wall_time=time.perf_counter() - start)
+               converged=ok, status=bag["status"], wall_time=time.perf_counter() - start)
     log.info("mechanism phi=%g eps=%g: mu=%.4g (E %.3g + K %.3g), P1/P0=%.3g P2/P0=%.3g, Wi=%.3g, "
              "strain90 tau=%.3g P=%.3g (%.1f s)", phi, eps, out["mu"], out["mu_enskog"], out["mu_kernel"],
              out["p1_over_p0"], out["p2_over_p0"], out["wi"], out["strain90_tau"], out["strain90_pressure"],

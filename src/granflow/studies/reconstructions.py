@@ -159,7 +159,7 @@ def _bagnold_chain(item):
     out = bagnold_chain(phis, eps, "full", reconstruction_switches(name, base), reconstruction_accuracy(name, accuracy),
                         rtol=rtol)
     for res in out:
-        res["converged"] = bool(res["converged"]) and res["bagnold_status"] == "converged"
+        res["converged"] = bool(res["converged"]) and res["status"] == "converged"
     return out
 
 
@@ -188,7 +188,7 @@ def study(names, phi, eps, accuracy: Accuracy | None = None, base: dict | None =
         data[var] = (("reconstruction", "eps", "phi"), arr, meta.attrs())
     status = np.empty(shape, dtype=object)
     for ix, res in zip(index, results):
-        status[ix] = res["bagnold_status"]
+        status[ix] = res["status"]
     data["status"] = (("reconstruction", "eps", "phi"), status.astype(str),
                       {"units": "1", "long_name": "status of the Bagnold search",
                        "description": "converged, not_bracketed, max_solves, solver_failed, non_finite or "

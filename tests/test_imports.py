@@ -123,3 +123,24 @@ def test_every_module_imports_first_in_a_fresh_interpreter():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-3000:]
     assert int(out.stdout.strip()) == len(names) > 30
+
+
+#: Modules longer than LONG_MODULE lines whose docstring does not say why yet, each with the reason it is
+#: left as it is.  Kept exact: the test fails once an entry is no longer needed.
+LONG_UNEXPLAINED = {
+    "granflow.dem.shear": "the split (snapshot contacts and energy apart from the LAMMPS session) changes the "
+                          "code hash of every DEM run, which reruns every LAMMPS state: left for a quiet machine",
+}
+LONG_MODULE = 400
+
+
+def test_a_long_module_says_why_in_its_docstring():
+    """No module over LONG_MODULE lines unless its docstring says why ("... lines on purpose: ...")."""
+    import ast
+
+    unexplained = set()
+    for name, path in package_modules().items():
+        text = path.read_text()
+        if text.count("\n") > LONG_MODULE and "on purpose" not in (ast.get_docstring(ast.parse(text)) or ""):
+            unexplained.add(name)
+    assert unexplained == set(LONG_UNEXPLAINED)

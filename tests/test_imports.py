@@ -66,7 +66,7 @@ def test_the_table_of_settings_and_the_grids_are_leaves():
 LAYERS = (
     ("granflow", "granflow.errors", "granflow.variables", "granflow.hard_spheres", "granflow.inelasticity",
      "granflow.io", "granflow.progress", "granflow.parallel", "granflow.registry", "granflow.grids",
-     "granflow.presets", "granflow.extrema", "granflow.knob_checks"),
+     "granflow.presets", "granflow.extrema", "granflow.knob_checks", "granflow.doc_blocks"),
     ("granflow.kinetic",),
     ("granflow.mct",),
     ("granflow.gitt",),

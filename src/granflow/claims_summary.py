@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Sequence
 
+from .doc_blocks import replace_block
 from .gitt.switches import CHOICES
 
 __all__ = ["Statement", "read_claims", "summarise", "figure_names", "markdown", "rst", "replace_between",
@@ -196,11 +197,7 @@ def replace_between(text: str, block: str, fmt: str) -> str:
     ValueError
         If the markers are missing or out of order.
     """
-    begin, end = MARKERS[fmt]
-    start, stop = text.find(begin), text.find(end)
-    if start < 0 or stop < start:
-        raise ValueError(f"markers {begin!r} ... {end!r} not found in order")
-    return text[: start + len(begin)] + "\n\n" + block.rstrip() + "\n\n" + text[stop:]
+    return replace_block(text, MARKERS[fmt], block)
 
 
 def _commit(claims_csv: Path) -> str | None:

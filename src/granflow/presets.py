@@ -48,22 +48,23 @@ Knobs
 
 The presets and why
 -------------------
-Measured by :mod:`granflow.accuracy`, ``snakemake -j2 accuracy``; errors are the
-largest relative error over the twelve hard points phi = 0.01, 0.05 (the dilute gas), 0.30, 0.40,
-0.55, 0.58 (the densest phi of every scene) x eps = 0.85, 0.99, in the Bagnold state and at Pe = 1e-5,
-against ``reference``; time for those twelve Bagnold searches plus twelve low-Pe points in one run;
-tables in ``benchmarks/README.md``, README "Accuracy presets" and docs/numerics.md §4.
+Measured by :mod:`granflow.accuracy`, ``snakemake -j2 accuracy``: the largest relative error over the
+twelve hard points phi = 0.01, 0.05 (the dilute gas), 0.30, 0.40, 0.55, 0.58 (the densest phi of every
+scene) x eps = 0.85, 0.99, in the Bagnold state and at Pe = 1e-5, against ``reference``, and the time of
+those 24 evaluations.  The measured errors and times are generated from one run into docs/numerics.md
+§4 and the README (:mod:`granflow.accuracy.tables`); each preset keeps its :data:`STATED_ERROR` there
+(``tests/test_accuracy_tables.py``).
 
-=============  ======================== ========================  =================== ======================
-preset         error mu / P / Pe_max    time (24 evaluations)     N                   grid (M, dq)
-=============  ======================== ========================  =================== ======================
-``draft``      4.0e-2 / 3.9e-2 / 7.2e-3  3.7 s                     64                  (100, 0.4)
-``standard``   1.8e-3 / 1.1e-3 / 1.1e-3  11 s                      10 Q in [128, 384]  (100, 0.4); (200, 0.2)
-                                                                   (>= 256 from 0.5)   from phi = 0.5
-``precise``    5.2e-4 / 7.8e-5 / 2.7e-4  44 s                      2.5 Q in [512,      (200, 0.2)
-                                                                   1024]
-``reference``  0 (by definition)         145 s                     5 Q in [512, 2048]  (200, 0.2)
-=============  ======================== ========================  =================== ======================
+=============  ===================  ======================
+preset         N                    grid (M, dq)
+=============  ===================  ======================
+``draft``      64                   (100, 0.4)
+``standard``   10 Q in [128, 384]   (100, 0.4); (200, 0.2)
+               (>= 256 from 0.5)    from phi = 0.5
+``precise``    2.5 Q in [512,       (200, 0.2)
+               1024]
+``reference``  5 Q in [512, 2048]   (200, 0.2)
+=============  ===================  ======================
 
 What matters, one knob at a time from the reference:
 

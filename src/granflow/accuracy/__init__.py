@@ -37,8 +37,9 @@ for a part, ``--reference ref.nc`` to reuse a reference run; see ``--help``).
 
 Modules: :mod:`.measurement` (the study settings, one setting measured at the hard points),
 :mod:`.study` (the reference, the one-knob study, named settings, the presets table), :mod:`.pareto`
-(fronts and the markdown table), :mod:`.gas_scan` (the gas-model scan study); the command line is
-``__main__``.
+(fronts and the markdown table), :mod:`.gas_scan` (the gas-model scan study), :mod:`.tables` (the
+measured accuracy of the presets, generated into README.md and docs/numerics.md §4 from the versioned
+``src/granflow/data/accuracy_presets.nc``); the command line is ``__main__``.
 """
 
 from .gas_scan import gas_scan_study

@@ -34,8 +34,18 @@ def main(argv=None) -> None:
     p.add_argument("--out", required=True)
     p = sub.add_parser("table", help="print the markdown table of a study or settings netCDF")
     p.add_argument("path")
+    p = sub.add_parser("tables", help="the generated accuracy blocks of README.md and docs/numerics.md (granflow.accuracy.tables)")
+    p.add_argument("--from", dest="source", default=None,
+                   help="first rebuild src/granflow/data/accuracy_presets.nc from DIR/presets.nc and DIR/reference.nc")
+    p.add_argument("--note", default="", help="with --from: how loaded the machine was during the run")
+    p.add_argument("--write", action="store_true", help="rewrite the blocks of --doc and --readme (else print)")
+    p.add_argument("--doc", default="docs/numerics.md")
+    p.add_argument("--readme", default="README.md")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(message)s")
+    if args.cmd == "tables":
+        _tables(args)
+        return
     import yaml
 
     settings = yaml.safe_load(open(args.config))["accuracy"]   # the study settings live in config.yaml only
@@ -68,6 +78,20 @@ def main(argv=None) -> None:
         print(ds[["wall_time", "max_error_phi_min", "max_error_eps_threshold", "total_missed"]].to_dataframe().to_string())
     elif args.cmd == "table":
         print(summary_table(xr.load_dataset(args.path)))
+
+
+def _tables(args) -> None:
+    from importlib import resources
+
+    from ..io import write_dataset
+    from . import tables
+
+    if args.source:
+        with xr.open_dataset(f"{args.source}/presets.nc") as presets, xr.open_dataset(f"{args.source}/reference.nc") as ref:
+            summary = tables.build(presets.load(), ref.load(), note=args.note)
+        with resources.as_file(tables.path()) as target:
+            write_dataset(summary, target, history=f"python -m granflow.accuracy tables --from {args.source}")
+    print(tables.write(args.doc, args.readme) if args.write else tables.markdown(tables.load()))
 
 
 main()

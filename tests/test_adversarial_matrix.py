@@ -2,7 +2,7 @@
 
 Every case asserts one of: a refusal whose message names the key and the value, a status in the
 result, or a rebuilt/refused file.  Families: the config sections (parsed as Snakemake parses them,
-:func:`granflow.workflow_config.load_config`), the DEM protocol and states (:mod:`granflow.dem.validity`),
+:func:`granflow.pipeline.workflow_config.load_config`), the DEM protocol and states (:mod:`granflow.dem.validity`),
 the API (:func:`granflow.evaluate`, :func:`granflow.bagnold`, :func:`granflow.sweep`), the command line
 (the same refusals as the API, with the same message) and the result files (:mod:`granflow.io`).
 Fast: no GITT solve beyond a draft Bagnold point, no LAMMPS, no Snakemake run (the dry runs are in
@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 import granflow
-from granflow.workflow_config import load_config
+from granflow.pipeline.workflow_config import load_config
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -157,8 +157,8 @@ def _load(tmp_path, text, whole=False):
     import yaml
     from snakemake.utils import update_config
 
-    from granflow.config_checks import check_config, check_config_files
-    from granflow.scenes import load_scenes
+    from granflow.pipeline.config_checks import check_config, check_config_files
+    from granflow.pipeline.scenes import load_scenes
 
     path = tmp_path / "override.yaml"
     path.write_text(text if whole else (text + "\n" if text else "{}\n"))
@@ -379,6 +379,31 @@ EVALUATE_STATUS = [
 @pytest.mark.parametrize("case, model, phi, eps, variant, status", EVALUATE_STATUS, ids=[c[0] for c in EVALUATE_STATUS])
 def test_evaluate_status(case, model, phi, eps, variant, status):
     assert str(granflow.evaluate(model, phi, eps, variant=variant)["status"].values) == status
+
+
+def test_status_and_solver_status_mean_the_same_in_the_solver_dicts_and_the_datasets(monkeypatch):
+    """status: the outcome behind a point's numbers, converged exactly where it is in CONVERGED_STATUSES; a
+    Bagnold point's solver_status is that of its correlator solve (docs/pipeline.md, "Status and solver_status")."""
+    from granflow.gitt import correlators
+    from granflow.gitt.bagnold import bagnold_point
+    from granflow.gitt.rheology import Accuracy, point
+    from granflow.variables import CONVERGED_STATUSES
+
+    fast = {"grid": "coarse", "points_per_block": 32}
+    # a search out of solves after one converged solve: the point failed, its solve did not
+    one = bagnold_point(0.2, 0.85, "full", accuracy=Accuracy.from_options(fast)[0], max_solves=1)
+    ds = granflow.bagnold("gitt", 0.2, 0.85, max_solves=1, **fast)
+    assert (one["status"], one["converged"]) == (str(ds.status.values), bool(ds.converged)) == ("max_solves", False)
+    assert one["solver_status"] == str(ds.solver_status.values) in ("converged", "decayed")
+    # a solve that reaches t_max before its correlators decay (the strain horizon disabled): not_decayed
+    monkeypatch.setattr(correlators, "STRAIN_HORIZON", 0.0)
+    short = {**fast, "h0": 1e-6, "t_max": 1e-3}
+    r = point(0.55, 0.85, 1e-3, accuracy=Accuracy.from_options(short)[0])
+    ds = granflow.evaluate("gitt", 0.55, 0.85, 1e-3, **short)
+    assert (r["status"], r["converged"]) == (str(ds.status.values), bool(ds.converged)) == ("not_decayed", False)
+    assert "not_decayed" in ds.status.attrs["description"]
+    for case in BAGNOLD_STATUS:  # every status of the Bagnold table: converged exactly in CONVERGED_STATUSES
+        assert (case[5] in CONVERGED_STATUSES) is case[6], case[0]
 
 
 def test_gitt_bagnold_outputs_belong_to_the_returned_pe():

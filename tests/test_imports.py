@@ -66,7 +66,7 @@ def test_the_table_of_settings_and_the_grids_are_leaves():
 LAYERS = (
     ("granflow", "granflow.errors", "granflow.variables", "granflow.hard_spheres", "granflow.inelasticity",
      "granflow.io", "granflow.progress", "granflow.parallel", "granflow.registry", "granflow.grids",
-     "granflow.presets", "granflow.extrema", "granflow.knob_checks"),
+     "granflow.presets", "granflow.extrema", "granflow.knob_checks", "granflow.doc_blocks"),
     ("granflow.kinetic",),
     ("granflow.mct",),
     ("granflow.gitt",),
@@ -74,7 +74,7 @@ LAYERS = (
     ("granflow.domain", "granflow.api", "granflow.bagnold_state", "granflow.transitions"),
     ("granflow.analysis",),
     ("granflow.studies", "granflow.accuracy", "granflow.claims", "granflow.claims_summary", "granflow.claims_grains"),
-    ("granflow.pipeline", "granflow.scenes", "granflow.slabs", "granflow.workflow_config", "granflow.config_checks"),
+    ("granflow.pipeline",),
     ("granflow.plotting",),
     ("granflow.cli", "granflow.__main__"),
 )
@@ -123,3 +123,24 @@ def test_every_module_imports_first_in_a_fresh_interpreter():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-3000:]
     assert int(out.stdout.strip()) == len(names) > 30
+
+
+#: Modules longer than LONG_MODULE lines whose docstring does not say why yet, each with the reason it is
+#: left as it is.  Kept exact: the test fails once an entry is no longer needed.
+LONG_UNEXPLAINED = {
+    "granflow.dem.shear": "the split (snapshot contacts and energy apart from the LAMMPS session) changes the "
+                          "code hash of every DEM run, which reruns every LAMMPS state: left for a quiet machine",
+}
+LONG_MODULE = 400
+
+
+def test_a_long_module_says_why_in_its_docstring():
+    """No module over LONG_MODULE lines unless its docstring says why ("... lines on purpose: ...")."""
+    import ast
+
+    unexplained = set()
+    for name, path in package_modules().items():
+        text = path.read_text()
+        if text.count("\n") > LONG_MODULE and "on purpose" not in (ast.get_docstring(ast.parse(text)) or ""):
+            unexplained.add(name)
+    assert unexplained == set(LONG_UNEXPLAINED)

@@ -29,6 +29,7 @@ include: "workflow/rules/claims.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/dem.smk"
+include: "workflow/rules/grains.smk"
 
 
 rule all:
@@ -36,3 +37,4 @@ rule all:
     input:
         all_targets(),
         liquid_gas_targets(),
+        grains_targets(),

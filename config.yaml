@@ -11,12 +11,12 @@ preset: standard
 # Gas-model datasets results/kinetic/<model>.nc: dims (convention, variant, eps, phi).
 # Their eps values are the union of the eps of the scenes using the model (plus `eps` here),
 # their phi values the union of those scenes' phi grids.
-# (eps 0.7: for the DEM comparison at that eps.)
+# (eps 0.7 and 0.9: for the comparisons with the simulated grains at every DEM eps.)
 models:
-  dilute_elastic: {eps: [0.7]}
-  sheared_enskog: {eps: [0.7]}
-  maxwell: {eps: [0.7]}
-  bgk: {}
+  dilute_elastic: {eps: [0.7, 0.9]}
+  sheared_enskog: {eps: [0.7, 0.9]}
+  maxwell: {eps: [0.7, 0.9]}
+  bgk: {eps: [0.7, 0.9]}
 
 # Conventions stored in every model dataset (docs/physics.md §A).
 conventions: [paper, consistent]

@@ -2,9 +2,10 @@
 
 * **Model curves** (:func:`model_curves`): mu(phi) and Pe_max(phi) of each model at the DEM's eps, read
   from the pipeline's datasets: dilute elastic (variant full), sheared Enskog (total), inelastic Maxwell
-  (bare pressure), each in both normalisations (docs/physics.md §A), and GITT at its reproduction
+  and BGK (bare pressure), each in both normalisations (docs/physics.md §A), and GITT at its reproduction
   setting and, where present, at each reconstruction of docs/liquid_gas.md. Pe_max of the gas models:
-  sheared Enskog ``Pe(1) = (4/5) a*``; IMM ``(4/5) gammadot/nu_0``; dilute elastic
+  sheared Enskog ``Pe(1) = (4/5) a*``; IMM and BGK ``(4/5) gammadot/nu_0`` (the BGK model is matched to
+  the IMM's Bagnold shear rate); dilute elastic
   ``sqrt(pi)/(24 phi chi_CS sqrt(T-bar))`` with ``T-bar = T/(sigma^2 gammadot^2)``.
 * **Extrema** (:func:`extrema`): the interior local maximum and minimum of mu(phi) over the homogeneous,
   steady DEM runs, each *significant* when it stands out from the extreme points on both sides of it by
@@ -26,18 +27,18 @@ from ..extrema import locate_maximum
 from ..hard_spheres import chi_cs
 from ..io import read_dataset
 
-__all__ = ["REGIMES", "at_eps", "model_curves", "extrema", "model_distance", "comparison_table"]
+__all__ = ["REGIMES", "at_eps", "model_curves", "extrema", "model_at_states", "model_distance", "comparison_table"]
 
 #: phi ranges [lo, hi) of the regimes compared.
 REGIMES = {"gas": (0.0, 0.2), "dense_gas": (0.2, 0.4), "liquid": (0.4, 0.64)}
 
-_GAS = {"dilute_elastic": "full", "sheared_enskog": "total", "maxwell": "bare"}
+_GAS = {"dilute_elastic": "full", "sheared_enskog": "total", "maxwell": "bare", "bgk": "bare"}
 
 
 def _gas_pe(model: str, ds: xr.Dataset) -> xr.DataArray:
     if model == "sheared_enskog":
         return ds["pe_max_1"]
-    if model == "maxwell":
+    if model in ("maxwell", "bgk"):
         return 0.8 * ds["shear_rate"]
     phi = ds["phi"]
     return np.sqrt(np.pi) / (24.0 * phi * chi_cs(phi) * np.sqrt(ds["temperature"]))
@@ -49,12 +50,18 @@ def at_eps(ds: xr.Dataset, eps: float) -> xr.Dataset | None:
     return ds.isel(eps=int(match[0])) if match.size else None
 
 
+#: reconstructions that are the same reading as a GITT curve of the scenes (docs/liquid_gas.md §2): merged into it.
+_SAME_READING = {"printed": "GITT (reproduction)", "consistent": "GITT (consistent, kappa = 3/2)"}
+
+
 def model_curves(paths: Mapping[str, str], eps: float) -> dict[str, xr.Dataset]:
     """``name -> Dataset(mu(phi), pe(phi))`` of every model whose file is in ``paths``.
 
     ``paths`` keys: the gas-model names, ``gitt`` (a Bagnold dataset, effect full), ``gitt_consistent`` (the
-    same with the consistent power balance kappa = 3/2, docs/physics.md §4.6) and optionally
-    ``reconstructions`` (a dataset with a ``reconstruction`` dimension holding ``mu`` and ``pe_max``).
+    same with the consistent power balance kappa = 3/2, docs/physics.md §4.6) and any number of keys starting with
+    ``reconstructions`` (datasets with a ``reconstruction`` dimension holding ``mu`` and ``pe_max``, e.g. the
+    study's and an extra set's). A reconstruction that is the same reading as a GITT curve (``printed``,
+    ``consistent``) is merged into it on the union of the phi grids (the first file's value where both have one).
     A dataset that does not hold this eps (to 1e-9) is left out, never replaced by its nearest eps.
     """
     curves = {}
@@ -72,12 +79,17 @@ def model_curves(paths: Mapping[str, str], eps: float) -> dict[str, xr.Dataset]:
         if key in paths and (ds := at_eps(read_dataset(paths[key]), eps)) is not None:
             ok = ds["converged"].astype(bool)
             curves[name] = xr.Dataset({"mu": ds["mu"].where(ok), "pe": ds["pe_max"].where(ok)})
-    if "reconstructions" in paths and (ds := at_eps(read_dataset(paths["reconstructions"]), eps)) is not None:
-        for name in ds["reconstruction"].values:
-            if name == "printed" and "gitt" in paths:
-                continue                        # the reproduction setting itself, already drawn as such
-            one = ds.sel(reconstruction=name)
-            curves[f"GITT ({name})"] = xr.Dataset({"mu": one["mu"], "pe": one["pe_max"]})
+    for key in sorted(k for k in paths if k.startswith("reconstructions")):
+        if (ds := at_eps(read_dataset(paths[key]), eps)) is None:
+            continue
+        for rec in ds["reconstruction"].values:
+            one = ds.sel(reconstruction=rec)
+            ok = one["converged"].astype(bool) if "converged" in one else True
+            curve = xr.Dataset({"mu": one["mu"].where(ok), "pe": one["pe_max"].where(ok)})
+            curve = curve.drop_vars([c for c in curve.coords if c != "phi"])
+            name = _SAME_READING.get(str(rec), f"GITT ({rec})")
+            curves[name] = curves[name].drop_vars([c for c in curves[name].coords if c != "phi"]).combine_first(curve) \
+                if name in curves else curve
     return {k: v.drop_vars([c for c in v.coords if c != "phi"]) for k, v in curves.items()}
 
 
@@ -117,21 +129,33 @@ def extrema(dem: xr.Dataset) -> dict[str, dict]:
     return out
 
 
-def model_distance(dem: xr.Dataset, curve: xr.Dataset, variable: str = "mu") -> dict[str, float]:
-    """RMS of ``ln(model/DEM)`` of ``variable`` (``mu`` or ``pe``) per regime (module docstring)."""
+def model_at_states(dem: xr.Dataset, curve: xr.Dataset, variable: str = "mu") -> xr.Dataset:
+    """The model's ``variable`` (``mu`` or ``pe``) at each usable DEM state (:func:`_good`) beside the measured
+    value and its standard error: ``phi``, ``measured``, ``measured_err``, ``model`` (linear in phi between the
+    model's grid points; NaN outside the model's range or where it has no finite value)."""
     good = _good(dem.squeeze("eps", drop=True) if "eps" in dem.dims else dem)
     phi = good["phi"].values
-    measured = good[variable].values
     model = curve[variable].dropna("phi")
+    values = np.full(phi.size, np.nan)
+    if model.sizes["phi"]:
+        inside = (phi >= float(model.phi.min())) & (phi <= float(model.phi.max()))
+        values[inside] = np.interp(phi[inside], model.phi.values, model.values)
+    return xr.Dataset({"measured": ("phi", good[variable].values), "measured_err": ("phi", good[f"{variable}_err"].values),
+                       "model": ("phi", values)}, coords={"phi": phi})
+
+
+def model_distance(dem: xr.Dataset, curve: xr.Dataset, variable: str = "mu") -> dict[str, float]:
+    """RMS of ``ln(model/DEM)`` of ``variable`` (``mu`` or ``pe``) per regime (module docstring)."""
+    states = model_at_states(dem, curve, variable)
+    phi, measured, values = states["phi"].values, states["measured"].values, states["model"].values
     out = {}
     for regime, (lo, hi) in REGIMES.items():
-        inside = (phi >= lo) & (phi < hi) & (phi >= float(model.phi.min())) & (phi <= float(model.phi.max()))
+        inside = (phi >= lo) & (phi < hi) & np.isfinite(values)
         if not inside.any():
             out[regime] = float("nan")
             continue
-        values = np.interp(phi[inside], model.phi.values, model.values)
         with np.errstate(invalid="ignore", divide="ignore"):
-            out[regime] = float(np.sqrt(np.mean(np.log(values / measured[inside]) ** 2)))
+            out[regime] = float(np.sqrt(np.mean(np.log(values[inside] / measured[inside]) ** 2)))
     return out
 
 

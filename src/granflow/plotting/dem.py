@@ -1,18 +1,22 @@
-"""The DEM ground truth against the models (docs/dem.md): mu(phi) and Pe_max(phi) at one eps.
+"""The DEM ground truth against the models (docs/dem.md): mu(phi) and Pe_max(phi) at one eps, and the
+validity map of every model at every simulated state.
 
 Drawn from ``results/dem/bagnold_eps<eps>.nc`` (the simulated states, with error bars; runs flagged
 inhomogeneous or not steady as open markers) and ``results/dem/comparison_eps<eps>.nc`` (the model
-curves and the extrema/closest-model table, computed by :mod:`granflow.dem.comparison`).
+curves and the extrema/closest-model table, computed by :mod:`granflow.dem.comparison`); the validity
+map from ``results/analysis/validity_map.nc`` (:mod:`granflow.dem.agreement`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from matplotlib import cm
+from matplotlib.colors import BoundaryNorm, ListedColormap
+from matplotlib.patches import Patch
 
 from .base import PHI_LABEL, VARIABLE_LABELS, eps_text, legend_outside, new_figure
 
-__all__ = ["draw_vs_models", "draw_size", "draw_accuracy"]
+__all__ = ["draw_vs_models", "draw_size", "draw_accuracy", "draw_validity_map", "validity_grade"]
 
 _STYLE = {"paper": ":", "consistent": "-"}
 _GAS_COLOURS = {"dilute_elastic": "tab:blue", "sheared_enskog": "tab:red", "maxwell": "tab:brown"}
@@ -151,3 +155,72 @@ def draw_accuracy(datasets) -> "Figure":
     fig.suptitle("Simulated grains: error against cost per protocol knob (box: values on the x axis are box edges)",
                  fontsize=10)
     return fig
+
+
+#: grades of the validity map, lowest first: (label, colour).
+_GRADES = (("no value", "white"), ("beyond 20 %", "0.82"), ("undecided at 20 % (DEM error)", "khaki"),
+           ("within 20 %", "yellowgreen"), ("within 5 %", "darkgreen"))
+
+
+def validity_grade(verdict_5, verdict_20) -> np.ndarray:
+    """One grade per cell from the verdicts at 5 % and 20 % (:mod:`granflow.dem.agreement`): 4 within 5 %,
+    3 within 20 %, 2 undecided at 20 %, 1 beyond 20 %, 0 no value (indices of ``_GRADES``)."""
+    from ..dem.agreement import OUTSIDE, UNDECIDED, WITHIN
+
+    v5, v20 = np.asarray(verdict_5), np.asarray(verdict_20)
+    grade = np.zeros(v20.shape, dtype=int)
+    grade[v20 == OUTSIDE] = 1
+    grade[v20 == UNDECIDED] = 2
+    grade[v20 == WITHIN] = 3
+    grade[v5 == WITHIN] = 4
+    return grade
+
+
+def _deviation_text(delta: float) -> str:
+    """A cell's deviation: percent within a factor 2, else the factor (x8, /3.1)."""
+    if not np.isfinite(delta):
+        return ""
+    ratio = 1.0 + delta
+    if 0.5 <= ratio <= 2.0:
+        return f"{100 * delta:+.0f}"
+    if ratio > 2.0:
+        return f"×{ratio:.0f}" if ratio >= 10 else f"×{ratio:.1f}"
+    return f"÷{1 / ratio:.0f}" if ratio <= 0.1 else f"÷{1 / ratio:.1f}"
+
+
+def draw_validity_map(datasets) -> "Figure":
+    """Which model holds where: one panel per quantity (mu, Pe_max) and eps, models against the simulated phi,
+    each cell coloured by its grade (:func:`validity_grade`) and labelled with the deviation in percent (or the
+    factor beyond a factor 2). ``datasets``: ``{"data": validity_map.nc}``."""
+    ds = datasets["data"]
+    models = [str(m) for m in ds["model"].values]
+    eps, phi = ds["eps"].values, ds["phi"].values
+    tol = list(np.round(ds["threshold"].values, 6))
+    fig = new_figure((2.6 * eps.size + 3.2, 0.24 * len(models) * 2 + 2.0))
+    axes = fig.subplots(2, eps.size, squeeze=False, sharex=True, sharey=True)
+    cmap = ListedColormap([c for _, c in _GRADES])
+    norm = BoundaryNorm(np.arange(len(_GRADES) + 1) - 0.5, cmap.N)
+    for row, (var, label) in enumerate((("mu", r"$\mu$"), ("pe", r"$\mathrm{Pe}_{\max}$"))):
+        for col, e in enumerate(eps):
+            ax = axes[row][col]
+            one = ds.sel(eps=e)
+            verdicts = one[f"{var}_verdict"]
+            grade = validity_grade(verdicts.sel(threshold=tol[0]).values, verdicts.sel(threshold=tol[-1]).values)
+            ax.imshow(grade.T, cmap=cmap, norm=norm, aspect="auto", interpolation="nearest")
+            deviation = one[f"{var}_deviation"].values
+            for i in range(phi.size):
+                for j in range(len(models)):
+                    ax.text(i, j, _deviation_text(deviation[i, j]), ha="center", va="center", fontsize=5,
+                            color="white" if grade[i, j] == 4 else "k")
+            ax.set_title(f"{label}, {eps_text(float(e))}", fontsize=9)
+            ax.set_xticks(range(phi.size), [f"{p:g}" for p in phi], rotation=90, fontsize=7)
+            ax.set_yticks(range(len(models)), models, fontsize=7)
+            if row == 1:
+                ax.set_xlabel(PHI_LABEL)
+    handles = [Patch(facecolor=c, edgecolor="0.5", label=name) for name, c in reversed(_GRADES)]
+    axes[0][-1].legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7, frameon=False,
+                       title="model vs grains\n(beyond 2 DEM errors)", title_fontsize=7)
+    fig.suptitle("Which theory holds where: deviation of each model from the simulated grains "
+                 "(cell text: percent, or the factor beyond a factor 2)", fontsize=10)
+    return fig
+

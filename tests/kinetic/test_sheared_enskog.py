@@ -159,3 +159,19 @@ def test_printed_pressure_prefactor_is_a_ninth():
     c = se.coefficients(PHI)
     printed = (s["a_star"] / 3) ** 2 * (c.trace_k2 + c.trace_c2)
     np.testing.assert_allclose(s["delta_p_collisional"], 3 * printed, rtol=1e-13)
+
+
+def test_stress_at_a_given_shear_rate():
+    """stress_at: the dilute limit tau^k = a* (1 - (2/3) a*^2) with no collisional part; its Bagnold a* reproduces
+    the Bagnold state near eps = 1 (the cubic terms differ at relative order 1 - eps^2); P = P0 + Delta P exactly."""
+    from granflow.kinetic.sheared_enskog import stress_at
+
+    dilute = stress_at(1e-8, 0.3)
+    assert float(dilute["tau_kinetic"]) == pytest.approx(0.3 * (1 - 2 / 3 * 0.09), rel=1e-6)
+    assert abs(float(dilute["tau_collisional"])) < 1e-6 and abs(float(dilute["pressure_collisional"])) < 1e-6
+    for d in (1e-3, 0.15):
+        s = se.state(0.3, d)
+        t = stress_at(0.3, s["a_star"])
+        assert float(t["pressure_total"]) == pytest.approx(float(s["pressure_0"] + s["delta_p_collisional"]), rel=1e-12)
+    near = se.state(0.3, 1e-3)
+    assert float(stress_at(0.3, near["a_star"])["tau_total"]) == pytest.approx(float(near["tau_total"]), rel=2e-5)

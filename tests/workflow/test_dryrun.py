@@ -32,8 +32,11 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     assert counts.pop("mu_decomposition") == 1 and counts.pop("reconstructions") == 1
     assert counts.pop("reconstruction") == len(_config()["liquid_gas"]["reconstructions"])
     assert counts.pop("figure_mu_decomposition") == 1 and counts.pop("figure_reconstruction_map") == 1
-    # against the grains (workflow/rules/grains.smk): the validity map
-    assert counts.pop("validity_map") == 1 and counts.pop("figure_validity_map") == 1
+    # against the grains (workflow/rules/grains.smk): the validity map, the stress split
+    assert counts.pop("validity_map") == 1 and counts.pop("stress_split") == 1
+    assert counts.pop("stress_split_reading") == 2
+    for name in ("validity_map", "stress_split"):
+        assert counts.pop(f"figure_{name}") == 1, name
     datasets = gitt_datasets(_config())
     assert counts.pop("gitt_assemble") == len(datasets)
     for rule in [r for r in counts if r.startswith("gitt_")]:

@@ -1,7 +1,10 @@
 # The models against the simulated grains, read from the versioned DEM reference (src/granflow/data/dem_reference.nc:
 # no LAMMPS run; params `grains` reruns a job when the reference changes). In `all`.
 # * validity_map: per simulated (eps, phi) and model, the deviation of mu and Pe_max from the grains and whether it is
-#   within 5 % and 20 % beyond two DEM standard errors (granflow.dem.agreement) -> results/analysis/validity_map.nc.
+#   within 5 % and 20 % beyond two DEM standard errors (granflow.dem.agreement) -> results/analysis/validity_map.nc;
+# * stress_split: at every simulated state (its Pe), the kinetic and contact parts of tau and P of the grains beside
+#   GITT's Enskog and kernel parts (one job per GITT reading) and sheared Enskog's kinetic and collisional parts
+#   (granflow.studies.stress_split) -> results/analysis/stress_split.nc.
 
 GRAINS_EPS = [float(e) for e in (config.get("dem") or {}).get("eps", [])]
 
@@ -37,7 +40,8 @@ rule validity_map:
 
 
 #: figure -> (draw, dataset)
-_GRAINS_FIGURES = {"validity_map": ("dem.validity_map", "results/analysis/validity_map.nc")}
+_GRAINS_FIGURES = {"validity_map": ("dem.validity_map", "results/analysis/validity_map.nc"),
+                   "stress_split": ("dem.stress_split", "results/analysis/stress_split.nc")}
 
 for _name, (_draw, _data) in _GRAINS_FIGURES.items():
 
@@ -61,9 +65,58 @@ for _name, (_draw, _data) in _GRAINS_FIGURES.items():
             "../scripts/figure.py"
 
 
+#: the GITT readings of the split (names of granflow.studies.stress_split.READINGS; not imported: the module loads the
+#: solver, which a parse must not pay for)
+STRESS_SPLIT_READINGS = ["printed", "exact_angles"]
+
+
+def stress_split_settings(reading=None):
+    """Rule params: the pipeline's GITT accuracy and switches (gitt.accuracy, gitt.switches), and the reading."""
+    accuracy, switches = gitt_settings(config)
+    return {"accuracy": accuracy, "switches": switches, **({"reading": reading} if reading else {})}
+
+
+rule stress_split_reading:
+    """GITT (one reading) and sheared Enskog at every valid simulated state, beside the grains' parts."""
+    output:
+        "results/analysis/stress_split/{reading}.nc",
+    wildcard_constraints:
+        reading="|".join(STRESS_SPLIT_READINGS),
+    params:
+        job=lambda wc: stress_split_settings(wc.reading),
+        code=CODE("stress_split.py"),
+        grains=GRAINS_DATA,
+    log:
+        "results/logs/grains/stress_split_{reading}.log",
+    benchmark:
+        "results/benchmarks/grains/stress_split_{reading}.tsv"
+    threads: 1
+    conda: "../envs/granflow.yaml"
+    script:
+        "../scripts/stress_split.py"
+
+
+rule stress_split:
+    """The readings of the stress split in one dataset."""
+    input:
+        expand("results/analysis/stress_split/{reading}.nc", reading=list(STRESS_SPLIT_READINGS)),
+    output:
+        "results/analysis/stress_split.nc",
+    params:
+        job={"readings": list(STRESS_SPLIT_READINGS)},
+        code=CODE("stress_split.py"),
+    log:
+        "results/logs/grains/stress_split.log",
+    threads: 1
+    localrule: True
+    conda: "../envs/granflow.yaml"
+    script:
+        "../scripts/stress_split.py"
+
+
 def grains_targets():
     """What `all` builds against the grains (nothing without DEM eps in the config)."""
     if not GRAINS_EPS:
         return []
-    return ["results/analysis/validity_map.nc"] + [
+    return ["results/analysis/validity_map.nc", "results/analysis/stress_split.nc"] + [
         gf_paths.figure_path(name, ext) for name in _GRAINS_FIGURES for ext in ("png", "pdf")]

@@ -39,7 +39,7 @@ from ..hard_spheres import chi_cs
 from ..inelasticity import check_convention, one_minus_eps2
 from ..variables import Variable, grid_dataset
 
-__all__ = ["VARIANTS", "OMEGA0", "Coefficients", "coefficients", "a1_squared", "state",
+__all__ = ["VARIANTS", "OMEGA0", "Coefficients", "coefficients", "a1_squared", "state", "stress_at",
            "pressure_total", "pressure_eps_expanded", "pressure_virial", "taylor_coefficients", "values", "evaluate"]
 
 VARIANTS = ("total", "kinetic", "collisional")
@@ -228,6 +228,26 @@ def state(phi, d, convention="paper") -> dict[str, np.ndarray]:
         "pe_max_1": 0.8 * a_star, "pe_max_2": (x / 3.0) / tau,
     }
 
+
+
+def stress_at(phi, a_star) -> dict[str, np.ndarray]:
+    """The sEe stress and pressure at a given reduced shear rate ``a*`` (not the Bagnold one): the shear-rate
+    expansion the Bagnold state truncates (Montanero et al. 1999; paper eqs. tau_xy and eqPtot with K7),
+
+        tau^k = a* tau^{k,(1)} + a*^3 tau^{k,(3)},   tau^c = a* tau^{c,(1)} + a*^3 tau^{c,(3)},
+        P^k = 1,   P^c = 4 phi chi_CS + (a*^2/3) sum_i tau^{c,(2)}_ii,
+
+    reduced by nT (``P^k + P^c = P0 + Delta P``; the kinetic trace vanishes). At the Bagnold ``a*`` of
+    :func:`state` the shear stress differs from ``state``'s only by ``a*^2`` against ``a1^2 (1 - eps^2)`` in the
+    cubic term (relative order ``1 - eps^2``). ``a* = (5/4) Pe`` with ``Pe = gammadot/omega_c`` (module docstring).
+    """
+    c = coefficients(np.asarray(phi, dtype=float))
+    a = np.asarray(a_star, dtype=float)
+    tau_k = a * (c.tau_k1 + a**2 * c.tau_k3)
+    tau_c = a * (c.tau_c1 + a**2 * c.tau_c3)
+    p_c = (c.pressure_0 - 1.0) + a**2 / 3.0 * c.trace_c2
+    return {"tau_kinetic": tau_k, "tau_collisional": tau_c, "tau_total": tau_k + tau_c,
+            "pressure_kinetic": np.ones_like(p_c), "pressure_collisional": p_c, "pressure_total": 1.0 + p_c}
 
 _META = {
     "mu": Variable("effective friction tau/P^tot", "1",

@@ -16,7 +16,7 @@ from matplotlib.patches import Patch
 
 from .base import PHI_LABEL, VARIABLE_LABELS, eps_text, legend_outside, new_figure
 
-__all__ = ["draw_vs_models", "draw_size", "draw_accuracy", "draw_validity_map", "validity_grade"]
+__all__ = ["draw_vs_models", "draw_size", "draw_accuracy", "draw_validity_map", "validity_grade", "draw_stress_split"]
 
 _STYLE = {"paper": ":", "consistent": "-"}
 _GAS_COLOURS = {"dilute_elastic": "tab:blue", "sheared_enskog": "tab:red", "maxwell": "tab:brown"}
@@ -222,5 +222,69 @@ def draw_validity_map(datasets) -> "Figure":
                        title="model vs grains\n(beyond 2 DEM errors)", title_fontsize=7)
     fig.suptitle("Which theory holds where: deviation of each model from the simulated grains "
                  "(cell text: percent, or the factor beyond a factor 2)", fontsize=10)
+    return fig
+
+
+def _frame_panel(ax, row: int, col: int, eps: float, label: str) -> None:
+    """Grid, the eps as the title of the top row, phi under the bottom row and the quantity left of the first column
+    (the panel grids of the figures against the grains)."""
+    ax.grid(alpha=0.3, which="both")
+    if row == 0:
+        ax.set_title(eps_text(eps))
+    else:
+        ax.set_xlabel(PHI_LABEL)
+    if col == 0:
+        ax.set_ylabel(label)
+
+
+#: (variable, label, line style, marker) of each part in the stress split, per theory.
+_SPLIT_DEM = (("", "total", "-", "s"), ("_kinetic", "kinetic", "--", "o"), ("_contact", "contact", ":", "^"))
+_SPLIT_GITT = (("", "total", "-"), ("_enskog", "Enskog", ":"), ("_kernel", "kernel", "--"))
+_SPLIT_GITT_P = (("", "total", "-"), ("_0", "P0", ":"), ("_kernel", "kernel", "--"))
+_SPLIT_SEE = (("", "total", "-"), ("_kinetic", "kinetic", "--"), ("_collisional", "collisional", ":"))
+_READING_COLOURS = ("m", "darkorange", "tab:cyan", "tab:olive")
+
+
+def draw_stress_split(datasets) -> "Figure":
+    """Where the excess stress comes from: tau/(nT) (top) and P/(nT) (bottom) against phi at the simulated
+    states, one column per eps: the grains' kinetic and contact parts (black, one standard error), GITT's
+    Enskog and kernel parts per reading (colours) and sheared Enskog's kinetic and collisional parts (red).
+    ``datasets``: ``{"data": stress_split.nc}`` (:mod:`granflow.studies.stress_split`)."""
+    ds = datasets["data"]
+    eps = ds["eps"].values
+    fig = new_figure((3.6 * eps.size + 3.0, 7.0))
+    axes = fig.subplots(2, eps.size, squeeze=False, sharex=True)
+    for row, (q, label) in enumerate((("tau", r"shear stress $\tau/(nT)$"), ("pressure", r"pressure $P/(nT)$"))):
+        for col, e in enumerate(eps):
+            ax = axes[row][col]
+            one = ds.sel(eps=e)
+            ok = one["valid"].values.astype(bool)
+            phi = one["phi"].values[ok]
+            for suffix, name, ls, marker in _SPLIT_DEM:
+                var = f"dem_{q}{suffix}"
+                ax.errorbar(phi, one[var].values[ok], yerr=one[f"{var}_err"].values[ok], ls=ls, marker=marker, ms=4,
+                            color="k", mfc="k" if not suffix else "none", capsize=2, lw=1.2, zorder=5,
+                            label=f"grains: {name}")
+            parts = _SPLIT_GITT if q == "tau" else _SPLIT_GITT_P
+            for k, reading in enumerate(ds["reading"].values):
+                conv = one["gitt_converged"].sel(reading=reading).values.astype(bool) & ok
+                for suffix, name, ls in parts:
+                    if k and suffix in ("_enskog", "_0"):
+                        continue                          # the same for every reading: drawn once
+                    ax.plot(one["phi"].values[conv], one[f"gitt_{q}{suffix}"].sel(reading=reading).values[conv], ls=ls,
+                            color=_READING_COLOURS[k % 4], lw=1.4,
+                            label=f"GITT {reading}: {name}" if suffix in ("", "_kernel") else f"GITT: {name}")
+            for suffix, name, ls in _SPLIT_SEE:
+                ax.plot(phi, one[f"see_{q}{suffix}"].values[ok], ls=ls, color="tab:red", lw=1.2,
+                        label=f"sheared Enskog: {name}")
+            if q == "tau":
+                ax.set_yscale("log")
+            else:                                         # the exact-angle kernel pressure is negative in the gas
+                ax.set_yscale("symlog", linthresh=0.1)
+            _frame_panel(ax, row, col, float(e), label)
+    legend_outside(axes[0][-1], fontsize=7)
+    legend_outside(axes[1][-1], fontsize=7)
+    fig.suptitle("Where the excess stress comes from: the parts of each theory at the simulated states (the grains' Pe)",
+                 fontsize=10)
     return fig
 

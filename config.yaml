@@ -137,7 +137,7 @@ liquid_gas:
   phi: [0.05, 0.2, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.58]
   reconstructions: [printed, gamma_c_kernel_0.1, gamma_c_stress_0.1, gamma_c_both_0.1, gamma_c_stress_20,
                     pressure_trace, unadvected_integrands, two_time]
-  # extra sets (targets liquid_gas_<set>, not in `all`). two_time: the two-time kernel runs with N = 64 points
+  # extra sets (targets liquid_gas_<set>; in `all` only with `in_all: true`). two_time: the two-time kernel runs with N = 64 points
   # per block (it costs ~N/2 one-time solves per solve); this set checks it against printed at the same N.
   extra:
     two_time: {reconstructions: [printed, two_time], accuracy: {points_per_block: 64},
@@ -145,6 +145,14 @@ liquid_gas:
     # the exact angular integral of the stress tensor: ~10 kernel-integral evaluations per solve, 3-4x a solve
     angles: {reconstructions: [printed, exact_angles], accuracy: {points_per_block: 64},
              phi: [0.2, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.58]}
+    # GITT against the grains at the simulated phi (docs/liquid_gas.md §4.2). `grains` (in `all`): printed and
+    # consistent (kappa = 3/2) at the DEM eps the scenes lack (0.85, 0.99: figMu85/99 and their _consistent scenes).
+    # `exact` (targets liquid_gas_exact and grains_exact, not in `all`: its cost is in docs/liquid_gas.md §5): the exact
+    # angular integral in both conventions at every DEM eps.
+    grains: {reconstructions: [printed, consistent], eps: [0.7, 0.9], in_all: true,
+             phi: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.5, 0.55, 0.58]}
+    exact: {reconstructions: [exact_angles, exact_angles_consistent], eps: [0.7, 0.85, 0.9, 0.99],
+            phi: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.5, 0.55, 0.58]}
   flow:
     eps: 0.85
     phi: [0.2, 0.3, 0.4, 0.45, 0.5, 0.55]

@@ -88,3 +88,24 @@ def test_model_curves_never_substitute_another_eps(tmp_path):
     path = write_dataset(ds, tmp_path / "gitt.nc")
     assert "GITT (reproduction)" in model_curves({"gitt": str(path)}, 0.85)
     assert model_curves({"gitt": str(path)}, 0.7) == {}
+
+
+def test_a_printed_reconstruction_is_merged_into_the_gitt_curve(tmp_path):
+    """model_curves: the reconstruction 'printed' of an extra set fills the phi the GITT dataset lacks (same reading);
+    where both have a value the GITT dataset's is kept; other reconstructions are curves of their own."""
+    from granflow.dem.comparison import model_curves
+
+    gitt = xr.Dataset({"mu": (("eps", "phi"), [[0.30, 0.40]]), "pe_max": (("eps", "phi"), [[0.1, 0.05]]),
+                       "converged": (("eps", "phi"), [[True, True]])}, coords={"eps": [0.7], "phi": [0.3, 0.5]})
+    rec = xr.Dataset({"mu": (("reconstruction", "eps", "phi"), [[[0.2, 0.99]], [[0.25, 0.5]]]),
+                      "pe_max": (("reconstruction", "eps", "phi"), [[[0.2, 0.1]], [[0.3, 0.2]]]),
+                      "converged": (("reconstruction", "eps", "phi"), [[[True, True]], [[True, True]]])},
+                     coords={"reconstruction": ["printed", "exact_angles"], "eps": [0.7], "phi": [0.1, 0.3]})
+    gitt.to_netcdf(tmp_path / "gitt.nc")
+    rec.to_netcdf(tmp_path / "rec.nc")
+    curves = model_curves({"gitt": str(tmp_path / "gitt.nc"), "reconstructions_grains": str(tmp_path / "rec.nc")}, 0.7)
+    merged = curves["GITT (reproduction)"]
+    assert merged["phi"].values.tolist() == [0.1, 0.3, 0.5]
+    assert merged["mu"].values.tolist() == [0.2, 0.30, 0.40]
+    assert curves["GITT (exact_angles)"]["mu"].values.tolist() == [0.25, 0.5]
+    assert model_curves({"gitt": str(tmp_path / "gitt.nc")}, 0.85) == {}

@@ -17,8 +17,9 @@ def test_every_reconstruction_is_a_valid_switch_set_and_printed_is_the_default()
     assert reconstruction_switches("printed") == Switches()
     for name, rec in RECONSTRUCTIONS.items():
         s = reconstruction_switches(name, {"kappa": 1.5})
-        assert s.kappa == 1.5 and rec.basis
-        assert name == "printed" or s != Switches(kappa=1.5)
+        assert (s.kappa == 1.5 or rec.switches.get("kappa") == s.kappa) and rec.basis
+        # every reading differs from printed on the same base, except `consistent` on a base that is already kappa = 3/2
+        assert name == "printed" or s != Switches(kappa=1.5) or rec.switches == {"kappa": 1.5}
     with pytest.raises(ValueError):
         reconstruction_switches("nope")
 
@@ -83,3 +84,14 @@ def test_two_time_runs_with_its_own_points_per_block():
     assert two.preset == "standard" and two.resolution.first_step_fraction == std.resolution.first_step_fraction
     # N = 64 at every phi, also where the preset's adaptive rule would go beyond it (the gas)
     assert [two.solver_at(p, 0.99).points_per_block for p in (0.01, 0.05, 0.3, 0.58)] == [64] * 4
+
+
+def test_consistent_readings_change_only_the_power_balance():
+    """consistent and exact_angles_consistent: kappa = 3/2 (docs/physics.md §4.6) on top of printed and exact_angles."""
+    from granflow.studies.reconstructions import reconstruction_switches
+
+    base = {"kappa": 1.0}
+    for name, plain in (("consistent", "printed"), ("exact_angles_consistent", "exact_angles")):
+        one, other = reconstruction_switches(name, base), reconstruction_switches(plain, base)
+        assert one.kappa == 1.5 and other.kappa == 1.0
+        assert one.stress_angles == other.stress_angles

@@ -32,10 +32,13 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     assert counts.pop("mu_decomposition") == 1 and counts.pop("reconstructions") == 1
     assert counts.pop("reconstruction") == len(_config()["liquid_gas"]["reconstructions"])
     assert counts.pop("figure_mu_decomposition") == 1 and counts.pop("figure_reconstruction_map") == 1
-    # against the grains (workflow/rules/grains.smk): the validity map, the stress split
+    # against the grains (workflow/rules/grains.smk): the extra sets in `all`, the validity map, the stress split
+    in_all = [own for own in _config()["liquid_gas"]["extra"].values() if own.get("in_all")]
+    assert counts.pop("reconstruction_extra") == sum(len(own["reconstructions"]) for own in in_all)
+    assert counts.pop("reconstructions_extra") == len(in_all)
     assert counts.pop("validity_map") == 1 and counts.pop("stress_split") == 1
     assert counts.pop("stress_split_reading") == 2
-    for name in ("validity_map", "stress_split"):
+    for name in ("validity_map", "gitt_vs_grains", "stress_split"):
         assert counts.pop(f"figure_{name}") == 1, name
     datasets = gitt_datasets(_config())
     assert counts.pop("gitt_assemble") == len(datasets)

@@ -8,7 +8,7 @@
 
 LIQUID_GAS = config.get("liquid_gas") or {}
 LIQUID_GAS_NAMES = list(LIQUID_GAS.get("reconstructions", []))
-#: extra reconstruction sets with their own accuracy (e.g. the costly two-time kernel), not in `all`
+#: extra reconstruction sets with their own accuracy (e.g. the costly two-time kernel), in `all` only with in_all
 LIQUID_GAS_EXTRA = dict(LIQUID_GAS.get("extra") or {})
 
 
@@ -199,5 +199,7 @@ def liquid_gas_targets():
     """What `all` builds of the study (nothing without a liquid_gas: section)."""
     if not LIQUID_GAS_NAMES:
         return []
+    in_all = [e for e, own in LIQUID_GAS_EXTRA.items() if own.get("in_all")]
     return ["results/gitt/mu_decomposition.nc", "results/gitt/reconstructions.nc"] + [
+        f"results/gitt/reconstructions_{e}.nc" for e in in_all] + [
         gf_paths.figure_path(n, ext) for n in ("mu_decomposition", "reconstruction_map") for ext in ("png", "pdf")]

@@ -293,6 +293,7 @@ properties:
             accuracy: {$ref: "#/$defs/gitt_accuracy"}
             phi: {$ref: "#/$defs/grid"}
             eps: {$ref: "#/$defs/grid"}
+            in_all: {type: boolean, default: false, description: "build the set (and its comparison with the grains) in `all`"}
       flow:
         type: object
         additionalProperties: false

@@ -16,7 +16,7 @@ from matplotlib.patches import Patch
 
 from .base import PHI_LABEL, VARIABLE_LABELS, eps_text, legend_outside, new_figure
 
-__all__ = ["draw_vs_models", "draw_size", "draw_accuracy", "draw_validity_map", "validity_grade", "draw_stress_split"]
+__all__ = ["draw_vs_models", "draw_size", "draw_accuracy", "draw_validity_map", "validity_grade", "draw_stress_split", "draw_gitt_vs_grains"]
 
 _STYLE = {"paper": ":", "consistent": "-"}
 _GAS_COLOURS = {"dilute_elastic": "tab:blue", "sheared_enskog": "tab:red", "maxwell": "tab:brown"}
@@ -288,3 +288,38 @@ def draw_stress_split(datasets) -> "Figure":
                  fontsize=10)
     return fig
 
+
+#: the GITT readings of ``gitt_vs_grains`` (model_curves names) and their style.
+_READINGS = {"GITT (reproduction)": ("printed (κ = 1)", "m", "-"),
+             "GITT (consistent, kappa = 3/2)": ("consistent (κ = 3/2)", "darkorange", "--"),
+             "GITT (exact_angles)": ("exact angles (κ = 1)", "tab:blue", "-"),
+             "GITT (exact_angles_consistent)": ("exact angles, consistent (κ = 3/2)", "tab:cyan", "--")}
+
+
+def draw_gitt_vs_grains(datasets) -> "Figure":
+    """The GITT Bagnold mu(phi) (top) and Pe_max(phi) (bottom) of each reading against the grains, one column per
+    simulated eps; readings that were not built are absent. ``datasets``: ``{"data": validity_map.nc}`` (its
+    ``mu_curve``, ``pe_curve``)."""
+    from .grains import draw_grains
+
+    ds = datasets["data"]
+    eps = ds["eps"].values
+    fig = new_figure((3.6 * eps.size + 2.8, 6.6))
+    axes = fig.subplots(2, eps.size, squeeze=False, sharex=True)
+    for row, (var, grain_var, label) in enumerate((("mu", "mu", VARIABLE_LABELS["mu_bagnold"]),
+                                                   ("pe", "pe_max", VARIABLE_LABELS["pe_max"]))):
+        for col, e in enumerate(eps):
+            ax = axes[row][col]
+            for name, (text, colour, ls) in _READINGS.items():
+                if name not in ds["model"].values:
+                    continue
+                curve = ds[f"{var}_curve"].sel(eps=e, model=name).dropna("phi_curve")
+                if curve.size:
+                    ax.plot(curve["phi_curve"], curve, ls=ls, marker="o", ms=2.5, color=colour, lw=1.4, label=text)
+            draw_grains(ax, float(e), grain_var)
+            ax.set_yscale("log")
+            _frame_panel(ax, row, col, float(e), label)
+    legend_outside(axes[0][-1], fontsize=7)
+    fig.suptitle("GITT at the Bagnold point against the simulated grains: printed, consistent and exact-angle readings",
+                 fontsize=10)
+    return fig

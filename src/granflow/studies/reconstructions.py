@@ -88,6 +88,13 @@ RECONSTRUCTIONS: dict[str, Reconstruction] = {
         "the ITT stress tensor (Fuchs & Cates generalised Green-Kubo form, granular factor, the paper's orientation) "
         "integrated exactly over the directions of k, with the isotropic correlator: no isotropic reduction of "
         "the stress and pressure vertices (docs/liquid_gas.md §2.2)"),
+    "consistent": Reconstruction(
+        {"kappa": 1.5},
+        "the printed equations with the consistent power balance: dissipated power density (3/2) n Gamma_d omega_c T, "
+        "so tau-bar Pe = (3/2) Gamma_d at the Bagnold point (docs/physics.md §4.6)"),
+    "exact_angles_consistent": Reconstruction(
+        {"stress_angles": "exact", "kappa": 1.5},
+        "exact_angles with the consistent power balance kappa = 3/2 (docs/physics.md §4.6, docs/liquid_gas.md §2.6)"),
     "two_time": Reconstruction(
         {"memory_kernel": "two_time"},
         "the paper's eqmMCT as printed: two-time kernel m_q(t, tau) with advected statics, vertices at t and tau, "

@@ -10,7 +10,7 @@ Bagnold point:
   Carnahan-Starling and GITT's the one of its ``chi`` switch (Clisby-McCoy; the ratio is within 0.3 % of 1 on
   phi <= 0.58). Parts: the Enskog stress ``tau^E = (5/4) Pe eta*_E``, the kernel stress ``tau^K``, the bare
   pressure ``P0 = 1 + 4 phi chi`` and the kernel pressure ``P^K = P^K1 + P^K2``; one entry per reading
-  (``printed``; ``exact_angles``: the exact angular integral of the stress tensor, docs/liquid_gas.md §2.2). The
+  (``printed``; ``exact_angles``: the exact angular integral of the stress tensor, docs/liquid_gas.md §2.6). The
   power-balance convention (kappa) only selects the Bagnold Pe, so it does not enter here.
 * **sheared Enskog** (Montanero et al.; :func:`granflow.kinetic.sheared_enskog.stress_at`) at
   ``a* = (5/4) Pe_DEM``: kinetic and collisional parts of tau and P.

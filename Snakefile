@@ -30,6 +30,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/dem.smk"
 include: "workflow/rules/dem_flow.smk"
+include: "workflow/rules/grains.smk"
 
 
 rule all:
@@ -37,3 +38,4 @@ rule all:
     input:
         all_targets(),
         liquid_gas_targets(),
+        grains_targets(),

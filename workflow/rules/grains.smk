@@ -24,7 +24,7 @@ def grains_model_inputs(eps, extra=None):
 
     inputs = dem_model_inputs(SimpleNamespace(eps=f"{eps:g}"))
     if "bgk" in GAS_MODELS:
-        inputs["bgk"] = gf_scenes.model_path("bgk")
+        inputs["bgk"] = gf_paths.model_path("bgk")
     for name in GRAINS_SETS_IN_ALL + ([extra] if extra else []):
         inputs[f"reconstructions_{name}"] = f"results/gitt/reconstructions_{name}.nc"
     return inputs

@@ -29,3 +29,17 @@ def test_write_replaces_only_the_blocks(tmp_path):
     doc.write_text("no markers")
     with pytest.raises(ValueError, match="markers"):
         write(doc)
+
+
+def test_the_generated_dem_blocks_of_the_docs_are_current():
+    """docs/dem.md and README.md hold what `python -m granflow dem-tables --write` makes of the versioned files."""
+    from pathlib import Path
+
+    from granflow.analysis import grain_flow_tables
+    from granflow.dem.reference import load, load_flow
+
+    root = Path(__file__).resolve().parents[2]
+    doc, readme = (root / "docs" / "dem.md").read_text(), (root / "README.md").read_text()
+    assert markdown(load()).strip() in doc
+    assert summary(load()).strip() in readme
+    assert grain_flow_tables.markdown(load_flow()).strip() in doc

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..dem.tables import replace_block
+from ..doc_blocks import write_block
 from .grain_master_curve import grain_master_curve
 
 __all__ = ["markdown", "write", "lowest_ratio", "bagnold_match", "MARKERS"]
@@ -148,8 +148,6 @@ def markdown(flow: xr.Dataset) -> str:
 
 def write(doc, flow: xr.Dataset) -> str:
     """Rewrite the generated block of ``doc`` (docs/dem.md) from ``flow``; returns the block."""
-    from pathlib import Path
-
     block = markdown(flow)
-    replace_block(Path(doc), MARKERS, block)
+    write_block(doc, MARKERS, block)
     return block

@@ -56,9 +56,8 @@ def test_ratio_one_meets_the_bagnold_state(flow):
 
 def test_the_driving_supplies_what_the_shear_does_not(flow):
     """Below the Bagnold point P_D > 0 and falls towards the Bagnold point along every curve (eqPow)."""
-    below = flow.where(flow.ratio < 0.8)
-    ok = below["valid"].values & np.isfinite(below["power_fluidisation"].values)
-    assert (below["power_fluidisation"].values[ok] > 0).all()
+    ok = (flow["valid"] & (flow.ratio < 0.8)).values & np.isfinite(flow["power_fluidisation"].values)
+    assert (flow["power_fluidisation"].values[ok] > 0).all()
     first, last = flow["power_fluidisation"].isel(ratio=0), flow["power_fluidisation"].sel(ratio=1.0)
     assert (first > last).all()
 

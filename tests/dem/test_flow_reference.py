@@ -63,8 +63,9 @@ def test_the_driving_supplies_what_the_shear_does_not(flow):
 
 
 def test_a_short_fresh_driven_run_agrees_with_the_file(flow):
-    """phi = 0.4, eps = 0.85, ratio 0.45, a third of the sampled collisions and another seed: mu, P_D and the
-    reached Pe within 3 combined errors of the shipped state."""
+    """phi = 0.4, eps = 0.85, ratio 0.45, a third of the sampled collisions and another seed: mu and P_D within 3
+    combined errors of the shipped state, and the reached Pe within 3 errors or 2 % (Pe ~ T^(-1/2) and the block
+    errors of T over a short run are too small: T wanders over the drag time, 50 collision times)."""
     pytest.importorskip("lammps")
     from granflow.dem.flow_curve import DrivenSettings, driven_protocol, driven_state
     from granflow.dem.shear import ShearProtocol, run_shear
@@ -73,10 +74,11 @@ def test_a_short_fresh_driven_run_agrees_with_the_file(flow):
     phi, eps, ratio = 0.4, 0.85, 0.45
     shipped = flow.sel(eps=eps, phi=phi, ratio=ratio)
     settings = DrivenSettings(damping_collisions=float(flow.attrs.get("driven_damping_collisions", 50.0)),
-                              transient_collisions=20.0, sample_collisions=70.0, chunks=100)
+                              transient_collisions=40.0, sample_collisions=70.0, chunks=100)
     pe, gammadot, driving = driven_state(phi, eps, ratio, load(), settings, seed=991)
     protocol = ShearProtocol(**driven_protocol({"max_extensions": 0, "seed": 2025}, pe, settings))
     fresh = summarise(run_shear(phi, eps, protocol, progress=False, gammadot=gammadot, driving=driving), protocol)
-    for name in ("mu", "power_fluidisation", "pe"):
+    for name, floor in (("mu", 0.0), ("power_fluidisation", 0.0), ("pe", 0.02)):
         err = float(np.hypot(fresh[f"{name}_err"], shipped[f"{name}_err"]))
-        assert abs(fresh[name] - float(shipped[name])) < 3.0 * err, (name, fresh[name], float(shipped[name]), err)
+        value = float(shipped[name])
+        assert abs(fresh[name] - value) < max(3.0 * err, floor * value), (name, fresh[name], value, err)

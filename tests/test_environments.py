@@ -89,7 +89,7 @@ def test_every_rule_names_its_environment():
     """Every ``script:`` and ``shell:`` of workflow/rules/*.smk has a ``conda:`` line; the DEM rules use dem.yaml."""
     for smk in sorted((REPO / "workflow/rules").glob("*.smk")):
         lines = smk.read_text().splitlines()
-        env = "dem" if smk.name == "dem.smk" else "granflow"
+        env = "dem" if smk.name in ("dem.smk", "dem_flow.smk") else "granflow"
         for i, line in enumerate(lines):
             if line.strip() in ("script:", "shell:"):
                 assert lines[i - 1].strip() == f'conda: "../envs/{env}.yaml"', f"{smk.name}:{i + 1}"

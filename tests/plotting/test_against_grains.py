@@ -23,10 +23,13 @@ def test_map_of_the_reference_against_itself():
     curves = {float(e): {"grains": xr.Dataset({v: ("phi", ref[v].sel(eps=e).values) for v in ("mu", "pe")},
                                               coords={"phi": ref["phi"].values})} for e in ref["eps"].values}
     ds = validity_map(ref, curves)
+    simulated = ref["valid"].transpose("eps", "phi").values.astype(bool)   # the finer phi exist at some eps only
     for v in ("mu", "pe"):
         assert np.abs(ds[f"{v}_deviation"]).max() < 1e-12
-        assert (ds[f"{v}_verdict"].sel(threshold=0.2) == WITHIN).all()
+        within_20 = ds[f"{v}_verdict"].sel(threshold=0.2, model="grains").values
+        assert (within_20[simulated] == WITHIN).all()
         precise = (2 * ref[f"{v}_err"] / ref[v] <= 0.05).transpose("eps", "phi").values
-        assert (ds[f"{v}_verdict"].sel(threshold=0.05, model="grains").values == np.where(precise, WITHIN, UNDECIDED)).all()
+        verdict = ds[f"{v}_verdict"].sel(threshold=0.05, model="grains").values
+        assert (verdict[simulated] == np.where(precise, WITHIN, UNDECIDED)[simulated]).all()
     fig = draw_validity_map({"data": ds})
     assert len(fig.axes) == 2 * ref.sizes["eps"]

@@ -8,13 +8,16 @@ from granflow.studies.stress_split import gitt_pe, stress_split
 
 
 def test_the_grains_parts_add_up_to_the_total():
-    """kinetic + contact = total for tau and P at every valid state of the reference, within two standard errors."""
+    """kinetic + contact = total for tau and P at every valid state of the reference, within two standard errors.
+    The parts are those of the production box, so the total is too (at the size study's eps the reference's P is
+    the 1/N extrapolation; ``pressure_production`` keeps the box's)."""
     ref = load()
     ok = ref["valid"].values.astype(bool)
     for q in ("tau", "pressure"):
+        total = ref[f"{q}_production"] if f"{q}_production" in ref else ref[q]
         parts = ref[f"{q}_kinetic"] + ref[f"{q}_contact"]
         err = np.hypot(ref[f"{q}_kinetic_err"], ref[f"{q}_contact_err"])
-        assert (np.abs(parts - ref[q]).values[ok] <= 2.0 * err.values[ok] + 1e-9 * np.abs(ref[q].values[ok])).all()
+        assert (np.abs(parts - total).values[ok] <= 2.0 * err.values[ok] + 1e-9 * np.abs(total.values[ok])).all()
     assert ref["pressure_kinetic"].values[ok] == pytest.approx(1.0, abs=0.05)   # P_k = n T: the definition of T
 
 

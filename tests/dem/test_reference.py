@@ -17,7 +17,8 @@ def test_reference_contract():
         for var in (name, f"{name}_err"):
             assert ref[var].attrs["units"] and ref[var].attrs["long_name"], var
     valid = ref["valid"].values
-    assert valid.sum() >= 0.75 * valid.size                     # most states are usable
+    simulated = np.isfinite(ref["mu"].values)                  # phi is the union of the eps' grids (finer points)
+    assert valid.sum() >= 0.75 * simulated.sum() and not (valid & ~simulated).any()   # most states are usable
     for name in ("mu", "pe", "pressure", "temperature"):
         assert np.isfinite(ref[name].values[valid]).all() and (ref[f"{name}_err"].values[valid] > 0).all()
     assert {"mu_by_box", "mu_inf", "size_converged"} <= set(ref.data_vars)

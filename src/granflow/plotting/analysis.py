@@ -118,12 +118,13 @@ def _draw_grain_master_curve(left, zoom, right, mc, gitt, color) -> None:
             inside = g.x.values >= 0.8 * float(np.nanmin(mc.x))
             zoom.plot(g.x.values[inside], (g.y / g.x).values[inside], "-", color=color(phi), lw=1.6,
                       label=rf"GITT $\varphi$ = {phi:g}")
-    x0 = float(mc.x0_global)
+    x0, x0_err = float(mc.x0_global), float(mc.x0_global_err)
     if np.isfinite(x0):
         x = np.geomspace(float(np.nanmin(mc.x)), 1.0, 100)
+        label = (rf"grains' master law, $x_0$ = {x0:.3g} $\pm$ {x0_err:.2g}" if is_constrained(x0, x0_err)
+                 else r"grains' master law, $x_0$ not constrained (no thinning resolved)")
         for ax in (left, zoom):
-            ax.plot(x, rescaled_law(x, x0) / x, "k--", lw=1.4, zorder=6,
-                    label=rf"grains' master law, $x_0$ = {x0:.3g} $\pm$ {float(mc.x0_global_err):.2g}")
+            ax.plot(x, rescaled_law(x, x0) / x, "k--", lw=1.4, zorder=6, label=label)
     zoom.set_xlabel(r"$x = \mathrm{Pe}/\mathrm{Pe}_{\max}$")
     zoom.set_ylabel(r"$y/x$")
     zoom.set_title("simulated grains (diamonds, one standard error) beside GITT at the same phi", fontsize=9)

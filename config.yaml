@@ -123,9 +123,9 @@ dem:
     by_box:                # the same error bars with fewer strain units in larger boxes (N x strain)
       15: {sample_strain: 12.0}
       20: {transient_strain: 6.0, sample_strain: 6.0}
-    phi_by_box:            # what this machine's budget allowed (docs/dem.md §9): L = 15 without 0.5, L = 20 without 0.3, 0.4, 0.5
-      15: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.55, 0.58]
-      20: [0.05, 0.1, 0.2, 0.23, 0.43, 0.55, 0.58]
+    phi_by_box:            # every box at every phi of the size study (docs/dem.md §9)
+      15: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.5, 0.55, 0.58]
+      20: [0.05, 0.1, 0.2, 0.23, 0.3, 0.4, 0.43, 0.5, 0.55, 0.58]
   knobs:                   # protocol knobs against error and wall time (gas, dense gas, liquid)
     eps: 0.85
     phi: [0.1, 0.3, 0.55]
@@ -134,8 +134,8 @@ dem:
     eps: [0.85, 0.99]
     phi: [0.1, 0.2, 0.3, 0.4, 0.5]
     ratios: [0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
-    settings: {damping_collisions: 50, transient_collisions: 40, sample_collisions: 200, chunks: 200}
-    driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4], ratios: [0.3, 1.0], damping_collisions: [20, 100, 200]}
+    settings: {damping_collisions: 200, transient_collisions: 40, sample_collisions: 200, chunks: 200}
+    driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4], ratios: [0.3, 1.0], damping_collisions: [20, 50, 100]}
 
 # The liquid-gas study (docs/liquid_gas.md; rules in workflow/rules/liquid_gas.smk): the mechanism of the GITT
 # Bagnold mu (results/gitt/mu_decomposition.nc, figure mu_decomposition) and the Bagnold mu(phi) of every

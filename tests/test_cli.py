@@ -177,3 +177,16 @@ def test_cli_extrapolate_is_an_explicit_opt_in(capsys):
     assert record["mu"] == pytest.approx(float(granflow.evaluate("sheared_enskog", 0.7, 0.85, extrapolate=True).mu))
     assert main(["bagnold", "gitt", "--phi", "0.8", "--eps", "0.85", "--extrapolate"]) == 2  # never past close packing
     assert "not even with extrapolate=True" in capsys.readouterr().err
+
+
+def test_grain_thinning_prints_one_row_per_common_phi(tmp_path, capsys):
+    """The shipped DEM flow curves at eps = 0.85 against a GITT master-curve file on phi = 0.2, 0.4, 0.9."""
+    import xarray as xr
+
+    x = np.geomspace(1e-3, 1.0, 50)
+    gitt = xr.Dataset({"x": (("phi", "ratio"), np.tile(x, (3, 1))), "y": (("phi", "ratio"), np.tile(x ** 0.9, (3, 1)))},
+                      coords={"phi": [0.2, 0.4, 0.9], "ratio": x, "eps": 0.85})
+    gitt.to_netcdf(tmp_path / "master.nc")
+    assert main(["grain-thinning", str(tmp_path / "master.nc")]) == 0
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| 0.")]
+    assert [row.split("|")[1].strip() for row in rows] == ["0.2", "0.4"]

@@ -23,6 +23,10 @@ dem-tables [--write] [--doc docs/dem.md] [--readme README.md]
     The measured tables of the simulated grains (states per eps, extrema, size study, power balance; the
     flow curves below the Bagnold point) from the versioned DEM files; ``--write`` regenerates the generated
     blocks of docs/dem.md and README.md.
+grain-thinning GITT_MASTER_CURVE [--eps EPS] [--ratio X]
+    Shear thinning below the Bagnold point, the simulated grains against GITT: y/x per phi at the grains' x
+    (``granflow.analysis.grain_master_curve.thinning``), from the versioned DEM flow curves and a GITT
+    master-curve file (e.g. ``results/analysis/master_curve/figMas85/<flow curve>.nc``), as Markdown.
 figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
     Redraw one scene's figure from existing results without Snakemake: the config files are merged
     and validated as Snakemake does (:func:`granflow.pipeline.workflow_config.load_config`) and the scene is
@@ -181,6 +185,26 @@ def _cmd_dem_tables(args) -> int:
     return 0
 
 
+def _cmd_grain_thinning(args) -> int:
+    import xarray as xr
+
+    from .analysis.grain_master_curve import grain_master_curve, thinning
+
+    with xr.open_dataset(args.gitt) as gitt:
+        eps = float(gitt["eps"]) if args.eps is None else args.eps
+        grains = grain_master_curve(eps)
+        if grains is None:
+            raise ValueError(f"no simulated flow curves at eps = {eps:g}")
+        table = thinning(grains, gitt.load(), args.ratio)
+    print(f"eps = {eps:g}, nominal ratio {args.ratio:g}\n")
+    print("| phi | x | y/x grains | y/x GITT | (y/x - 1) grains / GITT |\n|---|---|---|---|---|")
+    for phi in table["phi"].values:
+        r = table.sel(phi=phi)
+        print(f"| {phi:g} | {float(r.x):.3f} | {float(r.y_over_x):.3f} ± {float(r.y_over_x_err):.3f} | "
+              f"{float(r.y_over_x_gitt):.3f} | {float(r.excess_ratio):.2f} ± {float(r.excess_ratio_err):.2f} |")
+    return 0
+
+
 def _add_point_arguments(parser: argparse.ArgumentParser, models: str) -> None:
     """MODEL, --phi and one of --eps / --d: the arguments of a one-point subcommand."""
     parser.add_argument("model", help=models)
@@ -271,6 +295,12 @@ def build_parser() -> argparse.ArgumentParser:
     dt.add_argument("--doc", default="docs/dem.md", help="Markdown file with the dem-tables markers")
     dt.add_argument("--readme", default="README.md", help="Markdown file with the dem-summary markers")
     dt.set_defaults(func=_cmd_dem_tables)
+
+    gt = sub.add_parser("grain-thinning", help="shear thinning below Pe_max, simulated grains against GITT")
+    gt.add_argument("gitt", help="a GITT master-curve file (results/analysis/master_curve/<scene>/<flow curve>.nc)")
+    gt.add_argument("--eps", type=float, help="restitution of the grains (default: the GITT file's)")
+    gt.add_argument("--ratio", type=float, default=0.3, help="nominal Pe/Pe_max of the grains' state (default 0.3)")
+    gt.set_defaults(func=_cmd_grain_thinning)
     return parser
 
 

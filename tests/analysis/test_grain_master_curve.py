@@ -41,3 +41,24 @@ def test_both_normalisations():
     assert float(driven.x0_global) == pytest.approx(0.5, rel=1e-3)
     with pytest.raises(ValueError):
         grain_master_curve(0.85, flow=flow, normalise="other")
+
+
+def test_thinning_against_a_known_law():
+    """On the master law y = (1 + x0)/(1 + x0/x), y/x = (1 + x0)/(x + x0): grains with x0 = 0.5 (the synthetic
+    curves) against a 'GITT' curve with x0 = 2 on a fine grid; the excess (y/x - 1) ratio follows in closed form."""
+    import xarray as xr
+
+    from granflow.analysis.grain_master_curve import thinning
+
+    grains = grain_master_curve(0.85, flow=flow_reference([_curves(0.85)]), normalise="bagnold")
+    x = np.geomspace(1e-3, 1.0, 200)
+    gitt = xr.Dataset({"x": (("phi", "ratio"), np.tile(x, (2, 1))),
+                       "y": (("phi", "ratio"), np.tile(x * 3.0 / (x + 2.0), (2, 1)))},
+                      coords={"phi": [0.1, 0.3], "ratio": x})
+    out = thinning(grains, gitt, ratio=0.3)
+    assert out["phi"].values.tolist() == [0.1, 0.3]                     # only the phi both hold
+    xg = out["x"].values
+    np.testing.assert_allclose(out["y_over_x"], 1.5 / (xg + 0.5), rtol=1e-3)
+    np.testing.assert_allclose(out["y_over_x_gitt"], 3.0 / (xg + 2.0), rtol=1e-4)
+    np.testing.assert_allclose(out["excess_ratio"], (1.5 / (xg + 0.5) - 1) / (3.0 / (xg + 2.0) - 1), rtol=1e-2)
+    assert (out["excess_ratio_err"] > 0).all()

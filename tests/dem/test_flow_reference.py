@@ -65,7 +65,7 @@ def test_the_driving_supplies_what_the_shear_does_not(flow):
 def test_a_short_fresh_driven_run_agrees_with_the_file(flow):
     """phi = 0.4, eps = 0.85, ratio 0.45, a third of the sampled collisions and another seed: mu and P_D within 3
     combined errors of the shipped state, and the reached Pe within 3 errors or 2 % (Pe ~ T^(-1/2) and the block
-    errors of T over a short run are too small: T wanders over the drag time, 50 collision times)."""
+    errors of T over a short run are too small: T wanders over the drag time of the file)."""
     pytest.importorskip("lammps")
     from granflow.dem.flow_curve import DrivenSettings, driven_protocol, driven_state
     from granflow.dem.shear import ShearProtocol, run_shear
@@ -73,7 +73,7 @@ def test_a_short_fresh_driven_run_agrees_with_the_file(flow):
 
     phi, eps, ratio = 0.4, 0.85, 0.45
     shipped = flow.sel(eps=eps, phi=phi, ratio=ratio)
-    settings = DrivenSettings(damping_collisions=float(flow.attrs.get("driven_damping_collisions", 50.0)),
+    settings = DrivenSettings(damping_collisions=float(flow.attrs["driven_damping_collisions"]),
                               transient_collisions=40.0, sample_collisions=70.0, chunks=100)
     pe, gammadot, driving = driven_state(phi, eps, ratio, load(), settings, seed=991)
     protocol = ShearProtocol(**driven_protocol({"max_extensions": 0, "seed": 2025}, pe, settings))

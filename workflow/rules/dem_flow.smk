@@ -73,7 +73,7 @@ rule dem_driving_check:
     output:
         gf_dem.driving_check_path(),
     params:
-        nominal=FLOW.get("settings", {}).get("damping_collisions", 50.0),
+        nominal=gf_dem.nominal_damping(DEM),
         code=code_hash(*DEM_FLOW_CODE),
     log:
         "results/logs/dem/driving_check.log",

@@ -110,7 +110,7 @@ def _check_table(flow: xr.Dataset) -> list[str]:
                                  f"{float(r.check_mu_difference) / err if err > 0 else 0.0:+.1f} | {bagnold} | "
                                  f"{float(r.check_power_fluidisation):.4f} |")
     if "check_drag_bias" in flow:
-        nominal = float(flow.attrs.get("nominal_damping_collisions", flow.attrs.get("driven_damping_collisions", 50)))
+        nominal = float(flow.attrs["driven_damping_collisions"])
         parts = []
         for e in flow["check_eps"].values:
             for p in flow["check_phi"].values:

@@ -20,7 +20,7 @@ import xarray as xr
 from ..dem.reference import load_flow
 from .master_curve import master_curve_dataset
 
-__all__ = ["grain_flow_curves", "grain_master_curve", "NORMALISATIONS"]
+__all__ = ["grain_flow_curves", "grain_master_curve", "NORMALISATIONS", "thinning"]
 
 
 def grain_flow_curves(eps: float, flow: xr.Dataset | None = None) -> xr.Dataset | None:
@@ -77,4 +77,53 @@ def grain_master_curve(eps: float, threshold: float = 0.05, flow: xr.Dataset | N
     out["mu_max"] = curves["mu_max"]
     out.attrs.update(title=f"granflow master-curve analysis of the simulated flow curves, eps = {eps:g}", model="dem",
                      normalise=normalise)
+    return out
+
+
+def _loglog_at(x: np.ndarray, y: np.ndarray, at: float) -> float:
+    """``y(at)`` interpolated linearly in (ln x, ln y) on the finite points of one curve (NaN outside them)."""
+    ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
+    if ok.sum() < 2 or not (x[ok].min() <= at <= x[ok].max()):
+        return float("nan")
+    order = np.argsort(x[ok])
+    return float(np.exp(np.interp(np.log(at), np.log(x[ok][order]), np.log(y[ok][order]))))
+
+
+def thinning(grains: xr.Dataset, gitt: xr.Dataset, ratio: float = 0.3) -> xr.Dataset:
+    """Shear thinning of the grains against GITT's below the Bagnold point: ``y/x`` at the same ``x``.
+
+    On a Newtonian curve ``mu ~ Pe`` and ``y/x = 1``; the master law mu2/(1 + x0/x) (paper eqMupe) gives
+    ``y/x = (1 + x0)/(x + x0) > 1`` for ``x < 1``, so ``y/x - 1`` measures how much a fluid has thinned between
+    ``x`` and the Bagnold point. For every phi of ``grains`` (:func:`grain_master_curve`) that ``gitt``
+    (a :func:`~granflow.analysis.master_curve.master_curve_dataset`) also holds, the grains' state at the
+    nominal ``ratio`` gives ``x`` (measured) and ``y/x`` with its error, and GITT's ``y`` is interpolated
+    in (ln x, ln y) to that ``x``.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dims ``phi``: ``x``, ``y_over_x``, ``y_over_x_err`` (grains), ``y_over_x_gitt`` and ``excess_ratio`` =
+        (y/x - 1)_grains / (y/x - 1)_GITT and its error (all 1).
+    """
+    phis = [float(p) for p in grains["phi"].values if np.any(np.isclose(gitt["phi"].values, p))]
+    row = {name: [] for name in ("x", "y_over_x", "y_over_x_err", "y_over_x_gitt")}
+    for phi in phis:
+        one = grains.sel(phi=phi).sel(ratio=ratio, method="nearest")
+        x, y, y_err = float(one["x"]), float(one["y"]), float(one["y_err"])
+        g = gitt.sel(phi=phi, method="nearest")
+        row["x"].append(x)
+        row["y_over_x"].append(y / x)
+        row["y_over_x_err"].append(y_err / x)
+        row["y_over_x_gitt"].append(_loglog_at(g["x"].values, g["y"].values, x) / x)
+    attrs = {"x": ("x = Pe/Pe_max of the grains' state", "1"), "y_over_x": ("y/x of the grains", "1"),
+             "y_over_x_err": ("standard error of y/x of the grains", "1"),
+             "y_over_x_gitt": ("y/x of GITT at the grains' x (log-log interpolation)", "1")}
+    out = xr.Dataset({k: ("phi", np.asarray(v), {"long_name": attrs[k][0], "units": attrs[k][1]})
+                      for k, v in row.items()}, coords={"phi": phis})
+    out["excess_ratio"] = ((out["y_over_x"] - 1) / (out["y_over_x_gitt"] - 1)).assign_attrs(
+        long_name="thinning of the grains over GITT's", units="1", description="(y/x - 1) grains / (y/x - 1) GITT")
+    out["excess_ratio_err"] = (out["y_over_x_err"] / np.abs(out["y_over_x_gitt"] - 1)).assign_attrs(
+        long_name="standard error of excess_ratio", units="1", description="from the grains' error of y/x")
+    out.attrs.update(ratio=float(ratio), description="shear thinning below the Bagnold point, grains against GITT "
+                     "(granflow.analysis.grain_master_curve.thinning)")
     return out

@@ -40,6 +40,8 @@ class DrivenSettings:
     ----------
     damping_collisions : float
         Drag time of the driving in collision times, ``tau_L omega_c``: the free parameter of the driving.
+        Default 200: the driving check measured a drag bias of mu of about -2 % at 50 collision times and
+        -7 % at eps = 0.99 (docs/dem.md §13); the bias falls as 1/tau_L, so at 200 it is 4 times smaller.
     transient_collisions, sample_collisions : float
         Collision times before and after the nominal end of the transient (MSER decides the actual start).
     chunks : int
@@ -49,7 +51,7 @@ class DrivenSettings:
         Bagnold states.
     """
 
-    damping_collisions: float = 50.0
+    damping_collisions: float = 200.0
     transient_collisions: float = 40.0
     sample_collisions: float = 200.0
     chunks: int = 200

@@ -135,7 +135,7 @@ dem:
     phi: [0.1, 0.2, 0.3, 0.4, 0.5]
     ratios: [0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
     settings: {damping_collisions: 200, transient_collisions: 40, sample_collisions: 200, chunks: 200}
-    driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4], ratios: [0.3, 1.0], damping_collisions: [20, 50, 100]}
+    driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4, 0.5], ratios: [0.3, 1.0], damping_collisions: [20, 50, 100]}
 
 # The liquid-gas study (docs/liquid_gas.md; rules in workflow/rules/liquid_gas.smk): the mechanism of the GITT
 # Bagnold mu (results/gitt/mu_decomposition.nc, figure mu_decomposition) and the Bagnold mu(phi) of every

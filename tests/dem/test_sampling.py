@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from granflow.dem.sampling import block_average, homogeneity, mser_truncation
+from granflow.dem.sampling import block_average, homogeneity, mser_truncation, ratio_of_sums
 
 
 def test_mser_cuts_an_exponential_transient():
@@ -67,3 +67,20 @@ def test_integrated_autocorrelation_of_an_ar1_series():
     assert integrated_autocorrelation(x) == pytest.approx((1 + a) / (2 * (1 - a)), rel=0.08)
     assert integrated_autocorrelation(rng.normal(size=50_000)) == pytest.approx(0.5, abs=0.05)
     assert integrated_autocorrelation(np.ones(100)) == 0.5
+
+
+def test_ratio_of_sums_is_unbiased_where_the_mean_of_ratios_is_not():
+    """Energy dissipated D_i = r <W> in every block, supplied W_i fluctuating by 25 % (the energy absorbs the
+    difference): sum D / sum W -> r, while the mean of D_i/W_i -> r <1/W> <W> = r (1 + 0.25^2 + ...) > r.
+    Over 400 replicas of 10 blocks the jackknife error matches the spread of the estimates."""
+    rng = np.random.default_rng(5)
+    r, spread = 0.97, 0.25
+    supplied = 1.0 + spread * rng.standard_normal((400, 10)).clip(-3, 3)
+    dissipated = r * np.ones_like(supplied) + 0.01 * rng.standard_normal(supplied.shape)
+    estimates = np.array([ratio_of_sums(d, w) for d, w in zip(dissipated, supplied)])
+    assert abs(estimates[:, 0].mean() - r) < 3 * estimates[:, 0].std() / np.sqrt(400)
+    assert (dissipated / supplied).mean() - r > 0.04                         # the bias the estimator avoids
+    assert estimates[:, 1].mean() == pytest.approx(estimates[:, 0].std(), rel=0.2)
+    assert ratio_of_sums([2.0, 4.0], [1.0, 2.0]) == (2.0, 0.0)               # exact proportion: no error
+    with pytest.raises(ValueError):
+        ratio_of_sums([1.0], [1.0])

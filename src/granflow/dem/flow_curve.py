@@ -23,6 +23,7 @@ import numpy as np
 import xarray as xr
 
 from .driving import LangevinDriving, langevin_driving, driven_shear_rate
+from .steady_state import resummarise
 
 __all__ = ["DrivenSettings", "driven_state", "driven_protocol", "flow_curve_dataset", "FLOW_VARIABLES"]
 
@@ -92,14 +93,21 @@ def driven_state(phi: float, eps: float, ratio: float, reference: xr.Dataset, se
     return ratio * pe_max, gammadot, driving
 
 
+def _current(state: xr.Dataset) -> xr.Dataset:
+    """A driven state analysed again from its raw series when it carries them (:func:`resummarise`)."""
+    return resummarise(state) if "series_temperature" in state else state
+
+
 def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> xr.Dataset:
     """Driven state files of one eps -> a flow-curve Dataset with dims ``(phi, ratio)``.
 
     ``pe_max`` and ``mu_max`` are the simulated Bagnold values of ``reference`` (with errors);
-    ``ratio_measured = pe / pe_max`` is the ratio the run reached (the driving's T_b is an estimate).
+    ``ratio_measured = pe / pe_max`` is the ratio the run reached (the driving's T_b is an estimate). States
+    that carry their raw series are analysed again with the current analysis (no new simulation).
     """
     if not states:
         raise ValueError("no driven states")
+    states = [_current(ds) for ds in states]
     eps = float(states[0].attrs["driven_eps"])
     phis = sorted({float(ds.attrs["driven_phi"]) for ds in states})
     ratios = sorted({float(ds.attrs["driven_ratio"]) for ds in states})
@@ -168,6 +176,7 @@ def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], no
     xarray.Dataset
         Dims ``(eps, phi, ratio, damping_collisions)`` (the nominal drag included, difference 0).
     """
+    checks = [_current(ds) for ds in checks]
     by_eps = {float(c.eps): c for c in curves}
     eps = sorted({float(ds.attrs["driven_eps"]) for ds in checks})
     phis = sorted({float(ds.attrs["driven_phi"]) for ds in checks})

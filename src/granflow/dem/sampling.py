@@ -10,6 +10,10 @@ Pure numpy, independent of the engine, so that it is tested on synthetic series 
   halves agree within three combined block errors or within 2 % (a stationarity test).
 * Error bars: block averages (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989)): the standard
   error of the mean of ``n_blocks`` contiguous block means.
+* Ratios of sums, such as the energy dissipated over the energy supplied: :func:`ratio_of_sums`, the
+  ratio of the block totals with a jackknife error over the blocks (Efron & Tibshirani, *An Introduction
+  to the Bootstrap*, Chapman & Hall 1993, ch. 11). The mean of the block ratios is biased by about the
+  squared relative spread of the denominator (E[a/b] != E[a]/E[b]); the ratio of sums is not, to first order.
 * Correlation time: the integrated autocorrelation time with Sokal's self-consistent window
   (A. Sokal, in *Functional Integration*, Plenum 1997, §3): ``tau_int = 1/2 + sum_{t=1}^{W} rho(t)``
   with the smallest window ``W >= 5 tau_int``. For an exponential autocorrelation ``exp(-t/tau)``,
@@ -26,8 +30,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["mser_truncation", "block_means", "block_average", "integrated_autocorrelation", "Homogeneity",
-           "homogeneity"]
+__all__ = ["mser_truncation", "block_means", "block_average", "ratio_of_sums", "integrated_autocorrelation",
+           "Homogeneity", "homogeneity"]
 
 
 def mser_truncation(series, batch: int = 5, drift_tolerance: float = 0.02) -> tuple[int, bool]:
@@ -92,6 +96,28 @@ def block_average(series, n_blocks: int = 10) -> tuple[float, float]:
     """Mean and its standard error from ``n_blocks`` contiguous block means (:func:`block_means`)."""
     blocks = block_means(np.ravel(series), n_blocks)
     return float(blocks.mean()), float(blocks.std(ddof=1) / np.sqrt(n_blocks))
+
+
+def ratio_of_sums(numerator, denominator) -> tuple[float, float]:
+    """``sum(numerator) / sum(denominator)`` over blocks and its jackknife standard error (module docstring).
+
+    Parameters
+    ----------
+    numerator, denominator : array_like
+        One value per block (e.g. the energy dissipated and the energy supplied in each block); at least 2.
+
+    Returns
+    -------
+    tuple of float
+        The ratio and ``sqrt((n - 1)/n sum_i (r_(i) - mean r_(.))^2)``, ``r_(i)`` the ratio without block i.
+    """
+    a, b = np.ravel(np.asarray(numerator, dtype=float)), np.ravel(np.asarray(denominator, dtype=float))
+    if a.shape != b.shape or a.size < 2:
+        raise ValueError(f"ratio_of_sums needs two equal series of at least 2 blocks, got {a.size} and {b.size}")
+    n = a.size
+    leave_one_out = (a.sum() - a) / (b.sum() - b)
+    error = np.sqrt((n - 1) / n * np.sum((leave_one_out - leave_one_out.mean()) ** 2))
+    return float(a.sum() / b.sum()), float(error)
 
 
 def integrated_autocorrelation(series, window_factor: float = 5.0) -> float:

@@ -21,8 +21,11 @@ stress), in the reductions the models use (docs/dem.md):
 * ``relaxation_strain``: the integrated autocorrelation strain of T over the steady part, the strain
   over which the temperature forgets a fluctuation (``decorrelated`` when a block is at least twice it).
 
-Errors are standard errors from block averages of the chunk means over the steady part; ratios are
-averaged block by block (mean of block ratios).
+Errors are standard errors from block averages of the chunk means over the steady part. mu, tau and P are
+averaged block by block; the three power balances are ratios of energies summed over the blocks
+(:func:`~granflow.dem.sampling.ratio_of_sums`, jackknife errors): with a random driving the power input of a
+block fluctuates by up to 20 % at eps = 0.99, and the mean of block ratios would be biased by about the
+square of that (docs/dem.md §13).
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ import xarray as xr
 
 from ..mct.dynamics import collision_frequency
 from ..variables import Variable
-from .sampling import block_average, block_means, homogeneity, integrated_autocorrelation, mser_truncation
+from .sampling import block_average, block_means, homogeneity, integrated_autocorrelation, mser_truncation, ratio_of_sums
 from .shear import GRAIN_DENSITY, ShearProtocol, ShearRun, shear_heating
 from .validity import state_is_valid
 
@@ -64,9 +67,9 @@ METADATA = {
                                   "power per volume of the random driving (its own energy tally) over n T omega_c: "
                                   "the simulated eqPow term; 0 in an undriven Bagnold state (docs/dem.md)"),
     "power_balance": Variable("dissipation over power input", "1",
-                              "(W - dE/dt) / W per block, W = -P_xy gammadot + P_D the shear heating plus the driving "
-                              "power, E the peculiar kinetic + spring energy per volume at the block ends: the exact "
-                              "energy balance, 1 in the steady state (docs/dem.md)"),
+                              "sum over blocks of (W dt - dE) / sum of W dt, W = -P_xy gammadot + P_D the shear heating "
+                              "plus the driving power, E the peculiar kinetic + spring energy per volume at the block "
+                              "ends: the exact energy balance, 1 in the steady state (docs/dem.md)"),
     "power_balance_dashpot": Variable("dashpot dissipation over power input", "1",
                                       "eta sum_contacts v_n(t - dt/2) v_n(t) / (W V): the dashpot power of the "
                                       "velocity-Verlet integrator; above 1 at first order in dt in dense states"),
@@ -109,7 +112,7 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
     driving = block_means(run.power_driving[part], nb)
     diss = block_means(run.dissipation[part], nb)
     diss_int = block_means(run.dissipation_integrator[part], nb)
-    bookkeeping = _bookkeeping_blocks(run, supply_series, max(start, 1), nb)
+    supplied, dissipated = _bookkeeping_blocks(run, supply_series, max(start, 1), nb)
     density = run.n / run.volume
     nt = density * t
     p_tot = (pk[:, :3].sum(axis=1) + pc[:, :3].sum(axis=1)) / 3.0
@@ -127,13 +130,14 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
         "pressure_bagnold": p_tot / (GRAIN_DENSITY * run.gammadot**2),
         "inertial_number": run.gammadot * np.sqrt(GRAIN_DENSITY / p_tot),
         "power_fluidisation": driving / (nt * omega),
-        "power_balance": bookkeeping,
-        "power_balance_dashpot": diss_int / supply,
-        "power_balance_snapshot": diss / supply,
     }
+    ratios = {"power_balance": (dissipated, supplied), "power_balance_dashpot": (diss_int, supply),
+              "power_balance_snapshot": (diss, supply)}
     out = {}
     for name, values in blocks.items():
         out[name], out[f"{name}_err"] = block_average(values, nb)
+    for name, (numerator, denominator) in ratios.items():
+        out[name], out[f"{name}_err"] = ratio_of_sums(numerator, denominator)
     profile = slice(start, None)
     counts = run.density_profile[profile].sum(axis=0)
     y_mean = run.y_profile[profile].sum(axis=0) / counts
@@ -157,14 +161,14 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
     return out
 
 
-def _bookkeeping_blocks(run: ShearRun, heat: np.ndarray, start: int, n_blocks: int) -> np.ndarray:
-    """Per-block ``(W - dE/dt)/W``: the dissipation from the energy balance over the power input W.
+def _bookkeeping_blocks(run: ShearRun, heat: np.ndarray, start: int, n_blocks: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per block, the energy supplied ``W dt`` and dissipated ``W dt - dE`` (per volume): the energy balance.
 
     W is the shear heating plus the driving power (0 undriven). ``dE/dt = W - D`` for the peculiar kinetic
-    plus spring energy E (docs/dem.md §8), so each block's
-    dissipation is its mean power input minus its energy change over its duration; E is sampled at
-    the chunk ends, so block b spans the chunks ``k0 .. k1 - 1`` and ``dE = E[k1 - 1] - E[k0 - 1]``
-    (hence ``start >= 1``).
+    plus spring energy E (docs/dem.md §8), so each block's dissipation is its power input times its
+    duration minus its energy change; E is sampled at the chunk ends, so block b spans the chunks
+    ``k0 .. k1 - 1`` and ``dE = E[k1 - 1] - E[k0 - 1]`` (hence ``start >= 1``). Their ratio of sums over
+    the blocks is the power balance (:func:`~granflow.dem.sampling.ratio_of_sums`).
     """
     count = run.strain.size - start
     size = count // n_blocks
@@ -172,8 +176,8 @@ def _bookkeeping_blocks(run: ShearRun, heat: np.ndarray, start: int, n_blocks: i
     edges = first + size * np.arange(n_blocks + 1)
     duration = (run.strain[edges[1:] - 1] - run.strain[edges[:-1] - 1]) / run.gammadot
     d_energy = run.energy[edges[1:] - 1] - run.energy[edges[:-1] - 1]
-    w = np.array([heat[a:b].mean() for a, b in zip(edges[:-1], edges[1:])])
-    return (w - d_energy / duration) / w
+    supplied = np.array([heat[a:b].mean() for a, b in zip(edges[:-1], edges[1:])]) * duration
+    return supplied, supplied - d_energy
 
 
 def state_dataset(summary: dict, phi: float, eps: float, attrs: dict | None = None,

@@ -1,6 +1,10 @@
 # granflow: reproduce O. Coquand, arXiv:2408.17353, as a Snakemake + xarray pipeline.
 # Full reproduction: `snakemake -j2`; one figure: `snakemake results/figures/<scene>.png`.
-from snakemake.utils import min_version, validate
+from pathlib import Path
+
+from snakemake.utils import min_version
+
+from granflow.pipeline.parse_cache import validate_config
 
 min_version("9")
 
@@ -8,7 +12,8 @@ min_version("9")
 configfile: "config.yaml"
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+# against the schema (defaults filled); the same config as the last parse is not validated again
+validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 
 
 wildcard_constraints:

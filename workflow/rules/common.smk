@@ -6,7 +6,8 @@ from granflow.pipeline import config_checks as gf_config_checks
 from granflow.grids import grid_values
 from granflow.pipeline import paths as gf_paths
 from granflow.pipeline.gitt_jobs import gitt_settings, pipeline_knobs, pipeline_preset
-from granflow.pipeline.hashes import CodeHashes, draw_module, model_module
+from granflow.pipeline.hashes import draw_module, model_module
+from granflow.pipeline.parse_cache import CachedCodeHashes
 from granflow.pipeline.plan import Plan
 from granflow.pipeline.scenes import scene_master_curves
 
@@ -19,7 +20,8 @@ GAS_MODELS = PLAN.gas_models
 
 #: The rerun hash of a job (params `code`): the modules its script imports, their import closure, and the
 #: modules it loads by name (granflow.pipeline.hashes; `exclude=` leaves code out on purpose, with a reason).
-CODE = CodeHashes(Path(workflow.basedir) / "workflow" / "scripts")
+#: The import graph comes from the previous parse where the sources are unchanged (granflow.pipeline.parse_cache).
+CODE = CachedCodeHashes(Path(workflow.basedir) / "workflow" / "scripts")
 GAS_MODEL_MODULES = [model_module(m) for m in GAS_MODELS]
 
 

@@ -74,6 +74,11 @@ def test_bagnold_values_name_the_state_a_driven_run_is_built_from(tmp_path):
     _reference().to_netcdf(path)
     assert bagnold_values(str(path), 0.85, 0.3) == "pe_max=0.1,tau=1.3,valid=True"
     assert bagnold_values(str(path), 0.85, 0.2) == "absent"
+    new = _reference()
+    new["pe"] = new["pe"] * 2.0
+    new.to_netcdf(tmp_path / "new.nc")
+    (tmp_path / "new.nc").replace(path)  # read once per parse, but a new file is read again
+    assert bagnold_values(str(path), 0.85, 0.3) == "pe_max=0.2,tau=1.3,valid=True"
 
 
 def test_log_interpolation_is_a_local_power_law():

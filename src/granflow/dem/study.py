@@ -19,6 +19,7 @@ times 2) or ``spc100`` (a protocol override from ``knobs.variants``).
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from collections.abc import Mapping
@@ -215,12 +216,43 @@ def bagnold_values(path: str, eps: float, phi: float) -> str:
     """``"pe_max=<..>,tau=<..>"``: the reference values a driven state at (eps, phi) is built from (a rule param:
     a new reference reruns the driven states whose Pe_max or Bagnold stress changed, and only those).
 
-    Opens the reference file (xarray, imported here: only the DEM flow rules need it).
+    The state is the reference's nearest (eps, phi), "absent" if that is more than 1e-9 away in either.  The
+    file is read once per parse (:func:`_bagnold_table`), not once per driven state.
     """
-    import xarray as xr
+    eps_values, phi_values, pe, tau, valid = _bagnold_table(str(path), *_stamp(path))
+    i = min(range(len(eps_values)), key=lambda k: abs(eps_values[k] - eps))
+    j = min(range(len(phi_values)), key=lambda k: abs(phi_values[k] - phi))
+    if abs(eps_values[i] - eps) > 1e-9 or abs(phi_values[j] - phi) > 1e-9:
+        return "absent"
+    return f"pe_max={pe[i][j]!r},tau={tau[i][j]!r},valid={valid[i][j]}"
 
-    with xr.open_dataset(path) as ds:
-        state = ds.sel(eps=eps, phi=phi, method="nearest")
-        if abs(float(state.eps) - eps) > 1e-9 or abs(float(state.phi) - phi) > 1e-9:
-            return "absent"
-        return f"pe_max={float(state['pe'])!r},tau={float(state['tau'])!r},valid={bool(state['valid'])}"
+
+def _stamp(path) -> tuple[int, int, int]:
+    """What tells one version of a file from another: its inode, modification time and size."""
+    import os
+
+    st = os.stat(path)
+    return st.st_ino, st.st_mtime_ns, st.st_size
+
+
+@functools.lru_cache(maxsize=4)
+def _bagnold_table(path: str, inode: int, mtime_ns: int, size: int) -> tuple:
+    """``eps``, ``phi`` and the ``pe``, ``tau`` and ``valid`` tables (``[eps][phi]``, Python floats and bools) of
+    the reference file at ``path``, as xarray decodes them: the file holds no scaled or masked values but
+    the NaN fill of pe and tau, and ``valid`` is stored as int8 (attribute ``dtype = bool``).
+
+    Read with netCDF4 rather than xarray: this runs at parse time (``snakemake -n dem_flow``), where
+    importing xarray would cost more than the whole rest of the parse.
+    """
+    import netCDF4
+
+    with netCDF4.Dataset(path) as ds:
+        ds.set_auto_mask(False)
+        for name in ("pe", "tau", "valid"):
+            var = ds[name]
+            if var.dimensions != ("eps", "phi") or {"scale_factor", "add_offset"} & set(var.ncattrs()):
+                raise ValueError(f"{path}: {name} is not a plain (eps, phi) table: dims {var.dimensions}, "
+                                 f"attributes {var.ncattrs()}")
+        values = [ds[name][:].tolist() for name in ("eps", "phi", "pe", "tau")]
+        valid = [[bool(v) for v in row] for row in ds["valid"][:].tolist()]
+    return (*values, valid)

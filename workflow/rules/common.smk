@@ -1,5 +1,6 @@
 # Helpers shared by the rules: scene config -> inputs, grids and code hashes.
 # Keep this cheap: it runs at every parse (no model evaluation here).
+import gc
 from pathlib import Path
 
 from granflow.pipeline import config_checks as gf_config_checks
@@ -11,6 +12,9 @@ from granflow.pipeline.parse_cache import CachedCodeHashes
 from granflow.pipeline.plan import Plan
 from granflow.pipeline.scenes import scene_master_curves
 
+# What Snakemake and numpy have loaded so far is never garbage: frozen, the collector does not walk it again at
+# each full collection while the rules are built (about 0.1 s of a parse, benchmarks/dry_run.py).
+gc.freeze()
 gf_config_checks.check_config_files(workflow.configfiles)  # a repeated key is refused, not overwritten
 #: everything the rules need from the config, derived once per parse (granflow.pipeline.plan)
 PLAN = Plan(config)

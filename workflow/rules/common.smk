@@ -13,7 +13,7 @@ from granflow.pipeline.plan import Plan
 from granflow.pipeline.scenes import scene_master_curves
 
 # What Snakemake and numpy have loaded so far is never garbage: frozen, the collector does not walk it again at
-# each full collection while the rules are built (about 0.1 s of a parse, benchmarks/dry_run.py).
+# each full collection while the rules are built (a measurable part of a parse: benchmarks/dry_run.py).
 gc.freeze()
 gf_config_checks.check_config_files(workflow.configfiles)  # a repeated key is refused, not overwritten
 #: everything the rules need from the config, derived once per parse (granflow.pipeline.plan)

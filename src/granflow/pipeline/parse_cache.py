@@ -1,8 +1,8 @@
 """What one parse of the Snakefile can reuse from the previous one: the import graph, the validated config.
 
 :class:`~granflow.pipeline.hashes.CodeHashes` builds the static import graph of the package from the
-sources (``ast`` of some 110 modules: about 0.6 s, most of what the workflow's parse costs, see
-``benchmarks/dry_run.py``).  :class:`CachedCodeHashes` computes the same hashes and the same module sets,
+sources (the ``ast`` of every module: the larger part of what a parse used to cost beyond Snakemake's own
+work, docs/pipeline.md §1).  :class:`CachedCodeHashes` computes the same hashes and the same module sets,
 with the imports of each file read from a cache keyed by the SHA-256 of its source, so that a parse
 re-reads only the files edited since the last one; it also remembers the module set of each root it was
 asked for (the rules ask for the same script's modules many times).
@@ -14,8 +14,8 @@ import).  It lives in the package's ``__pycache__`` (like Python's bytecode), is
 skipped where that directory is not writable.
 
 :func:`validate_config` validates the config against the schema with ``snakemake.utils.validate`` (which
-also fills the schema's defaults: about 0.3 s with the import of ``jsonschema``) and keeps the result in the
-working directory's ``.snakemake/``; a later parse of the same config against the same schema, with the
+also fills the schema's defaults, after reading the schema through Snakemake's YAML templating) and keeps
+the result in the working directory's ``.snakemake/``; a later parse of the same config against the same schema, with the
 same Snakemake and jsonschema, takes the validated config from there.
 
 Only the Snakefile and ``workflow/rules/common.smk`` import this module, no job does: changing it reruns

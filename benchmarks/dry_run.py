@@ -17,7 +17,6 @@ after, the commit) and rewrites the block of ``benchmarks/README.md`` generated 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import resource
 import shutil
@@ -28,6 +27,8 @@ import tempfile
 import time
 from datetime import datetime, timezone
 from pathlib import Path
+
+import saved_runs
 
 ROOT = Path(__file__).resolve().parents[1]
 #: the saved run the README block is generated from
@@ -57,7 +58,7 @@ def timed(cmd: list[str], cwd: Path, root: Path) -> tuple[float, float]:
 
 def markdown(run: dict) -> str:
     """The block of benchmarks/README.md: medians, minima and maxima of wall and CPU time, and the differences."""
-    commit = run["commit"][:12] + (" with uncommitted changes" if run["commit"].endswith("-dirty") else "")
+    commit = saved_runs.described(run["commit"])
     lines = [f"Generated from `benchmarks/results/dry_run.json` (`python benchmarks/dry_run.py --repeats {run['repeats']} "
              f"--save`, {run['measured'][:16].replace('T', ' ')} UTC, commit `{commit}`; load average "
              f"{run['load_before'][0]:.2f} before, {run['load_after'][0]:.2f} after; {run['nice']}).", "",
@@ -74,14 +75,9 @@ def markdown(run: dict) -> str:
     return "\n".join(lines)
 
 
-def write(run: dict | None = None, readme: Path = ROOT / "benchmarks" / "README.md") -> str:
-    """Rewrite the block of ``readme`` from ``run`` (default: the saved :data:`RESULT`)."""
-    sys.path.insert(0, str(ROOT / "src"))
-    from granflow.doc_blocks import write_block
-
-    block = markdown(json.loads(RESULT.read_text()) if run is None else run)
-    write_block(readme, MARKERS, block)
-    return block
+def write(run: dict | None = None, save: bool = False) -> str:
+    """Rewrite the block of "README.md" from ``run`` (default: the saved :data:`RESULT`); ``save``: save ``run`` first."""
+    return saved_runs.write(RESULT, ROOT / "benchmarks" / "README.md", MARKERS, markdown, run, save)
 
 
 def main(argv=None) -> None:
@@ -109,17 +105,13 @@ def main(argv=None) -> None:
         for _ in range(args.repeats):
             for name, cmd in runs.items():
                 times[name].append(timed(cmd, work, root))
-    commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
-    if subprocess.run(["git", "-C", str(root), "diff", "--quiet", "HEAD"]).returncode:
-        commit += "-dirty"
+    commit = saved_runs.commit(root)
     run = {"measured": datetime.now(timezone.utc).isoformat(timespec="seconds"), "commit": commit or "unknown",
            "repeats": args.repeats, "load_before": list(load_before), "load_after": list(os.getloadavg()),
            "nice": f"niceness {os.nice(0)}", "times": times}
     print(markdown(run))
     if args.save:
-        RESULT.parent.mkdir(exist_ok=True)
-        RESULT.write_text(json.dumps(run, indent=1) + "\n")
-        write(run)
+        write(run, save=True)
 
 if __name__ == "__main__":
     main()

@@ -3,9 +3,11 @@
 
 import importlib.util
 import json
+import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "benchmarks"))  # the scripts import benchmarks/saved_runs.py
 
 
 def _script(name):
@@ -29,7 +31,39 @@ def test_the_dry_run_table_is_made_from_the_run():
 def test_the_dry_run_block_is_current():
     """Run `python benchmarks/dry_run.py --write` after saving a run (`--save` does both)."""
     dry_run = _script("dry_run")
-    block = dry_run.markdown(json.loads(dry_run.RESULT.read_text()))
+    block = dry_run.markdown(_script("saved_runs").load(dry_run.RESULT))
     begin, end = dry_run.MARKERS
     assert f"{begin}\n\n{block}\n\n{end}" in (REPO / "benchmarks" / "README.md").read_text()
 
+
+
+def test_the_reproduction_table_sums_the_jobs_of_each_rule(tmp_path):
+    import base64
+
+    reproduction = _script("reproduction")
+    meta = tmp_path / ".snakemake" / "metadata"
+    meta.mkdir(parents=True)
+    jobs = [("results/kinetic/maxwell.nc", "kinetic_model", "1", 0.0, 4.0),
+            ("results/kinetic/bgk.nc", "kinetic_model", "2", 1.0, 3.0),
+            ("results/figures/a.png", "figure_a", "3", 5.0, 7.5), ("results/figures/a.pdf", "figure_a", "3", 5.0, 7.5),
+            ("results/figures/b.png", "figure_b", "4", 6.0, 6.5)]
+    for path, rule, job, start, end in jobs:
+        name = base64.b64encode(path.encode()).decode().replace("/", "@")
+        (meta / name).write_text(json.dumps({"rule": rule, "job_hash": job, "starttime": start, "endtime": end}))
+    rows = reproduction.by_rule(reproduction.job_times(tmp_path))
+    assert rows == [{"rule": "kinetic_model", "jobs": 2, "seconds": 6.0, "longest": 4.0},
+                    {"rule": "figure_* (one rule per figure)", "jobs": 2, "seconds": 3.0, "longest": 2.5}]
+    run = {"measured": "2026-12-22T08:40:00+00:00", "commit": "abc" * 8, "jobs": 2, "config": [],
+           "load_before": [0.5, 1, 1], "load_after": [1.5, 1, 1], "wall": 100.0, "cpu": 150.0, "rules": rows}
+    table = reproduction.markdown(run)
+    assert "ran 4 jobs in **1 min 40 s** (150 CPU-s; 9 job-seconds)" in table
+    assert "| `kinetic_model` | 2 | 6 | 67 % | 4.0 s |" in table
+
+
+def test_the_reproduction_block_is_current():
+    """Run `python benchmarks/reproduction.py --write` after saving a run (`--save` does both); without a saved
+    run the block says so."""
+    reproduction = _script("reproduction")
+    block = reproduction.markdown(_script("saved_runs").load(reproduction.RESULT))  # None: says there is no run yet
+    begin, end = reproduction.MARKERS
+    assert f"{begin}\n\n{block}\n\n{end}" in (REPO / "README.md").read_text()

@@ -34,9 +34,11 @@ def main(argv=None) -> None:
     p.add_argument("--out", required=True)
     p = sub.add_parser("table", help="print the markdown table of a study or settings netCDF")
     p.add_argument("path")
-    p = sub.add_parser("tables", help="the generated accuracy blocks of README.md and docs/numerics.md (granflow.accuracy.tables)")
+    p = sub.add_parser("tables", help="the generated accuracy blocks of README.md and docs/numerics.md "
+                                      "(granflow.accuracy.tables, granflow.accuracy.knob_tables)")
     p.add_argument("--from", dest="source", default=None,
-                   help="first rebuild src/granflow/data/accuracy_presets.nc from DIR/presets.nc and DIR/reference.nc")
+                   help="first rebuild src/granflow/data/accuracy_presets.nc (from DIR/presets.nc) and "
+                        "accuracy_knobs.nc (from DIR/study.nc), each where it is there, with DIR/reference.nc")
     p.add_argument("--note", default="", help="with --from: how loaded the machine was during the run")
     p.add_argument("--write", action="store_true", help="rewrite the blocks of --doc and --readme (else print)")
     p.add_argument("--doc", default="docs/numerics.md")
@@ -81,17 +83,34 @@ def main(argv=None) -> None:
 
 
 def _tables(args) -> None:
+    """The presets summary (:mod:`.tables`) and the one-knob summary (:mod:`.knob_tables`): rebuilt from the
+    result files of ``--from`` where they are there, then their blocks written (``--write``) or printed."""
     from importlib import resources
+    from pathlib import Path
 
     from ..io import write_dataset
-    from . import tables
+    from . import knob_tables, tables
 
     if args.source:
-        with xr.open_dataset(f"{args.source}/presets.nc") as presets, xr.open_dataset(f"{args.source}/reference.nc") as ref:
-            summary = tables.build(presets.load(), ref.load(), note=args.note)
-        with resources.as_file(tables.path()) as target:
-            write_dataset(summary, target, history=f"python -m granflow.accuracy tables --from {args.source}")
-    print(tables.write(args.doc, args.readme) if args.write else tables.markdown(tables.load()))
-
+        source = Path(args.source)
+        history = f"python -m granflow.accuracy tables --from {args.source}"
+        with xr.open_dataset(source / "reference.nc") as ref:
+            ref = ref.load()
+        if (source / "presets.nc").exists():
+            with xr.open_dataset(source / "presets.nc") as presets:
+                summary = tables.build(presets.load(), ref, note=args.note)
+            with resources.as_file(tables.path()) as target:
+                write_dataset(summary, target, history=history)
+        if (source / "study.nc").exists():
+            with xr.open_dataset(source / "study.nc") as study:
+                summary = knob_tables.build(study.load(), ref, note=args.note)
+            with resources.as_file(knob_tables.path()) as target:
+                write_dataset(summary, target, history=history)
+    if args.write:
+        tables.write(args.doc, args.readme)
+        knob_tables.write(args.doc)
+        print(f"rewrote the accuracy blocks of {args.doc} and {args.readme}")
+    else:
+        print(tables.markdown(tables.load()), knob_tables.markdown(knob_tables.load()), sep="\n\n")
 
 main()

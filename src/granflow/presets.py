@@ -33,9 +33,8 @@ Knobs
     Largest ``omega_d h`` up to which an underdamped component's stencil is fitted to its free sound
     (:mod:`granflow.mct.stencils`, docs/numerics.md §1.5); None: the backward stencils of Fuchs et al.
     The GITT presets take 2.5.  With the backward stencils the cutoff sound modes of the dilute gas died
-    numerically, and no preset resolved the gas at its N: at ``standard`` (N = 384) the figMuSto
-    kernel-only mu was 21 % off at phi = 0.01 and the full mu 1.7 %; fitted, 0.17 % and 0.14 %, against
-    the backward stencil at N = 8192 (docs/numerics.md §4.1).
+    numerically, and no preset resolved the gas at its N (the figMuSto points against the backward stencil
+    at N = 8192, docs/numerics.md §4.1).
 ``pe_max_rtol``
     Relative tolerance on the Bagnold ``Pe_max`` (Brent's ``xtol`` in log Pe).
 ``phi_density``, ``pe_density``, ``eps_density``
@@ -66,18 +65,16 @@ preset         N                    grid (M, dq)
 ``reference``  5 Q in [512, 2048]   (200, 0.2)
 =============  ===================  ======================
 
-What matters, one knob at a time from the reference:
+What matters, one knob at a time from the reference (the measured errors, per knob and per hard phi:
+docs/numerics.md §4):
 
 * points per block N, in the gas: the weakly damped sound modes ``Omega_q ~ q`` (up to q = 40, period
-  ~0.16) outlive many doublings of the time step ``h = 2 t / N``; mu at low Pe is 1.6 % off at N = 64,
-  0.86 % at 128, 0.25 % at 256 with the fitted stencil (5.2 %, 3.1 %, 1.3 % with the backward one).  The
-  need falls with the quality factor Q of the cutoff sound mode, ~1/(phi chi): hence the adaptive N
-  (docs/numerics.md §4.1).
-* the wavenumber spacing at fixed cutoff, in the dense liquid and the glass: dq = 0.4 is 1.1e-3 off
-  dq = 0.2 at phi = 0.55 and 3.2 % at 0.58 (M = 50: 20 %): hence the refined grid from phi = 0.5.
-* h0 = 1e-7 ... 1e-3 (uncapped), rtol 1e-6 ... 1e-9 and decay_threshold 1e-3 ... 1e-8 change mu by
-  < 2.5e-4.
-* the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu by up to 9 %, Pe_max by 5 %): it is part of the
+  ~0.16) outlive many doublings of the time step ``h = 2 t / N``.  The need falls with the quality factor
+  Q of the cutoff sound mode, ~1/(phi chi): hence the adaptive N (docs/numerics.md §4.1).
+* the wavenumber spacing at fixed cutoff, in the dense liquid and the glass, most at phi = 0.58: hence
+  the refined grid from phi = 0.5.
+* h0, rtol and decay_threshold matter little in the ranges studied.
+* the cutoff ``M dq`` is *not* converged (40 -> 48 moves mu by several per cent): it is part of the
   model (the standard Franosch et al. cutoff, docs/physics.md §5), not a numerical knob, and every
   preset keeps ``M dq = 40``.
 
@@ -85,24 +82,20 @@ Presets:
 
 * ``reference``: grid (200, 0.2), N = 512 raised to 5 Q (at most 2048) in the dilute gas, h0 = 1e-7,
   decay_threshold = 1e-8, pe_max_rtol = 1e-7, no other shortcut (rtol 1e-9 as everywhere: tighter
-  changes nothing).  Before the fitted stencil its own error was in the dilute gas (12 % in the
-  kernel-only mu at phi = 0.01); what is left there is sound under-sampled past the fitted bound
+  changes nothing).  Its own error is in the dilute gas: sound under-sampled past the fitted bound
   (docs/numerics.md §4).
 * ``precise`` (~0.1 %): grid (200, 0.2) ("fine"), N = 512 raised to 2.5 Q (at most 1024) in the dilute
-  gas, h0 = 1e-5, decay_threshold = 1e-3, pe_max_rtol = 1e-4: within 5.2e-4 of the reference at the hard
-  points and 7.0e-4 on every figure grid.  N = 512 in the liquid and the glass: an adaptive N of 100 Q in
-  [256, 512] acted only from phi ~ 0.37 on, where the sheared glass needs 512 (1.6e-3 off in the
-  pressure_trace reconstruction at phi = 0.58); at N = 512 in the gas the kernel-only mu at phi = 0.01
-  is 1.7e-3 off and moves by 2.7e-3 with h0, set by where the fitted bound falls on the time grid
-  (``benchmarks/resolution_scan.py precise-gas``).
+  gas, h0 = 1e-5, decay_threshold = 1e-3, pe_max_rtol = 1e-4.  N = 512 in the liquid and the glass: an
+  adaptive N of 100 Q in [256, 512] acted only from phi ~ 0.37 on, where the sheared glass needs 512 (the
+  pressure_trace reconstruction at phi = 0.58); N = 2.5 Q in the gas, where at N = 512 the kernel-only mu
+  at phi = 0.01 moved with h0, set by where the fitted bound falls on the time grid (docs/numerics.md §4).
 * ``standard`` (~1 %, the default): the standard grid (100, 0.4) refined to (200, 0.2) from phi = 0.5,
   N = 10 Q within [128, 384] and at least 256 from phi = 0.5 (the glass), h0 = 1e-3 capped at 0.04 over
-  the fastest rate, decay_threshold = 1e-3, pe_max_rtol = 1e-3: within 0.18 % of the reference at every
-  hard point and 0.38 % on every figure grid, the dilute gas included.  The standard grid alone
-  was 3.2 % off at phi = 0.58.
+  the fastest rate, decay_threshold = 1e-3, pe_max_rtol = 1e-3; the standard grid alone does not keep
+  the 1 % at phi = 0.58.
 * ``draft`` (~5 %): the settings granflow used before the presets (N = 64, h0 = 1e-6), with the fitted
-  stencil: a quick look only (4 % off at the glass hard points; on its one grid the liquid-gas
-  reconstructions at phi = 0.58 are up to 25 % off the reference).
+  stencil: a quick look only (on its one grid the liquid-gas reconstructions at phi = 0.58 are up to 25 %
+  off the reference).
 
 Scene grid densities are not accuracy-tested (their cost is linear in the number of points,
 ``benchmarks/scaling.py``): ``standard`` halves the config.yaml grids, ``reference`` doubles them.  The
@@ -196,9 +189,9 @@ PRESETS: dict[str, dict] = {
 
 PRESET_NAMES = tuple(PRESETS)
 
-#: the relative error each preset promises (docs/numerics.md §4: measured 4.0e-2, 1.8e-3, 5.2e-4 at the
-#: hard points): a difference below it is not resolved by that preset's numerics (e.g. a claim that mu
-#: rises at every step of a flow curve, granflow.claims).
+#: the relative error each preset promises (what each measured at the hard points: docs/numerics.md §4;
+#: tests/test_accuracy_tables.py checks it is within this): a difference below it is not resolved by that
+#: preset's numerics (e.g. a claim that mu rises at every step of a flow curve, granflow.claims).
 STATED_ERROR: dict[str, float] = {"draft": 5e-2, "standard": 1e-2, "precise": 1e-3, "reference": 0.0}
 
 

@@ -1,15 +1,20 @@
 # Helpers shared by the rules: scene config -> inputs, grids and code hashes.
 # Keep this cheap: it runs at every parse (no model evaluation here).
+import gc
 from pathlib import Path
 
 from granflow.pipeline import config_checks as gf_config_checks
 from granflow.grids import grid_values
 from granflow.pipeline import paths as gf_paths
 from granflow.pipeline.gitt_jobs import gitt_settings, pipeline_knobs, pipeline_preset
-from granflow.pipeline.hashes import CodeHashes, draw_module, model_module
+from granflow.pipeline.hashes import draw_module, model_module
+from granflow.pipeline.parse_cache import CachedCodeHashes
 from granflow.pipeline.plan import Plan
 from granflow.pipeline.scenes import scene_master_curves
 
+# What Snakemake and numpy have loaded so far is never garbage: frozen, the collector does not walk it again at
+# each full collection while the rules are built (a measurable part of a parse: benchmarks/dry_run.py).
+gc.freeze()
 gf_config_checks.check_config_files(workflow.configfiles)  # a repeated key is refused, not overwritten
 #: everything the rules need from the config, derived once per parse (granflow.pipeline.plan)
 PLAN = Plan(config)
@@ -19,7 +24,8 @@ GAS_MODELS = PLAN.gas_models
 
 #: The rerun hash of a job (params `code`): the modules its script imports, their import closure, and the
 #: modules it loads by name (granflow.pipeline.hashes; `exclude=` leaves code out on purpose, with a reason).
-CODE = CodeHashes(Path(workflow.basedir) / "workflow" / "scripts")
+#: The import graph comes from the previous parse where the sources are unchanged (granflow.pipeline.parse_cache).
+CODE = CachedCodeHashes(Path(workflow.basedir) / "workflow" / "scripts")
 GAS_MODEL_MODULES = [model_module(m) for m in GAS_MODELS]
 
 

@@ -5,7 +5,8 @@ Runs the default target of this checkout's workflow in a fresh temporary directo
 of Snakemake and every job) and, from Snakemake's metadata of each job (start and end time), the
 job-seconds of every rule: how many jobs, their sum and the longest one.  Prints the table.
 
-Run: ``python benchmarks/reproduction.py [--jobs 2] [--config preset=precise] [--save]``.  ``--save``
+Run: ``python benchmarks/reproduction.py [--jobs 2] [--config preset=precise] [--save] [--workdir DIR]``
+(``--workdir``: run in the new directory DIR and keep it, e.g. to read its claims table afterwards).  ``--save``
 writes the run to :data:`RESULT` (``benchmarks/results/reproduction.json``) and rewrites the block of
 README.md generated from it; ``python benchmarks/reproduction.py --write`` rewrites the block from the
 saved run alone (``tests/test_benchmark_results.py`` checks that it is current).  The machine is shared:
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import base64
+import contextlib
 import json
 import os
 import resource
@@ -101,12 +103,16 @@ def main(argv=None) -> None:
     parser.add_argument("--config", nargs="*", default=[], help="KEY=VALUE overrides, as snakemake --config")
     parser.add_argument("--save", action="store_true", help=f"save the run to {RESULT.relative_to(ROOT)} and rewrite the README block")
     parser.add_argument("--write", action="store_true", help="only rewrite the README block from the saved run")
+    parser.add_argument("--workdir", type=Path, help="run in this new directory and keep it (default: a temporary one)")
     args = parser.parse_args(argv)
     if args.write:
         print(write())
         return
     load_before = os.getloadavg()
-    with tempfile.TemporaryDirectory(prefix="granflow-reproduction-") as tmp:
+    if args.workdir is not None:
+        args.workdir.mkdir(parents=True)                 # refuses an existing directory: the run starts empty
+    with (contextlib.nullcontext(str(args.workdir)) if args.workdir is not None
+          else tempfile.TemporaryDirectory(prefix="granflow-reproduction-")) as tmp:
         work = Path(tmp)
         shutil.copy(ROOT / "config.yaml", work / "config.yaml")
         cmd = [sys.executable, "-m", "snakemake", f"-j{args.jobs}", "--snakefile", str(ROOT / "Snakefile")]

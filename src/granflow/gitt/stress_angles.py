@@ -28,7 +28,10 @@ correlator lives to strains 10-50 and ``S'(k a) Phi^2_{k a}`` oscillates over th
 ``S'`` is tabulated once per call on a uniform grid of spacing :data:`TABLE_STEP` over ``[0, M dq]`` and read
 linearly (relative error ~ ``TABLE_STEP^2 |S'''/S'| / 8`` ~ 1e-5), and so is ``S'(p) Phi^2_p`` per time (Phi^2 linear
 between the midpoints, the product then read linearly on the same fine grid); the loop over times, directions and
-wavenumbers is compiled (numba) and stops along k at the cutoff.
+wavenumbers is compiled (numba), builds the rule per time in place and stops along k at the cutoff, or earlier where
+the table has decayed: beyond the last node where ``|S' Phi^2|`` exceeds :data:`NEGLIGIBLE` ``max |S'|`` (the
+large wavenumbers decay first, so at late times most of the k-sums stop well inside the cutoff; this changes the
+sums by ~1e-13 relative on real solves and saves a third of the loop at phi = 0.3-0.4).
 """
 
 from __future__ import annotations
@@ -46,24 +49,41 @@ DEFAULT_NODES = 8
 #: spacing of the S'(k) table (sigma^-1).
 TABLE_STEP = 0.01
 
+#: values of ``S'(p) Phi^2_p`` below this fraction of ``max |S'|`` at the decayed (large-p) end of a time's table
+#: are left out of the k-sums.
+NEGLIGIBLE = 1e-13
 
-def _rules(strain: np.ndarray, nodes: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``(x, y, w)`` of :func:`directions`, shape (T, 3 n (n + 1)), for every strain at once."""
-    g = np.abs(np.atleast_1d(np.asarray(strain, dtype=float)))
-    c1 = np.where(g <= 4.0, 0.25, 1.0 / np.maximum(g, 1e-300))         # panels [0, c1, c2, 1], graded at 1/strain
-    c2 = np.where(g <= 8.0, 0.5, 4.0 / np.maximum(g, 1e-300))
-    lo = np.stack([np.zeros_like(g), c1, c2], axis=1)                   # (T, 3)
-    width = np.diff(np.stack([np.zeros_like(g), c1, c2, np.ones_like(g)], axis=1), axis=1)
-    u, wu = np.polynomial.legendre.leggauss(int(nodes))
-    xs = (lo[:, :, None] + width[:, :, None] * (u + 1) / 2).reshape(g.size, -1)        # (T, 3n)
-    wx = (width[:, :, None] * wu / 2).reshape(g.size, -1)
+
+@numba.njit(cache=True)
+def _rule(strain, gl_u, gl_w, cpsi, wpsi, x, y, w):  # pragma: no cover - compiled
+    """Fill ``x, y, w`` (size ``3 n (n + 1)``) with the rule of :func:`directions` at ``strain`` from the pieces of
+    :func:`_pieces`."""
+    n = gl_u.size
+    g = abs(strain)
+    c1 = 0.25 if g <= 4.0 else 1.0 / g           # panels [0, c1, c2, 1], graded at 1/strain
+    c2 = 0.5 if g <= 8.0 else 4.0 / g
+    edges = (0.0, c1, c2, 1.0)
+    j = 0
+    for panel in range(3):
+        lo = edges[panel]
+        width = edges[panel + 1] - lo
+        for ix in range(n):
+            xi = lo + width * (gl_u[ix] + 1) / 2
+            wx = width * gl_w[ix] / 2            # x in [-1, 1] folded: (wx/2) x 2
+            rho = np.sqrt(1.0 - xi * xi)
+            for ip in range(n + 1):
+                x[j] = xi
+                y[j] = rho * cpsi[ip]
+                w[j] = wx * wpsi[ip]
+                j += 1
+
+
+def _pieces(nodes: int) -> tuple[np.ndarray, ...]:
+    """Gauss-Legendre nodes and weights on [-1, 1] (``nodes``), and the cosines and weights of the azimuths: the
+    trapezoid of ``2 nodes`` points on [0, 2 pi) folded onto [0, pi] (``nodes + 1`` points)."""
+    gl_u, gl_w = np.polynomial.legendre.leggauss(int(nodes))
     k = np.arange(nodes + 1)
-    psi = k * np.pi / nodes                                             # trapezoid of 2n points on [0, 2 pi), folded
-    wpsi = np.where((k == 0) | (k == nodes), 1.0, 2.0) / (2 * nodes)
-    x = np.repeat(xs, psi.size, axis=1)
-    y = (np.sqrt(1.0 - xs * xs)[:, :, None] * np.cos(psi)).reshape(g.size, -1)
-    w = (wx[:, :, None] * wpsi).reshape(g.size, -1)                    # x in [-1, 1] folded: (wx/2) x 2
-    return x, y, w
+    return gl_u, gl_w, np.cos(k * np.pi / nodes), np.where((k == 0) | (k == nodes), 1.0, 2.0) / (2 * nodes)
 
 
 def directions(strain: float, nodes: int = DEFAULT_NODES) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -72,47 +92,58 @@ def directions(strain: float, nodes: int = DEFAULT_NODES) -> tuple[np.ndarray, n
     The weights sum to 1: each node stands for itself and its images under ``(x, y, z) -> (-x, -y, z)`` and
     ``z -> -z`` (the azimuths 0 and pi are their own images in z).
     """
-    x, y, w = _rules(np.array([strain]), nodes)
-    return x[0], y[0], w[0]
-
-
-@numba.njit(cache=True)
-def _product_table(dq, phi2_row, table, step, n_fine, out):  # pragma: no cover - compiled
-    """``S'(p) Phi^2_p`` at ``p = (l + 1/2) step``: S' from its table, Phi^2 linear between the midpoints."""
-    m = phi2_row.size
-    for l in range(n_fine):
-        v = (l + 0.5) * step / dq - 0.5
-        if v <= 0.0:
-            f = phi2_row[0]
-        elif v >= m - 1:
-            f = phi2_row[m - 1]
-        else:
-            j = int(v)
-            f = phi2_row[j] + (v - j) * (phi2_row[j + 1] - phi2_row[j])
-        out[l] = table[l] * f
+    x, y, w = (np.empty(3 * nodes * (nodes + 1)) for _ in range(3))
+    _rule(float(strain), *_pieces(nodes), x, y, w)
+    return x, y, w
 
 
 @numba.njit(cache=True, fastmath=True)
-def _sums(q, dq, cutoff, phi2, strains, xs, ys, ws, table, step, v1, v2):  # pragma: no cover - compiled
-    nt, nd = xs.shape
+def _product_table(dq, phi2_row, table, step, n_fine, out):  # pragma: no cover - compiled
+    """``S'(p) Phi^2_p`` at ``p = (l + 1/2) step``: S' from its table, Phi^2 linear between the midpoints (its end
+    values beyond them)."""
+    m = phi2_row.size
+    for l in range(n_fine):
+        v = (l + 0.5) * step / dq - 0.5
+        j = min(max(int(v), 0), m - 2)
+        r = min(max(v - j, 0.0), 1.0)
+        out[l] = table[l] * (phi2_row[j] + r * (phi2_row[j + 1] - phi2_row[j]))
+
+
+@numba.njit(cache=True, fastmath=True)
+def _sums(q, dq, cutoff, phi2, strains, gl_u, gl_w, cpsi, wpsi, table, step, v1, v2):  # pragma: no cover - compiled
+    """Per time: the table of ``S' Phi^2``, the rule of :func:`_rule`, then per direction the k-sums over the prefix
+    of the grid with ``k a`` inside the cutoff (and inside the decayed end of the table), the table read linearly."""
+    nt = strains.size
     m = q.size
     n_fine = table.size
     last = n_fine - 1
     prod = np.empty(n_fine)
+    nd = 3 * gl_u.size * (gl_u.size + 1)
+    xs = np.empty(nd)
+    ys = np.empty(nd)
+    ws = np.empty(nd)
+    floor = NEGLIGIBLE * np.max(np.abs(table))
     out = np.zeros((nt, 3))
     for i in range(nt):
         _product_table(dq, phi2[i], table, step, n_fine, prod)
+        # the decayed end of S' Phi^2: every table value beyond node hi is below the floor, so the k with
+        # k a > (hi + 3/2) step (both nodes they read beyond hi) are left out
+        hi = last
+        while hi > 0 and abs(prod[hi]) <= floor:
+            hi -= 1
+        reach = min(cutoff, (hi + 1.5) * step)
         g = strains[i]
+        _rule(g, gl_u, gl_w, cpsi, wpsi, xs, ys, ws)
         tot_t = 0.0
         tot_p1 = 0.0
         tot_p2 = 0.0
         for j in range(nd):
-            x = xs[i, j]
-            y = ys[i, j]
+            x = xs[j]
+            y = ys[j]
             a = np.sqrt(1.0 + 2.0 * g * x * y + g * g * x * x)
             # the wavenumbers with k a inside the cutoff: q ascending, so a prefix of the grid
-            top = min(m, int((cutoff / a) / dq + 0.5) + 1)
-            while top > 0 and q[top - 1] * a > cutoff:
+            top = min(m, int((reach / a) / dq + 0.5) + 1)
+            while top > 0 and q[top - 1] * a > reach:
                 top -= 1
             s1 = 0.0
             s2 = 0.0
@@ -123,7 +154,7 @@ def _sums(q, dq, cutoff, phi2, strains, xs, ys, ws, table, step, v1, v2):  # pra
                 gk = prod[l] + r * (prod[l + 1] - prod[l])
                 s1 += v1[k] * gk
                 s2 += v2[k] * gk
-            w = ws[i, j] / a
+            w = ws[j] / a
             tot_t += w * 15.0 * x * x * y * (y + g * x) * s1
             tot_p1 += w * 3.0 * x * (y + g * x) * s1
             tot_p2 += w * 3.0 * x * (y + g * x) * s2
@@ -159,7 +190,6 @@ def angular_sums(q: np.ndarray, dq: float, phi: float, s: np.ndarray, phi2: np.n
     v1 = np.ascontiguousarray(q**4 * ds / s**2, dtype=float)
     v2 = np.ascontiguousarray(q**3 * (s * s - s) / s**2, dtype=float)
     strain = np.ascontiguousarray(strain, dtype=float)
-    xs, ys, ws = (np.ascontiguousarray(r) for r in _rules(strain, nodes))
-    out = _sums(q, float(dq), cutoff, np.ascontiguousarray(phi2, dtype=float), strain, xs, ys, ws, table,
+    out = _sums(q, float(dq), cutoff, np.ascontiguousarray(phi2, dtype=float), strain, *_pieces(nodes), table,
                 TABLE_STEP, v1, v2)
     return dq * out

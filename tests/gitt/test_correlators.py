@@ -3,20 +3,26 @@
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from granflow.gitt import correlators
 from granflow.gitt.correlators import read_by_stress, solve_sheared
-from granflow.gitt.rheology import Accuracy
+from granflow.gitt.rheology import Accuracy, point
 from granflow.gitt.stress import kernel_integrals
 from granflow.gitt.switches import Switches
 
 Q = (np.arange(100) + 0.5) * 0.4
 
 
-def test_read_by_stress_at_rest_unadvected_and_exact_angles_reads_everything():
+def test_read_by_stress_at_rest_and_unadvected_reads_everything():
     assert read_by_stress(Q, 0.4, 0.0, 1e6, Switches()).all()
     assert read_by_stress(Q, 0.4, 1.0, 1e3, Switches(stress_correlator="unadvected")).all()
-    assert read_by_stress(Q, 0.4, 1.0, 1e3, Switches(stress_angles="exact")).all()
+
+
+def test_exact_angles_stop_on_the_isotropic_mask():
+    for t in (1e-9, 3.0, 1e3):
+        np.testing.assert_array_equal(read_by_stress(Q, 0.4, 1.0, t, Switches(stress_angles="exact")),
+                                      read_by_stress(Q, 0.4, 1.0, t, Switches()))
 
 
 def test_read_by_stress_drops_the_wavenumbers_below_the_advected_first_point():
@@ -49,3 +55,15 @@ def test_stopping_on_the_read_correlators_keeps_the_stress_integrals(monkeypatch
     a, b = kernel_integrals(short, eps), kernel_integrals(full, eps)
     for name in a:
         np.testing.assert_allclose(a[name], b[name], rtol=1e-9)
+
+
+def test_exact_angles_stopping_on_the_isotropic_mask_keeps_their_friction_and_pressure(monkeypatch):
+    # gas near its exact-angle Bagnold point: the compressional directions read the small-q sound modes that outlive
+    # the isotropic mask; their late tail is 2e-4 of P^K1 there but ~1e-6 of mu and P (docs/numerics.md §4.2)
+    phi, eps, pe, exact = 0.1, 0.85, 0.2, Switches(stress_angles="exact")
+    short = point(phi, eps, pe, switches=exact)
+    monkeypatch.setattr(correlators, "read_by_stress", lambda q, *args: np.ones(np.size(q), dtype=bool))
+    full = point(phi, eps, pe, switches=exact)
+    assert short["converged"] and full["converged"] and short["blocks"] < full["blocks"]
+    for name in ("mu", "pressure", "tau"):
+        assert short[name] == pytest.approx(full[name], rel=1e-5), name

@@ -72,10 +72,18 @@ def read_by_stress(q: np.ndarray, dq: float, gammadot: float, t: float, switches
     (``gamma_c = gamma_c_stress``), linear between midpoints: they read the grid points from the one
     below ``q_0 a(t)`` up.  Under shear the small wavenumbers drop out as the strain grows, so the solve
     may stop once the read ones have decayed (the long-lived small-q sound modes no longer enter).
-    Unadvected correlators, the exact angular integral (``a`` < 1 in some directions) and gammadot = 0: all.
+    Unadvected correlators and gammadot = 0: all.
+
+    The exact angular integral (``stress_angles = "exact"``) takes the same mask.  Its directions have
+    ``a = |k(-t)|/k`` from about ``1/strain`` to ``strain``, so it reads the smaller wavenumbers too, but only
+    through the compressional directions (a solid angle ~ 1/strain) and with ``S'(p) -> 0`` as ``p -> 0``:
+    stopping the solve on the isotropic mask leaves out the late tail of the long-lived small-q sound modes,
+    which changes the exact-angle Bagnold mu, P and Pe_max by at most 1.1e-6 (phi = 0.05-0.58, eps = 0.85, 0.99,
+    ``standard`` preset; nothing from phi = 0.45 on), far below the error of its angular rule, and saves a
+    quarter of the solve in the gas (docs/numerics.md §4.2).
     """
     q = np.asarray(q, dtype=float)
-    if gammadot <= 0 or switches.stress_correlator != "advected" or switches.stress_angles != "isotropic":
+    if gammadot <= 0 or switches.stress_correlator != "advected":
         return np.ones(q.size, dtype=bool)
     a = float(advection_factor(gammadot, np.array([t]), switches.gamma_c_stress)[0])
     return q >= q[0] * a - dq

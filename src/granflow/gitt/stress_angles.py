@@ -50,7 +50,7 @@ DEFAULT_NODES = 8
 TABLE_STEP = 0.01
 
 #: values of ``S'(p) Phi^2_p`` below this fraction of ``max |S'|`` at the decayed (large-p) end of a time's table
-#: are left out of the k-sums.
+#: are left out of the k-sums, and the table is not filled beyond the last midpoint with ``Phi^2`` above it.
 NEGLIGIBLE = 1e-13
 
 
@@ -99,14 +99,23 @@ def directions(strain: float, nodes: int = DEFAULT_NODES) -> tuple[np.ndarray, n
 
 @numba.njit(cache=True, fastmath=True)
 def _product_table(dq, phi2_row, table, step, n_fine, out):  # pragma: no cover - compiled
-    """``S'(p) Phi^2_p`` at ``p = (l + 1/2) step``: S' from its table, Phi^2 linear between the midpoints (its end
-    values beyond them)."""
+    """``S'(p) Phi^2_p`` at ``p = (l + 1/2) step`` for ``l < n_fine``: S' from its table, Phi^2 linear between the
+    midpoints (its end values beyond them), filled cell by cell of the midpoint grid."""
     m = phi2_row.size
-    for l in range(n_fine):
-        v = (l + 0.5) * step / dq - 0.5
-        j = min(max(int(v), 0), m - 2)
-        r = min(max(v - j, 0.0), 1.0)
-        out[l] = table[l] * (phi2_row[j] + r * (phi2_row[j + 1] - phi2_row[j]))
+    c = step / dq                                # v = p/dq - 1/2 = (l + 1/2) c - 1/2: Phi^2 cell j holds j <= v < j + 1
+    start = 0
+    for j in range(-1, m):
+        end = n_fine if j == m - 1 else min(n_fine, max(start, int(np.ceil((j + 1.5) / c - 0.5))))
+        if j < 0 or j == m - 1:                  # before the first midpoint, after the last: the end values
+            f = phi2_row[max(j, 0)]
+            for l in range(start, end):
+                out[l] = table[l] * f
+        else:
+            f0 = phi2_row[j]
+            df = phi2_row[j + 1] - f0
+            for l in range(start, end):
+                out[l] = table[l] * (f0 + ((l + 0.5) * c - 0.5 - j) * df)
+        start = end
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -115,6 +124,7 @@ def _sums(q, dq, cutoff, phi2, strains, gl_u, gl_w, cpsi, wpsi, table, step, v1,
     of the grid with ``k a`` inside the cutoff (and inside the decayed end of the table), the table read linearly."""
     nt = strains.size
     m = q.size
+    m_phi = phi2.shape[1]
     n_fine = table.size
     last = n_fine - 1
     prod = np.empty(n_fine)
@@ -125,10 +135,17 @@ def _sums(q, dq, cutoff, phi2, strains, gl_u, gl_w, cpsi, wpsi, table, step, v1,
     floor = NEGLIGIBLE * np.max(np.abs(table))
     out = np.zeros((nt, 3))
     for i in range(nt):
-        _product_table(dq, phi2[i], table, step, n_fine, prod)
-        # the decayed end of S' Phi^2: every table value beyond node hi is below the floor, so the k with
-        # k a > (hi + 3/2) step (both nodes they read beyond hi) are left out
-        hi = last
+        # the decayed end of S' Phi^2: beyond the last midpoint J with Phi^2 > NEGLIGIBLE (fine nodes with v >= J + 1)
+        # every table value is below the floor; the table is filled up to there (and two nodes more, read with
+        # weight 0 at most), then hi is the last node above the floor and the k with k a > (hi + 3/2) step (both
+        # nodes they read beyond hi) are left out
+        row = phi2[i]
+        big = m_phi - 1
+        while big > 0 and abs(row[big]) <= NEGLIGIBLE:
+            big -= 1
+        filled = min(n_fine, int(np.ceil((big + 1.5) / (step / dq) - 0.5)) + 3)
+        _product_table(dq, row, table, step, filled, prod)
+        hi = filled - 1
         while hi > 0 and abs(prod[hi]) <= floor:
             hi -= 1
         reach = min(cutoff, (hi + 1.5) * step)

@@ -146,13 +146,14 @@ liquid_gas:
   eps: [0.85, 0.99]
   phi: [0.05, 0.2, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.58]
   reconstructions: [printed, gamma_c_kernel_0.1, gamma_c_stress_0.1, gamma_c_both_0.1, gamma_c_stress_20,
-                    pressure_trace, unadvected_integrands, two_time]
+                    pressure_trace, unadvected_integrands, two_time, exact_angles]
   # extra sets (targets liquid_gas_<set>; in `all` only with `in_all: true`). two_time: the two-time kernel runs with N = 64 points
   # per block (it costs ~N/2 one-time solves per solve); this set checks it against printed at the same N.
   extra:
     two_time: {reconstructions: [printed, two_time], accuracy: {points_per_block: 64},
                phi: [0.2, 0.3, 0.4, 0.45, 0.5, 0.55, 0.58]}
-    # the exact angular integral of the stress tensor: ~10 kernel-integral evaluations per solve, 3-4x a solve
+    # the exact angular integral of the stress tensor against printed at N = 64 (exact_angles is also in `all` at the
+    # standard preset; benchmarks/gitt_exact_angles.py measures its cost against the printed equations)
     angles: {reconstructions: [printed, exact_angles], accuracy: {points_per_block: 64},
              phi: [0.2, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.58]}
     # GITT against the grains at the simulated phi (docs/liquid_gas.md §4.2). `grains` (in `all`): printed and
@@ -194,7 +195,7 @@ claims:
     bagnold_kernel_gas: {scene: figMuSto, effect: kernel}
     master_curve_085: {scene: figMas85, analysis: true}
     master_curve_099: {scene: figMas99, analysis: true}
-  settings: [switch_pressure_sign, switch_unadvected, switch_both, figMu85_consistent]
+  settings: [switch_pressure_sign, switch_unadvected, switch_both, figMu85_consistent, figMu85_exact]
 
 # One figure per scene: results/figures/<scene>.png and .pdf, drawn from the netCDF results only by
 # the function `draw: <module>.<name>` = granflow.plotting.<module>.draw_<name> (the schema lists them).
@@ -395,6 +396,18 @@ scenes:
     figure: figMu99
     title: 'GITT, consistent power balance ($\kappa$ = 3/2): effective friction $\mu(\varphi)$ at the Bagnold point'
     gitt: {run: bagnold, effects: [full], switches: {kappa: 1.5}}
+    eps: [0.99]
+  # The exact angular integral of the stress tensor (docs/liquid_gas.md §2.6), beside the printed isotropic reduction.
+  figMu85_exact:
+    <<: *gitt_mu
+    figure: figMu85
+    title: 'GITT, exact angular integral of the stress: effective friction $\mu(\varphi)$ at the Bagnold point'
+    gitt: {run: bagnold, effects: [full], switches: {stress_angles: exact}}
+  figMu99_exact:
+    <<: *gitt_mu
+    figure: figMu99
+    title: 'GITT, exact angular integral of the stress: effective friction $\mu(\varphi)$ at the Bagnold point'
+    gitt: {run: bagnold, effects: [full], switches: {stress_angles: exact}}
     eps: [0.99]
   figPeMax85:
     <<: *gitt_mu

@@ -18,6 +18,8 @@ scenes:
   figMu99: {phi: [0.2, 0.4, 0.55]}
   figMu85_consistent: {phi: [0.2, 0.4, 0.55]}
   figMu99_consistent: {phi: [0.2, 0.4, 0.55]}
+  figMu85_exact: {phi: [0.2, 0.4, 0.55]}
+  figMu99_exact: {phi: [0.2, 0.4, 0.55]}
   figPeMax85: {phi: [0.2, 0.4, 0.55]}
   figPeMax85_consistent: {phi: [0.2, 0.4, 0.55]}
   figMuSto: {phi: [0.05, 0.2]}

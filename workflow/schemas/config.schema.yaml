@@ -113,6 +113,7 @@ $defs:
       gamma_c_stress: {type: number, exclusiveMinimum: 0, description: "strain scale of q(t) in the stress/pressure integrands"}
       stress_vertex: {type: string, enum: [advected, unadvected]}
       pressure_trace: {type: string, enum: [shear_vertex, stress_vertex]}
+      stress_angles: {type: string, enum: [isotropic, exact], description: "angular integral of the stress tensor: isotropic reduction (printed) or exact (docs/liquid_gas.md §2.6)"}
 
 properties:
   preset:

@@ -2,7 +2,8 @@
 
 Times are CPU seconds of this process (``time.process_time``; the solver and the angular loop are single-threaded),
 so that a busy machine does not inflate them.  ``ratio``: the median CPU time of the Bagnold search with ``stress_angles = "exact"`` over the median of the
-printed search at the same (phi, eps), both measured in this run (target: <= 2 at the ``standard`` preset).
+printed search at the same (phi, eps), both measured in this run, their repeats alternating (target: <= 2 at the
+``standard`` preset; a search takes 0.2-2 s, so use ``--repeats 7`` or more on a shared machine).
 ``--nodes``: the angular-node convergence, the Bagnold mu, P and Pe_max with ``n`` Gauss-Legendre nodes per x
 panel of :mod:`granflow.gitt.stress_angles` (``3 n (n + 1)`` directions) against ``n = --reference-nodes``, and
 the median time of the search.  ``--solve-nodes``: the same on one solve near the Bagnold point (phi = 0.40 at
@@ -33,13 +34,16 @@ SOLVES = [(0.4, 0.02, (4, 6, 8, 12, 16)), (0.55, 0.003, (4, 6, 8, 12, 16, 24, 32
 EXACT = Switches(stress_angles="exact")
 
 
-def _timed(repeats, fn):
-    walls, out = [], None
+def _timed(repeats, *fns):
+    """Median CPU seconds and last result of each of ``fns``, the repeats alternating between them (a drift of the
+    machine's speed then falls on all alike)."""
+    times, outs = [[] for _ in fns], [None] * len(fns)
     for _ in range(repeats):
-        start = time.process_time()
-        out = fn()
-        walls.append(time.process_time() - start)
-    return statistics.median(walls), out
+        for i, fn in enumerate(fns):
+            start = time.process_time()
+            outs[i] = fn()
+            times[i].append(time.process_time() - start)
+    return [(statistics.median(t), out) for t, out in zip(times, outs)]
 
 
 def solve_nodes(repeats: int) -> None:
@@ -56,7 +60,7 @@ def solve_nodes(repeats: int) -> None:
 
         ref = integrals(40)
         for n in nodes:
-            wall, got = _timed(repeats, lambda: integrals(n))
+            [(wall, got)] = _timed(repeats, lambda: integrals(n))
             print(f"{phi:5.2f} {pe:6.3f} {n:3d} {3 * n * (n + 1):5d} "
                   + " ".join(f"{got[k] / ref[k] - 1:+9.1e}" for k in stress.KERNEL_TERMS) + f" {wall:7.3f}", flush=True)
 
@@ -80,8 +84,8 @@ def main() -> None:
     print(f"nodes per panel {stress_angles.DEFAULT_NODES} (default)")
     print(f"{'phi':>5} {'eps':>5} {'mu printed':>10} {'mu exact':>9} {'solves p/e':>10} {'printed s':>9} {'exact s':>8} {'ratio':>6}")
     for phi, eps in points:
-        wp, rp = _timed(args.repeats, lambda: bagnold_point(phi, eps, accuracy=accuracy))
-        we, re_ = _timed(args.repeats, lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy))
+        (wp, rp), (we, re_) = _timed(args.repeats, lambda: bagnold_point(phi, eps, accuracy=accuracy),
+                                     lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy))
         print(f"{phi:5.2f} {eps:5.2f} {rp['mu']:10.4g} {re_['mu']:9.4g} {rp['n_solves']:4d}/{re_['n_solves']:<5d} "
               f"{wp:9.2f} {we:8.2f} {we / wp:6.2f}", flush=True)
     if not args.nodes:
@@ -95,7 +99,7 @@ def main() -> None:
             ref = bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy)
             for n in args.nodes:
                 stress_angles.DEFAULT_NODES = n
-                wall, got = _timed(args.node_repeats, lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy))
+                [(wall, got)] = _timed(args.node_repeats, lambda: bagnold_point(phi, eps, switches=EXACT, accuracy=accuracy))
                 err = {k: got[k] / ref[k] - 1 for k in ("mu", "pressure", "pe_max", "tau_kernel")}
                 print(f"{phi:5.2f} {n:3d} {3 * n * (n + 1):5d} {err['mu']:+9.1e} {err['pressure']:+9.1e} "
                       f"{err['pe_max']:+9.1e} {err['tau_kernel']:+9.1e} {wall:7.2f}", flush=True)

@@ -79,8 +79,8 @@ def read_by_stress(q: np.ndarray, dq: float, gammadot: float, t: float, switches
     through the compressional directions (a solid angle ~ 1/strain) and with ``S'(p) -> 0`` as ``p -> 0``:
     stopping the solve on the isotropic mask leaves out the late tail of the long-lived small-q sound modes,
     which changes the exact-angle Bagnold mu, P and Pe_max by at most 1.1e-6 (phi = 0.05-0.58, eps = 0.85, 0.99,
-    ``standard`` preset; nothing from phi = 0.45 on), far below the error of its angular rule, and saves a
-    quarter of the solve in the gas (docs/numerics.md §4.2).
+    ``standard`` preset; 1e-9 or less at phi = 0.4-0.55, 1.1e-7 at 0.58), far below the error of its angular rule,
+    and saves a quarter of the solve in the gas (docs/numerics.md §4.2).
     """
     q = np.asarray(q, dtype=float)
     if gammadot <= 0 or switches.stress_correlator != "advected":

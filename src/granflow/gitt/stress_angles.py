@@ -29,9 +29,10 @@ correlator lives to strains 10-50 and ``S'(k a) Phi^2_{k a}`` oscillates over th
 linearly (relative error ~ ``TABLE_STEP^2 |S'''/S'| / 8`` ~ 1e-5), and so is ``S'(p) Phi^2_p`` per time (Phi^2 linear
 between the midpoints, the product then read linearly on the same fine grid); the loop over times, directions and
 wavenumbers is compiled (numba), builds the rule per time in place and stops along k at the cutoff, or earlier where
-the table has decayed: beyond the last node where ``|S' Phi^2|`` exceeds :data:`NEGLIGIBLE` ``max |S'|`` (the
-large wavenumbers decay first, so at late times most of the k-sums stop well inside the cutoff; this changes the
-sums by ~1e-13 relative on real solves and saves a third of the loop at phi = 0.3-0.4).
+the table has decayed: beyond the last node where ``|S' Phi^2|`` exceeds :data:`NEGLIGIBLE` ``max |S'|``, and the
+table is filled only that far (the large wavenumbers decay first, so at late times most of the k-sums stop well
+inside the cutoff; this changes the sums by ~1e-13 relative on real solves and makes them 1.6-1.8 times faster at
+phi = 0.3-0.4, docs/numerics.md §4.2).
 """
 
 from __future__ import annotations
@@ -135,17 +136,17 @@ def _sums(q, dq, cutoff, phi2, strains, gl_u, gl_w, cpsi, wpsi, table, step, v1,
     floor = NEGLIGIBLE * np.max(np.abs(table))
     out = np.zeros((nt, 3))
     for i in range(nt):
-        # the decayed end of S' Phi^2: beyond the last midpoint J with Phi^2 > NEGLIGIBLE (fine nodes with v >= J + 1)
-        # every table value is below the floor; the table is filled up to there (and two nodes more, read with
-        # weight 0 at most), then hi is the last node above the floor and the k with k a > (hi + 3/2) step (both
-        # nodes they read beyond hi) are left out
+        # the decayed end of S' Phi^2: from the first fine node `end` past the last midpoint J with Phi^2 > NEGLIGIBLE
+        # (v >= J + 1) every table value is below the floor; the table is filled up to there and two nodes more, hi
+        # is the last node before `end` above the floor, and the k with k a > (hi + 3/2) step (both nodes they read
+        # beyond hi, at most node hi + 2) are left out
         row = phi2[i]
         big = m_phi - 1
         while big > 0 and abs(row[big]) <= NEGLIGIBLE:
             big -= 1
-        filled = min(n_fine, int(np.ceil((big + 1.5) / (step / dq) - 0.5)) + 3)
-        _product_table(dq, row, table, step, filled, prod)
-        hi = filled - 1
+        end = int(np.ceil((big + 1.5) / (step / dq) - 0.5))
+        _product_table(dq, row, table, step, min(n_fine, end + 2), prod)
+        hi = min(n_fine, end) - 1
         while hi > 0 and abs(prod[hi]) <= floor:
             hi -= 1
         reach = min(cutoff, (hi + 1.5) * step)

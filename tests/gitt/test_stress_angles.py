@@ -188,3 +188,22 @@ def test_half_sphere_rule_integrates_even_polynomials_exactly(strain):
     assert np.sum(w * x * x * y * y) == pytest.approx(1 / 15, rel=1e-12)
     assert np.sum(w * y**4) == pytest.approx(1 / 5, rel=1e-12)
     assert np.all(x > 0) and np.all(w > 0)
+
+
+def test_compiled_sums_against_the_same_rule_evaluated_directly(synthetic):
+    # the compiled loop (tables, cutoff prefix, the decayed end of the table left out) against numpy on the same
+    # directions with S' exact and Phi^2 linear between the midpoints: what differs is the S' Phi^2 table (1e-5 to 7e-5)
+    times = np.array([0.0, 0.3, 2.0, 8.0])
+    phi2 = correlator(Q[None, :], times[:, None]) ** 2
+    got = stress_angles.angular_sums(Q, DQ, PHI, s_of(Q), phi2, GAMMADOT * times)
+    cutoff = Q[-1] + DQ / 2
+    v1, v2 = Q**4 * ds_of(Q) / s_of(Q) ** 2, Q**3 * (s_of(Q) ** 2 - s_of(Q)) / s_of(Q) ** 2
+    for i, g in enumerate(GAMMADOT * times):
+        x, y, w = stress_angles.directions(g)
+        a = np.sqrt(1 + 2 * g * x * y + (g * x) ** 2)
+        p = Q[:, None] * a[None, :]
+        f = np.where(p <= cutoff, ds_of(p) * np.interp(p, Q, phi2[i]), 0.0) / a        # (M, directions)
+        s1, s2 = v1 @ f, v2 @ f
+        ref = DQ * np.array([np.sum(w * 15 * x * x * y * (y + g * x) * s1), np.sum(w * 3 * x * (y + g * x) * s1),
+                             np.sum(w * 3 * x * (y + g * x) * s2)])
+        np.testing.assert_allclose(got[i], ref, rtol=3e-4, atol=1e-12 * np.abs(ref).max(), err_msg=f"t = {times[i]}")

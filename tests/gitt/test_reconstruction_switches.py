@@ -135,3 +135,40 @@ def test_exact_angles_differ_from_the_isotropic_reduction_under_shear(run):
     b = kernel_integrals(run, 0.85, Switches(stress_angles="exact"))
     print({k: (a[k], b[k]) for k in a})
     assert abs(b["tau_kernel"] / a["tau_kernel"] - 1) > 0.01 and b["pressure_kernel_1"] > 0
+
+
+def test_calibrated_switches_are_the_only_path_to_a_continuous_kappa():
+    from granflow.gitt.switches import CalibratedSwitches
+
+    with pytest.raises(ValueError):
+        Switches(kappa=1.3)                      # the reproduction's switches keep kappa in {1, 3/2}
+    c = CalibratedSwitches(kappa=1.3)
+    assert c.kappa == 1.3 and c.as_attrs()["switch_calibrated"] == "kappa" and "switch_calibrated" not in Switches().as_attrs()
+    for bad in (0, -1.0, float("nan"), float("inf"), True):
+        with pytest.raises(ValueError):
+            CalibratedSwitches(kappa=bad)
+    with pytest.raises(ValueError):
+        CalibratedSwitches(pressure_sign=2)      # every other switch validated as before
+    assert Switches(phi_mct_scale=0.9).phi_mct_scale == 0.9
+    for bad in (0.0, 1.2, True):
+        with pytest.raises(ValueError):
+            Switches(phi_mct_scale=bad)
+
+
+def test_density_mapping_moves_the_kernel_statics_only():
+    # phi_MCT = s phi enters the memory kernel only. In the glass the long-time limit f_q of the MCT equation,
+    # f/(1 - f) = m[f], involves the kernel and not Omega_q or nu_q: the mapped solve at phi must have the plateau of
+    # the unmapped solve at s phi, whatever its (true-phi) frequencies; the unmapped solve at phi has another.
+    from granflow.gitt.rheology import Accuracy
+
+    acc = Accuracy.from_preset("draft")
+    settings = acc.solver_at(0.58, 0.85)
+    mapped = solve_sheared(0.58 / 0.95, 0.85, 0.0, Switches(phi_mct_scale=0.95), acc.grid, settings)
+    at_s_phi = solve_sheared(0.58, 0.85, 0.0, Switches(), acc.grid, settings).solution
+    assert np.max(np.abs(mapped.solution.phi[-1] - at_s_phi.phi[-1])) < 1e-6
+    assert mapped.solution.phi[-1].min() > 0.1           # a glass: the plateau is there
+    assert mapped.kernel.phi == pytest.approx(0.58 / 0.95)  # the stress integrals read the true phi's statics
+    with pytest.raises(ValueError, match="one-time"):
+        solve_sheared(0.3, 0.85, 0.02, Switches(phi_mct_scale=0.9, memory_kernel="two_time"))
+    with pytest.raises(ValueError, match="close packing"):
+        solve_sheared(0.62, 0.85, 0.02, Switches(phi_mct_scale=1.05))

@@ -21,6 +21,7 @@ from ..mct import statics
 from ..mct.dynamics import collision_frequency, enskog_damping, sound_frequency_squared
 from ..mct.timedoubling import MemoryEquation, Solution, SolverSettings, solve
 from ..errors import InputError
+from ..hard_spheres import PHI_RCP
 from .kernel import GAMMA_C_ISOTROPIC, ShearedGranularKernel, advection_factor
 from .resolution import Resolution
 from .switches import Switches
@@ -99,8 +100,8 @@ def solve_sheared(phi: float, eps: float, pe: float, switches: Switches | None =
     pe : float
         Peclet number ``gammadot/omega_c`` (>= 0; 0 is the quiescent problem).
     switches : Switches
-        ``coefficients``, ``c_advected``, ``chi``, ``memory_kernel`` and ``gamma_c_kernel`` (one-time kernel
-        only) are used here.
+        ``coefficients``, ``c_advected``, ``chi``, ``memory_kernel``, ``gamma_c_kernel`` and ``phi_mct_scale``
+        (both one-time kernel only) are used here.
     grid : str, Grid or (M, dq)
         Default: the grid of :data:`granflow.presets.DEFAULT_PRESET` at this phi (its resolution rules,
         :mod:`.resolution`).
@@ -124,10 +125,21 @@ def solve_sheared(phi: float, eps: float, pe: float, switches: Switches | None =
     if two_time and switches.gamma_c_kernel != GAMMA_C_ISOTROPIC:
         raise InputError("GITT switch gamma_c_kernel is implemented for the one-time kernel only "
                          f"(memory_kernel='two_time' needs gamma_c_kernel = sqrt(3), got {switches.gamma_c_kernel!r})")
+    mapped = switches.phi_mct_scale != 1.0
+    if two_time and mapped:
+        raise InputError("GITT switch phi_mct_scale is implemented for the one-time kernel only "
+                         f"(memory_kernel='two_time' needs phi_mct_scale = 1, got {switches.phi_mct_scale!r})")
+    if mapped and not switches.phi_mct_scale * phi < PHI_RCP:
+        raise InputError(f"GITT switch phi_mct_scale = {switches.phi_mct_scale!r} maps phi = {phi:g} to "
+                         f"{switches.phi_mct_scale * phi:g}, at or beyond random close packing {PHI_RCP:g}")
     if two_time:
         kern = TwoTimeKernel(phi, eps, gammadot, grid, switches.c_advected)
     else:
         kern = ShearedGranularKernel(phi, eps, gammadot, grid, switches.c_advected, switches.gamma_c_kernel)
+    # the MCT density mapping (switch phi_mct_scale): the memory kernel's statics at s phi; `kern` (true phi)
+    # keeps the statics the coefficients and the stress integrals read
+    memory = (ShearedGranularKernel(switches.phi_mct_scale * phi, eps, gammadot, grid, switches.c_advected,
+                                    switches.gamma_c_kernel) if mapped else kern)
     a, b, w = _coefficients_at(kern.q, phi, eps, switches.chi)
     moving = None
     if switches.coefficients == "advected" and gammadot > 0:
@@ -138,5 +150,5 @@ def solve_sheared(phi: float, eps: float, pe: float, switches: Switches | None =
         sol = solve(MemoryEquation(a, b, w, kern.reference, coefficients=moving, decay_components=read), settings,
                     history=TwoTimeHistory(kern))
     else:
-        sol = solve(MemoryEquation(a, b, w, kern, coefficients=moving, decay_components=read), settings)
+        sol = solve(MemoryEquation(a, b, w, memory, coefficients=moving, decay_components=read), settings)
     return ShearedSolve(kernel=kern, solution=sol, gammadot=gammadot, omega_c=omega_c, pe=float(pe), switches=switches)

@@ -9,12 +9,14 @@ from __future__ import annotations
 import math
 import numbers
 from dataclasses import asdict, dataclass, fields
+from typing import ClassVar
 
 import numpy as np
 
 from ..errors import InputError, check_choice
 
-__all__ = ["Switches", "EFFECTS", "CHOICES", "STRAIN_SCALE_SWITCHES"]
+__all__ = ["Switches", "CalibratedSwitches", "EFFECTS", "CHOICES", "STRAIN_SCALE_SWITCHES", "CONTINUOUS_SWITCHES",
+           "CALIBRATED_SWITCHES", "PHI_MCT_SCALE_BOUNDS"]
 
 #: stress contributions: both terms, the kernel term tau^K only, the Enskog term tau^E only (figMuSto).
 EFFECTS = ("full", "kernel", "enskog")
@@ -35,10 +37,25 @@ CHOICES = {
     "stress_vertex": ("advected", "unadvected"),
     "pressure_trace": ("shear_vertex", "stress_vertex"),
     "stress_angles": ("isotropic", "exact"),
+    # the MCT density mapping of the calibration map (granflow.studies.calibration): any number within
+    # PHI_MCT_SCALE_BOUNDS, listed with the value of the glass-transition mapping 0.516/0.58
+    "phi_mct_scale": (1.0, 0.89),
 }
 
 #: switches that take any positive number (CHOICES lists the values used by the study).
 STRAIN_SCALE_SWITCHES = ("gamma_c_kernel", "gamma_c_stress")
+
+#: range of the MCT density mapping ``phi_MCT = s phi`` (s = 1: no mapping; the upper end keeps s phi of the
+#: densest simulated state, 0.58, below random close packing).
+PHI_MCT_SCALE_BOUNDS = (0.3, 1.1)
+
+#: switches that take any number of a range (the strain scales: any positive number; phi_mct_scale:
+#: PHI_MCT_SCALE_BOUNDS); CHOICES lists the values the studies use.
+CONTINUOUS_SWITCHES = STRAIN_SCALE_SWITCHES + ("phi_mct_scale",)
+
+#: switches that :class:`CalibratedSwitches` (and only it) lets take any positive finite number: the
+#: calibration map's continuous power-balance factor (granflow.studies.calibration).
+CALIBRATED_SWITCHES = ("kappa",)
 
 
 @dataclass(frozen=True)
@@ -98,6 +115,13 @@ class Switches:
         ``|k(-t)| = k sqrt(1 + 2 gamma k_x k_y/k^2 + gamma^2 k_x^2/k^2)``, the correlator still the isotropic
         one.  Replaces ``gamma_c_stress``, ``stress_vertex``, ``stress_correlator`` and ``pressure_trace``
         (which must keep their defaults) (docs/liquid_gas.md §2.2).
+    phi_mct_scale : float in PHI_MCT_SCALE_BOUNDS
+        The MCT density mapping ``phi_MCT = s phi`` of the calibration map (docs/liquid_gas.md §4.5): the
+        statics of the memory kernel (``S_k``, ``c_k``, ``c(k(t))``, ``n`` and the prefactor ``A_q n S_q``) are
+        those of hard spheres at ``s phi``; everything else (``Omega_q``, ``nu_q``, ``omega_c``, the Enskog
+        stress, ``P0`` and the ``S'``, ``S`` of the stress and pressure integrands) stays at the true phi.  The
+        standard remedy for MCT's glass transition lying below the measured one (``s ~ 0.516/0.58 = 0.89`` for
+        Percus-Yevick hard spheres).  Default 1: no mapping, as printed.  One-time kernel only.
     """
 
     coefficients: str = "fixed"
@@ -112,14 +136,19 @@ class Switches:
     stress_vertex: str = "advected"
     pressure_trace: str = "shear_vertex"
     stress_angles: str = "isotropic"
+    phi_mct_scale: float = 1.0
+
+    #: switches this class lets take any positive finite number (none: only :class:`CalibratedSwitches` does)
+    _continuous_choices: ClassVar[tuple] = ()
 
     def __post_init__(self):
         for f in fields(self):  # of the choices' type too: kappa=True or pressure_sign=1.0 are refused
             value = getattr(self, f.name)
-            if f.name in STRAIN_SCALE_SWITCHES:  # any positive finite number
-                if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real) or not value > 0 \
+            if f.name in CONTINUOUS_SWITCHES or f.name in self._continuous_choices:
+                lo, hi = PHI_MCT_SCALE_BOUNDS if f.name == "phi_mct_scale" else (0.0, math.inf)
+                if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real) or not lo < value <= hi \
                         or not math.isfinite(value):
-                    raise InputError(f"GITT switch {f.name} must be a positive number, got {value!r}")
+                    raise InputError(f"GITT switch {f.name} must be a number in ({lo:g}, {hi:g}], got {value!r}")
                 object.__setattr__(self, f.name, float(value))
                 continue
             check_choice(f.name, value, CHOICES[f.name], "GITT switch")
@@ -140,3 +169,21 @@ class Switches:
     def as_attrs(self) -> dict:
         """netCDF-friendly attributes ``switch_<name>``."""
         return {f"switch_{k}": v for k, v in asdict(self).items()}
+
+
+@dataclass(frozen=True)
+class CalibratedSwitches(Switches):
+    """:class:`Switches` whose :data:`CALIBRATED_SWITCHES` (``kappa``) take any positive finite number.
+
+    The one path to a continuous power-balance factor ``kappa`` in ``tau-bar Pe = kappa Gamma_d`` (eqPow2):
+    the calibration map fits it (granflow.studies.calibration, docs/liquid_gas.md §4.5) and reports it; the
+    reproduction, the config and the API keep :class:`Switches`, which still accepts only the choices
+    ``kappa`` in {1, 3/2}.  Every other switch is validated as in :class:`Switches`.  Result files say
+    ``switch_calibrated = "kappa"`` (:meth:`as_attrs`).
+    """
+
+    _continuous_choices: ClassVar[tuple] = CALIBRATED_SWITCHES
+
+    def as_attrs(self) -> dict:
+        """:meth:`Switches.as_attrs` and ``switch_calibrated``: the switches that may leave their choices."""
+        return {**super().as_attrs(), "switch_calibrated": ", ".join(CALIBRATED_SWITCHES)}

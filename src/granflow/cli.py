@@ -23,6 +23,9 @@ dem-tables [--write] [--doc docs/dem.md] [--readme README.md]
     The measured tables of the simulated grains (states per eps, extrema, size study, power balance; the
     flow curves below the Bagnold point) from the versioned DEM files; ``--write`` regenerates the generated
     blocks of docs/dem.md and README.md.
+calibration-table [--write] [--doc docs/liquid_gas.md]
+    The calibration map of GITT against the grains (best value per parameter and eps, errors, chi^2, residuals
+    per regime) from the versioned calibration file; ``--write`` regenerates its block of docs/liquid_gas.md.
 figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
     Redraw one scene's figure from existing results without Snakemake: the config files are merged
     and validated as Snakemake does (:func:`granflow.pipeline.workflow_config.load_config`) and the scene is
@@ -181,6 +184,17 @@ def _cmd_dem_tables(args) -> int:
     return 0
 
 
+def _cmd_calibration_table(args) -> int:
+    from .doc_blocks import write_block
+    from .studies.calibration import TABLE_MARKERS, load, markdown_table
+
+    text = markdown_table(load())
+    if args.write:
+        write_block(args.doc, TABLE_MARKERS, text)
+    print(text)
+    return 0
+
+
 def _add_point_arguments(parser: argparse.ArgumentParser, models: str) -> None:
     """MODEL, --phi and one of --eps / --d: the arguments of a one-point subcommand."""
     parser.add_argument("model", help=models)
@@ -271,6 +285,11 @@ def build_parser() -> argparse.ArgumentParser:
     dt.add_argument("--doc", default="docs/dem.md", help="Markdown file with the dem-tables markers")
     dt.add_argument("--readme", default="README.md", help="Markdown file with the dem-summary markers")
     dt.set_defaults(func=_cmd_dem_tables)
+
+    cb = sub.add_parser("calibration-table", help="the calibration map of GITT, from the versioned calibration file")
+    cb.add_argument("--write", action="store_true", help="rewrite the generated block of --doc")
+    cb.add_argument("--doc", default="docs/liquid_gas.md", help="Markdown file with the calibration-table markers")
+    cb.set_defaults(func=_cmd_calibration_table)
     return parser
 
 

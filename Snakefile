@@ -31,6 +31,7 @@ include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/dem.smk"
 include: "workflow/rules/dem_flow.smk"
 include: "workflow/rules/grains.smk"
+include: "workflow/rules/calibration.smk"
 
 
 rule all:
@@ -39,3 +40,4 @@ rule all:
         all_targets(),
         liquid_gas_targets(),
         grains_targets(),
+        calibration_targets(),

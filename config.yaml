@@ -169,6 +169,16 @@ liquid_gas:
     ratios: {start: 1.0e-4, stop: 1.0, num: 7, spacing: log}
     reconstructions: [printed, gamma_c_kernel_0.1, gamma_c_both_0.1, two_time]
 
+# The calibration map of GITT against the simulated grains (docs/liquid_gas.md §4.5; granflow.studies.calibration,
+# workflow/rules/calibration.smk): one parameter of granflow.studies.calibration.CALIBRATIONS at a time, fitted at every
+# DEM eps, reported and never applied. `snakemake -j2 calibration` (not in `all`) writes the versioned
+# src/granflow/data/gitt_calibration.nc; `all` draws calibration_map and the claims rows from that file.
+# accuracy: overrides of gitt.accuracy (or `preset: <name>`); model_floor: the relative model error f of the chi^2.
+calibration:
+  names: [phi_mct_scale, cutoff, gamma_c, kappa]
+  accuracy: {preset: standard}
+  model_floor: 0.05
+
 # Quiescent MCT correlators results/mct/quiescent_correlators.nc (one job): the union of the MCT
 # scenes' (eps, phi); eps = 1 is computed at d = 1 - eps = elastic_d.
 mct:

@@ -26,7 +26,7 @@ from .presets import stated_error
 from .registry import GAS_MODELS
 
 __all__ = ["Claim", "GAS_CLAIMS", "GITT_CLAIMS", "ANALYSIS_CLAIMS", "setting_claims", "reconstruction_claims",
-           "claims_table", "write_claims_csv", "MissingInput"]
+           "calibration_claims", "CALIBRATION_PREFIX", "claims_table", "write_claims_csv", "MissingInput"]
 
 
 class MissingInput(FileNotFoundError):
@@ -456,3 +456,69 @@ def reconstruction_claims(names) -> tuple[Claim, ...]:
                        setting=", ".join([f"reconstruction={name}"] + [f"{k}={v}" for k, v in
                                                                       RECONSTRUCTIONS[name].switches.items()]))
                  for name in names)
+
+
+#: key prefix of the rows judged under a calibration of GITT (granflow.studies.calibration): reported, never applied,
+#: so they are not verdicts on the paper's statements (granflow.claims_summary leaves them out).
+CALIBRATION_PREFIX = "calibration_"
+
+
+def _calibration_setting(cal: xr.Dataset) -> str:
+    """The setting column of a calibration row: the parameter and its best value per eps (with the fit status)."""
+    name = str(cal.calibration.values)
+    parts = [f"eps {float(e):g}: {float(cal.best.sel(eps=e)):.4g} ({str(cal.status.sel(eps=e).values)})"
+             for e in cal.eps.values]
+    return f"calibration={name} (fitted per eps against the grains, NOT the reproduction): " + "; ".join(parts)
+
+
+def _calibrated_mu_max(name):
+    def check(data, c):
+        from .studies.reconstructions import interior_maximum
+
+        cal = data["calibration"].sel(calibration=name)
+        parts, ok, first = [], True, np.nan
+        for e in (0.85, 0.99):
+            one = cal.sel(eps=e)
+            keep = one.used.values.astype(bool) & np.isfinite(one.mu.values)
+            p_max, m_max, inner = interior_maximum(one.phi.values[keep], one.mu.values[keep])
+            near = bool(inner) and abs(p_max - 0.40) <= 0.05
+            ok &= near
+            first = p_max if np.isnan(first) else first
+            parts.append(f"eps={e:g}: largest calibrated mu {m_max:.3g} at phi {p_max:.3f} (interior: {bool(inner)}), "
+                         f"best {name} {float(one.best):.4g}")
+        return float(first), bool(ok), "; ".join(parts) + " (Bagnold chain at the best value, the simulated phi)"
+    return check
+
+
+def _calibrated_pe_decreasing(name):
+    def check(data, c):
+        cal = data["calibration"].sel(calibration=name)
+        fractions, parts = [], []
+        for e in cal.eps.values:
+            one = cal.sel(eps=e)
+            keep = one.used.values.astype(bool) & np.isfinite(one.pe_max.values)
+            frac = float((np.diff(one.pe_max.values[keep]) < 0).mean())
+            fractions.append(frac)
+            parts.append(f"eps={float(e):g}: {frac:.2f}")
+        worst = min(fractions)
+        return worst, worst == 1.0, "fraction of phi steps where the calibrated Pe_max decreases: " + ", ".join(parts)
+    return check
+
+
+def calibration_claims(names) -> tuple[Claim, ...]:
+    """The mu-maximum claim (figMu85, figMu99) and the Pe_max claim (figPeSto) re-judged under each calibration of
+    GITT in the versioned calibration map (input ``calibration``, :func:`granflow.studies.calibration.load`), on the
+    calibrated Bagnold curves at the simulated phi: keys :data:`CALIBRATION_PREFIX` ``mu_max`` / ``pe_decreasing``,
+    the setting column the calibration and its best value per eps.  Reported, never applied."""
+    from .studies.calibration import load
+
+    cal = load()
+    out = []
+    for name in names:
+        setting = _calibration_setting(cal.sel(calibration=name))
+        out.append(Claim(f"{CALIBRATION_PREFIX}mu_max", "figMu85, figMu99 (calibration_map)",
+                         "mu_GITT has its maximum near phi = 0.40 at eps = 0.85 and 0.99 and decreases above",
+                         ("calibration",), _calibrated_mu_max(name), False, setting=setting))
+        out.append(Claim(f"{CALIBRATION_PREFIX}pe_decreasing", "figPeSto (calibration_map)", "Pe_max decreases with phi",
+                         ("calibration",), _calibrated_pe_decreasing(name), False, setting=setting))
+    return tuple(out)

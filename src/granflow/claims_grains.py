@@ -248,6 +248,10 @@ GRAIN_CHECKS = {
     "master_collapse_099": _grain_collapse_099,
     "mu_increasing_085": _grain_mu_increasing(0.85),
     "mu_increasing_099": _grain_mu_increasing(0.99),
+    # the same statements under a calibration of GITT (granflow.claims.calibration_claims): the grains judge the
+    # statement, not the model
+    "calibration_mu_max": _maximum_near_040((0.85, 0.99)),
+    "calibration_pe_decreasing": _pe_decreasing,
 }
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Sequence
 
+from .claims import CALIBRATION_PREFIX
 from .doc_blocks import replace_block
 from .gitt.switches import CHOICES
 
@@ -112,9 +113,12 @@ def _is_number(text: str) -> bool:
 
 
 def summarise(rows: Iterable[dict]) -> list[Statement]:
-    """One :class:`Statement` per claim key, in table order."""
+    """One :class:`Statement` per claim key, in table order (the calibration rows left out: their key starts with
+    :data:`granflow.claims.CALIBRATION_PREFIX`)."""
     grouped: dict[str, list[dict]] = {}
     for row in rows:
+        if row["key"].startswith(CALIBRATION_PREFIX):  # calibrated GITT, never applied: not a verdict on the paper
+            continue
         grouped.setdefault(row["key"], []).append(row)
     out = []
     for key, group in grouped.items():

@@ -20,6 +20,9 @@ rule claims:
         conventions=list((config.get("claims") or {}).get("conventions", ["paper", "consistent"])),
         settings=[k for k in CLAIMS_INPUTS if k.startswith("setting_")],
         reconstructions=LIQUID_GAS_NAMES,
+        # the calibration map's rows, from the versioned file (workflow/rules/calibration.smk; included later: lambdas)
+        calibrations=lambda wc: CALIBRATION_NAMES if CALIBRATION_DATA != "absent" else [],
+        calibration=lambda wc: CALIBRATION_DATA,
         code=CODE("claims.py"),
         grains=GRAINS_DATA,
     log:

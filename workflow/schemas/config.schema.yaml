@@ -335,6 +335,16 @@ properties:
           ratios: {$ref: "#/$defs/grid"}
           reconstructions: {type: array, items: {type: string}}
     required: [eps, phi, reconstructions]
+  calibration:
+    description: >
+      The calibration map of GITT against the simulated grains (docs/liquid_gas.md §4.5, workflow/rules/calibration.smk):
+      parameters of granflow.studies.calibration.CALIBRATIONS, fitted one at a time at every DEM eps.
+    type: object
+    additionalProperties: false
+    properties:
+      names: {type: array, items: {type: string, enum: [phi_mct_scale, cutoff, gamma_c, kappa]}, minItems: 1}
+      accuracy: {$ref: "#/$defs/gitt_accuracy", description: "overrides of gitt.accuracy"}
+      model_floor: {type: number, exclusiveMinimum: 0, default: 0.05}
   mct:
     description: quiescent MCT correlators results/mct/quiescent_correlators.nc
     type: object

@@ -4,8 +4,8 @@ import json
 
 import xarray as xr
 
-from granflow.claims import (ANALYSIS_CLAIMS, GAS_CLAIMS, GITT_CLAIMS, claims_table, reconstruction_claims, setting_claims,
-                             write_claims_csv)
+from granflow.claims import (ANALYSIS_CLAIMS, GAS_CLAIMS, GITT_CLAIMS, calibration_claims, claims_table,
+                             reconstruction_claims, setting_claims, write_claims_csv)
 from granflow.analysis.grain_master_curve import grain_master_curve
 from granflow.claims_grains import judge_with_grains
 from granflow.dem.reference import load as load_grains
@@ -15,8 +15,13 @@ from granflow.progress import configure_logging
 log = configure_logging(snakemake.log[0], "claims")  # noqa: F821 (injected by Snakemake)
 check_inputs(snakemake.input)  # noqa: F821 (a corrupt input is named and moved aside: the next run rebuilds it)
 paths = dict(snakemake.input.items())  # noqa: F821
+calibrations = list(snakemake.params.calibrations)  # noqa: F821
+if calibrations:  # the versioned calibration map (not a rule input: `all` must not run the fits)
+    from granflow.studies.calibration import path as calibration_path
+
+    paths["calibration"] = str(calibration_path())
 claims = (GAS_CLAIMS + GITT_CLAIMS + ANALYSIS_CLAIMS + setting_claims(snakemake.params.settings)  # noqa: F821
-          + reconstruction_claims(snakemake.params.reconstructions))  # noqa: F821
+          + reconstruction_claims(snakemake.params.reconstructions) + calibration_claims(calibrations))  # noqa: F821
 table = claims_table(paths, claims, conventions=tuple(snakemake.params.conventions))  # noqa: F821 (raises MissingInput)
 grain_master = {eps: grain_master_curve(eps) for eps in (0.85, 0.99)}
 table = judge_with_grains(table, load_grains(), {"sheared_enskog": read_dataset(paths["sheared_enskog"]),

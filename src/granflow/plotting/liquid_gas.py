@@ -1,7 +1,9 @@
-"""Figures of the liquid-gas study (docs/liquid_gas.md): ``mu_decomposition`` and ``reconstruction_map``.
+"""Figures of the liquid-gas study (docs/liquid_gas.md): ``mu_decomposition``, ``reconstruction_map`` and
+``calibration_map``.
 
-Drawn from ``results/gitt/mu_decomposition.nc`` (:mod:`granflow.studies.mechanism`) and
-``results/gitt/reconstructions.nc`` (:mod:`granflow.studies.reconstructions`) only.
+Drawn from ``results/gitt/mu_decomposition.nc`` (:mod:`granflow.studies.mechanism`),
+``results/gitt/reconstructions.nc`` (:mod:`granflow.studies.reconstructions`) and the versioned calibration map
+(:func:`granflow.studies.calibration.load`) with the DEM reference only.
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ from matplotlib import rcParams
 from .grains import draw_grains
 from .base import PHI_LABEL, legend_outside, new_figure
 
-__all__ = ["draw_mu_decomposition", "draw_reconstruction_map", "mu_decomposition_figure", "reconstruction_map_figure"]
+__all__ = ["draw_mu_decomposition", "draw_reconstruction_map", "draw_calibration_map", "mu_decomposition_figure",
+           "reconstruction_map_figure"]
 
 _EPS_STYLE = ("-", "--", ":", "-.")
 #: the paper's statement marked on the maps: the maximum near phi = 0.40 (band: +- 0.05, the claims tolerance)
@@ -105,4 +108,69 @@ def reconstruction_map_figure(ds: xr.Dataset):
     axes[0][0].set_ylabel("Bagnold friction μ = τ/P")
     legend_outside(axes[0][-1], fontsize=7)
     fig.suptitle("GITT reconstructions: Bagnold μ(φ) (★ interior maximum; docs/liquid_gas.md §3)")
+    return fig
+
+
+_CAL_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
+
+
+def draw_calibration_map(datasets) -> "Figure":
+    """The calibration map (docs/liquid_gas.md §4.5): one row per calibration parameter; left, chi^2 of the scan
+    relative to the reproduction value against the parameter (best value and its scaled error marked); middle and
+    right, the calibrated Bagnold mu(phi) and Pe_max(phi) (solid) and the reproduction's (dotted) against the grains
+    (points with one standard error), one colour per eps.  ``datasets``: ``{"data": calibration}``, default the
+    versioned file (:func:`granflow.studies.calibration.load`)."""
+    from ..dem.reference import load as load_grains
+    from ..studies.calibration import load
+
+    ds = datasets.get("data") if datasets.get("data") is not None else load()
+    ref = load_grains()
+    names = ds.calibration.values
+    fig = new_figure((13.0, 3.0 * names.size + 0.8))
+    axes = fig.subplots(names.size, 3, squeeze=False)
+    for row, name in enumerate(names):
+        cal = ds.sel(calibration=name)
+        values = cal.scan_value.values
+        keep = np.isfinite(values)
+        default = float(cal.default_value)
+        ax_c, ax_m, ax_p = axes[row]
+        for j, e in enumerate(cal.eps.values):
+            colour = _CAL_COLOURS[j % len(_CAL_COLOURS)]
+            one = cal.sel(eps=e)
+            chi2 = one.chi2_scan.values[keep]
+            ax_c.plot(values[keep], chi2 / float(one.chi2_default), "o-", ms=3, color=colour, label=f"ε = {e:g}")
+            best, err = float(one.best), float(one.error_scaled)
+            if np.isfinite(best):
+                ax_c.errorbar([best], [float(one.chi2_best) / float(one.chi2_default)],
+                              xerr=[[err], [err]] if np.isfinite(err) else None, fmt="*", ms=10, color=colour, capsize=3)
+            used = one.used.values.astype(bool)
+            phi = one.phi.values
+            k_def = int(np.nanargmin(np.abs(values - default)))
+            grains = ref.sel(eps=e)
+            for ax, var, scan_var, dem_var in ((ax_m, "mu", "mu_scan", "mu"), (ax_p, "pe_max", "pe_scan", "pe")):
+                ax.plot(phi[used], one[var].values[used], "-", marker="o", ms=3, color=colour, lw=1.4)
+                ax.plot(phi[used], one[scan_var].isel(scan=k_def).values[used], ":", color=colour, lw=1.2)
+                ax.errorbar(phi[used], grains[dem_var].values[used], yerr=grains[f"{dem_var}_err"].values[used], fmt="s",
+                            ms=4, mfc="none", color=colour, capsize=2)
+        units = str(cal.parameter_units.values)
+        ax_c.axvline(default, color="grey", ls=":", lw=1)
+        ax_c.set_xscale("log" if str(cal.scale.values) == "log" else "linear")
+        ax_c.set_yscale("log")
+        ax_c.set_xlabel(f"{cal.parameter_name.values}" + ("" if units == "1" else f" [{units}]"), fontsize=8)
+        ax_c.set_ylabel(r"$\chi^2 / \chi^2_{\rm reproduction}$")
+        ax_c.set_title(f"{name}", fontsize=9)
+        for ax, label in ((ax_m, r"Bagnold $\mu$"), (ax_p, r"Bagnold Pe$_{\max}$")):
+            ax.set_yscale("log")
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3, which="both")
+            ax.set_title(name, fontsize=9)
+        ax_c.grid(alpha=0.3, which="both")
+        if row == names.size - 1:
+            ax_m.set_xlabel(PHI_LABEL)
+            ax_p.set_xlabel(PHI_LABEL)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    axes[0][2].legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
+    fig.suptitle("Calibration map of GITT against the simulated grains, one parameter at a time per eps (reported, never "
+                 f"applied; model floor {float(ds.attrs.get('model_floor', np.nan)):g}): calibrated (solid), "
+                 "reproduction (dotted), grains (squares, one standard error)", fontsize=10)
     return fig

@@ -163,3 +163,23 @@ def test_mu_increasing_resolves_only_what_the_preset_resolves(tmp_path):
     result, detail = verdict("precise")               # beyond the 0.1 % of precise: a real fall
     assert result == "FAIL" and "phi = 0.55" in detail and "3.0e-03" in detail
     assert verdict("standard+overrides")[0] == "FAIL"  # unknown resolution: every fall counts
+
+
+def test_calibration_rows_are_labelled_judged_by_the_grains_and_left_out_of_the_summary():
+    from granflow import claims_summary as cs
+    from granflow.claims import CALIBRATION_PREFIX, calibration_claims
+    from granflow.claims_grains import judge_with_grains
+    from granflow.dem.reference import load as load_grains
+    from granflow.studies import calibration
+
+    names = list(calibration.load().calibration.values)
+    rows = calibration_claims(names)
+    assert len(rows) == 2 * len(names)
+    table = claims_table({"calibration": str(calibration.path())}, rows)
+    assert all(k.startswith(CALIBRATION_PREFIX) for k in table.key.values)
+    for name, setting in zip(np.repeat(names, 2), table.setting.values):
+        assert setting.startswith(f"calibration={name} (") and "NOT the reproduction" in setting
+    judged = judge_with_grains(table, load_grains(), {})
+    assert set(judged.dem_result.values) <= {"PASS", "FAIL"}   # the grains judge every calibration row
+    as_rows = [{n: str(judged[n].values[i]) for n in judged.data_vars} for i in range(judged.sizes["claim"])]
+    assert cs.summarise(as_rows) == []

@@ -466,7 +466,7 @@ CALIBRATION_PREFIX = "calibration_"
 def _calibration_setting(cal: xr.Dataset) -> str:
     """The setting column of a calibration row: the parameter and its best value per eps (with the fit status)."""
     name = str(cal.calibration.values)
-    parts = [f"eps {float(e):g}: {float(cal.best.sel(eps=e)):.4g} ({str(cal.status.sel(eps=e).values)})"
+    parts = [f"eps {float(e):g}: {float(cal.best.sel(eps=e)):.4g} ({str(cal.fit_status.sel(eps=e).values)})"
              for e in cal.eps.values]
     return f"calibration={name} (fitted per eps against the grains, NOT the reproduction): " + "; ".join(parts)
 

@@ -42,6 +42,8 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     assert counts.pop("stress_split_reading") == 2
     for name in ("validity_map", "gitt_vs_grains", "stress_split"):
         assert counts.pop(f"figure_{name}") == 1, name
+    # the calibration map: its figure from the versioned file, no fit (workflow/rules/calibration.smk)
+    assert counts.pop("figure_calibration_map") == 1
     datasets = Plan(_config()).gitt_datasets
     assert counts.pop("gitt_assemble") == len(datasets)
     for rule in [r for r in counts if r.startswith("gitt_")]:
@@ -125,3 +127,11 @@ def test_parsing_the_snakefile_imports_neither_xarray_nor_scipy(tmp_path):
     imported = {line.rsplit("|", 1)[-1].strip() for line in result.stderr.splitlines() if line.startswith("import time:")}
     assert "granflow.pipeline.plan" in imported  # the check sees the workflow's imports
     assert not {m for m in imported if m.split(".")[0] in ("xarray", "scipy", "matplotlib")}
+
+
+def test_calibration_runs_in_its_own_target_and_its_figure_needs_no_gitt_run(tmp_path):
+    result = run_snakemake(tmp_path, "-n", "calibration", "results/figures/calibration_map.png")
+    assert result.returncode == 0, result.stderr + result.stdout
+    names = _config()["calibration"]["names"]
+    assert job_counts(result.stdout) == {"calibration_fit": len(names), "calibration_data": 1, "calibration": 1,
+                                         "figure_calibration_map": 1}

@@ -171,6 +171,7 @@ def draw_calibration_map(datasets) -> "Figure":
     handles, labels = axes[0][0].get_legend_handles_labels()
     axes[0][2].legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
     fig.suptitle("Calibration map of GITT against the simulated grains, one parameter at a time per eps (reported, never "
-                 f"applied; model floor {float(ds.attrs.get('model_floor', np.nan)):g}): calibrated (solid), "
-                 "reproduction (dotted), grains (squares, one standard error)", fontsize=10)
+                 f"applied; model floor {float(ds.attrs.get('model_floor', np.nan)):g})\ncalibrated (solid), "
+                 "reproduction (dotted), grains (squares, one standard error); stars: best value, error x Birge ratio",
+                 fontsize=10)
     return fig

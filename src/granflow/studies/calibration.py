@@ -359,7 +359,7 @@ def scan(name: str, reference: xr.Dataset, eps_values=None, accuracy: Accuracy |
         "n_states": (dims_f, one_cal(used.sum(axis=1)).astype("int64"), meta("simulated states in the fit", "1")),
         "n_scan": (dims_f, field("n_scan").astype("int64"), meta("complete scan values used", "1",
                                                                  "scan values where every state converged")),
-        "status": (dims_f, field("status").astype(str), meta("status of the fit", "1",
+        "fit_status": (dims_f, field("status").astype(str), meta("status of the fit", "1",
                    "converged, at_lower_bound, at_upper_bound, too_few_scan_values or best_not_converged")),
         "converged": (dims_f, field("status") == "converged", meta("fit converged", "1",
                       "interior minimum and every state of the chain at the best value converged")),
@@ -420,7 +420,11 @@ def assemble(parts) -> xr.Dataset:
         f"{str(p.calibration.values[0])}: {p.attrs.get('cpu_seconds', 0.0):.0f}" for p in parts)
     out.attrs["title"] = "granflow GITT calibration map against the simulated grains (reported, never applied)"
     out.attrs["regenerate"] = "snakemake -j2 calibration"
-    for var in ("status", "point_status"):
+    for var in ("best", "error", "error_scaled", "scan_value"):   # one variable over parameters of different units
+        out[var].attrs["units"] = "1"
+        out[var].attrs["description"] = (out[var].attrs.get("description", "") + "; in the units of parameter_units "
+                                         "(1/sigma for the cutoff, else dimensionless)").lstrip("; ")
+    for var in ("fit_status", "point_status"):
         out[var] = out[var].fillna("").astype(str)
     for var in ("converged", "used"):
         out[var] = out[var].fillna(False).astype(bool)
@@ -453,7 +457,7 @@ def markdown_table(ds: xr.Dataset) -> str:
             res = lambda v: [f"{float(a):.2f} -> {float(b):.2f}" for a, b in  # noqa: E731
                              zip(one[f"residual_{v}_default"].values, one[f"residual_{v}"].values)]
             lines.append(f"| {name} | {float(e):g} | {float(one.best):.4g} | {float(one.error):.2g} | "
-                         f"{float(one.error_scaled):.2g} | {str(one.status.values)} | "
+                         f"{float(one.error_scaled):.2g} | {str(one.fit_status.values)} | "
                          f"{float(one.chi2_default):.4g} -> {float(one.chi2_best):.4g} | "
                          + " | ".join(res("mu")) + " | " + " | ".join(res("pe")) + " |")
     return "\n".join(lines)

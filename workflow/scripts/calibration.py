@@ -19,7 +19,7 @@ if rule == "calibration_fit":
              job["model_floor"])
     ds = scan(job["name"], load_grains(), job["eps"], accuracy, job["switches"], floor=job["model_floor"])
     for e, status, best, err in zip(ds.eps.values, ds.fit_status.values[0], ds.best.values[0], ds.error_scaled.values[0]):
-        log.info("eps %g: %s, best %.4g +- %.2g (scaled), chi2 %.4g at the reproduction value %.4g", e, status, best,
+        log.info("eps %g: %s, best %.4g +- %.2g (scaled), chi2 %.4g there, %.4g at the reproduction value", e, status, best,
                  err, float(ds.chi2_best.sel(eps=e)[0]), float(ds.chi2_default.sel(eps=e)[0]))
     log.info("%.0f CPU-s", ds.attrs["cpu_seconds"])
     write_dataset(ds, snakemake.output[0], config=job, history="snakemake rule calibration_fit",  # noqa: F821

@@ -27,6 +27,9 @@ grain-thinning GITT_MASTER_CURVE [--eps EPS] [--ratio X]
     Shear thinning below the Bagnold point, the simulated grains against GITT: y/x per phi at the grains' x
     (``granflow.analysis.grain_master_curve.thinning``), from the versioned DEM flow curves and a GITT
     master-curve file (e.g. ``results/analysis/master_curve/figMas85/<flow curve>.nc``), as Markdown.
+calibration-table [--write] [--doc docs/liquid_gas.md]
+    The calibration map of GITT against the grains (best value per parameter and eps, errors, chi^2, residuals
+    per regime) from the versioned calibration file; ``--write`` regenerates its block of docs/liquid_gas.md.
 figure SCENE [--config config.yaml ...] [--workflow-dir workflow]
     Redraw one scene's figure from existing results without Snakemake: the config files are merged
     and validated as Snakemake does (:func:`granflow.pipeline.workflow_config.load_config`) and the scene is
@@ -205,6 +208,17 @@ def _cmd_grain_thinning(args) -> int:
     return 0
 
 
+def _cmd_calibration_table(args) -> int:
+    from .doc_blocks import write_block
+    from .studies.calibration import TABLE_MARKERS, load, markdown_table
+
+    text = markdown_table(load())
+    if args.write:
+        write_block(args.doc, TABLE_MARKERS, text)
+    print(text)
+    return 0
+
+
 def _add_point_arguments(parser: argparse.ArgumentParser, models: str) -> None:
     """MODEL, --phi and one of --eps / --d: the arguments of a one-point subcommand."""
     parser.add_argument("model", help=models)
@@ -301,6 +315,11 @@ def build_parser() -> argparse.ArgumentParser:
     gt.add_argument("--eps", type=float, help="restitution of the grains (default: the GITT file's)")
     gt.add_argument("--ratio", type=float, default=0.3, help="nominal Pe/Pe_max of the grains' state (default 0.3)")
     gt.set_defaults(func=_cmd_grain_thinning)
+
+    cb = sub.add_parser("calibration-table", help="the calibration map of GITT, from the versioned calibration file")
+    cb.add_argument("--write", action="store_true", help="rewrite the generated block of --doc")
+    cb.add_argument("--doc", default="docs/liquid_gas.md", help="Markdown file with the calibration-table markers")
+    cb.set_defaults(func=_cmd_calibration_table)
     return parser
 
 

@@ -27,6 +27,10 @@ interpolated minimum measures the interpolation error.  Residuals per regime (ga
 :data:`granflow.dem.comparison.REGIMES`) are the RMS of ``ln(q_model / q_DEM)`` (:func:`granflow.dem.comparison.model_distance`),
 at the best value and at the reproduction value.
 
+One module of about 470 lines on purpose: the scan, the fit, the dataset they fill and the loader of the versioned file
+are one contract (tests/studies/test_calibration.py checks it as one); splitting it would put the variable names of
+the file in two places.
+
 All quantities are dimensionless except the cutoff (1/sigma).  Nothing here changes the reproduction: the
 calibrated settings live only in the calibration dataset and the claims rows labelled with them (docs/liquid_gas.md §4.5).
 """

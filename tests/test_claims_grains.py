@@ -79,3 +79,13 @@ def test_master_curve_statements_are_judged_on_the_simulated_flow_curves():
     bad = judge_with_grains(_table(keys), _reference(MAX_040), {"grain_master": {0.85: grain_master_curve(0.85, flow=off)}})
     assert bad["dem_result"].values.tolist()[0] == "FAIL"
     assert judge_with_grains(_table(keys), _reference(MAX_040), {})["dem_result"].values.tolist() == ["-", "-"]
+
+
+def test_a_flat_top_across_the_window_edge_gives_no_verdict():
+    """mu within its errors (0.001) from phi = 0.4 to 0.5: the maximum can be inside 0.40 +- 0.05 or above it.
+    A sharp top at 0.5 fails; a sharp top at 0.4 (MAX_040) holds."""
+    flat = [0.35, 0.34, 0.33, 0.34, 0.3470, 0.3475, 0.3472, 0.333, 0.305]
+    sharp = [0.35, 0.34, 0.33, 0.34, 0.342, 0.345, 0.350, 0.333, 0.305]
+    results = [str(judge_with_grains(_table(["gitt_mu_max_085"]), _reference(mu), {})["dem_result"].values[0])
+               for mu in (flat, sharp, MAX_040)]
+    assert results == ["-", "FAIL", "PASS"]

@@ -39,23 +39,48 @@ def _extrema(ref, eps):
     return None if one is None or one.sizes["phi"] < 3 else extrema(one)
 
 
+def _top_set(one: xr.Dataset, phi_top: float) -> tuple[float, float]:
+    """The phi range around the interior maximum at ``phi_top`` over which mu stays within two combined errors of
+    the highest state there: where the maximum can be, given the errors (a flat top is located no better)."""
+    phi, mu, err = one.phi.values, one.mu.values, one.mu_err.values
+    near = int(np.argmin(np.abs(phi - phi_top)))
+    left, right = max(near - 1, 0), min(near + 2, phi.size)
+    top = left + int(np.argmax(mu[left:right]))                        # the highest grid state at the maximum
+    lo = hi = top
+    while lo > 0 and mu[top] - mu[lo - 1] <= 2.0 * np.hypot(err[top], err[lo - 1]):
+        lo -= 1
+    while hi < phi.size - 1 and mu[top] - mu[hi + 1] <= 2.0 * np.hypot(err[top], err[hi + 1]):
+        hi += 1
+    return float(phi[lo]), float(phi[hi])
+
+
 def _maximum_near_040(eps_values):
-    """Interior significant maximum within 0.05 of phi = 0.40, and mu falls above it, at every eps."""
+    """Interior significant maximum within 0.05 of phi = 0.40, and mu falls above it, at every eps.
+
+    Where the maximum is, is read from the top set (:func:`_top_set`): inside 0.35-0.45 it holds, outside it
+    fails, and a top set that straddles an edge of the window gives no verdict."""
     def check(ref, row, models):
-        parts, ok, first = [], True, np.nan
+        parts, verdicts, first = [], [], np.nan
         for eps in eps_values:
             found, one = _extrema(ref, eps), _eps(ref, eps)
             if found is None:
                 return _NOT_JUDGED
             top = found["maximum"]
             last = one.isel(phi=-1)
+            lo, hi = _top_set(one, top["phi"])
             falls = bool(top["interior"] and (top["mu"] - float(last.mu)) > 2.0 * float(last.mu_err))
-            near = bool(top["interior"] and top["significant"] and abs(top["phi"] - 0.40) <= 0.05)
-            ok &= near and falls
+            shape = bool(top["interior"] and top["significant"] and falls)
+            if not shape or hi < 0.35 - 1e-9 or lo > 0.45 + 1e-9:
+                verdicts.append(False)
+            else:
+                verdicts.append(True if (lo >= 0.35 - 1e-9 and hi <= 0.45 + 1e-9) else "-")
             first = top["phi"] if np.isnan(first) else first
             parts.append(f"eps={eps:g}: maximum mu {top['mu']:.4f} at phi {top['phi']:.3f} (interior {top['interior']}, "
-                         f"{top['margin']:.1f} errors), mu {float(last.mu):.4f} at phi {float(last.phi):g}")
-        return first, bool(ok), "; ".join(parts)
+                         f"{top['margin']:.1f} errors; within 2 errors of it from phi {lo:g} to {hi:g}), "
+                         f"mu {float(last.mu):.4f} at phi {float(last.phi):g}")
+        ok = False if False in verdicts else ("-" if "-" in verdicts else True)
+        text = "; ".join(parts) + ("; no verdict: the top of mu(phi) straddles an edge of 0.40 +- 0.05" if ok == "-" else "")
+        return first, ok, text
     return check
 
 

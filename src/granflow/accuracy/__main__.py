@@ -83,7 +83,7 @@ def main(argv=None) -> None:
 
 
 def _tables(args) -> None:
-    """The presets summary (:mod:`.tables`) and the one-knob summary (:mod:`.knob_tables`): rebuilt from the
+    """The presets summary (:mod:`granflow.accuracy.tables`) and the one-knob summary (:mod:`.knob_tables`): rebuilt from the
     result files of ``--from`` where they are there, then their blocks written (``--write``) or printed."""
     from importlib import resources
     from pathlib import Path

@@ -6,7 +6,7 @@ for every knob of the ``accuracy:`` section of ``config.yaml`` and every value i
 reference, the largest relative errors of mu, P and Pe_max over the hard points, the largest error of mu
 at each hard phi (over eps and both regimes: where a knob matters), the wall time of the 24 evaluations
 and the peak memory.  :func:`build` makes it from the study; ``python -m granflow.accuracy tables --from
-results/accuracy --write`` saves it (with the presets summary of :mod:`.tables`) and rewrites the blocks;
+results/accuracy --write`` saves it (with the presets summary of :mod:`granflow.accuracy.tables`) and rewrites the blocks;
 ``python -m granflow.accuracy tables --write`` rewrites them from the versioned files (never edited by hand).
 ``tests/test_accuracy_tables.py`` checks that the block is current.
 

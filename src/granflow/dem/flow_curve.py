@@ -24,6 +24,7 @@ import xarray as xr
 
 from .driving import LangevinDriving, langevin_driving, driven_shear_rate
 from .steady_state import resummarise
+from .study import DAMPING_COLLISIONS
 
 __all__ = ["DrivenSettings", "driven_state", "driven_protocol", "flow_curve_dataset", "FLOW_VARIABLES"]
 
@@ -52,7 +53,7 @@ class DrivenSettings:
         Bagnold states.
     """
 
-    damping_collisions: float = 200.0
+    damping_collisions: float = DAMPING_COLLISIONS
     transient_collisions: float = 40.0
     sample_collisions: float = 200.0
     chunks: int = 200

@@ -82,12 +82,12 @@ def test_bagnold_values_name_the_state_a_driven_run_is_built_from(tmp_path):
 
 
 def test_log_interpolation_is_a_local_power_law():
-    from granflow.dem.flow_curve import _interpolate_log
+    from granflow.dem.flow_curve import interpolate_log
 
     xs, ys = np.array([0.3, 0.5, 1.0]), 2.0 * np.array([0.3, 0.5, 1.0]) ** 1.5
-    assert _interpolate_log(0.4, xs, ys) == pytest.approx(2.0 * 0.4**1.5)          # exact for a power law
-    assert _interpolate_log(0.29, xs, ys) == pytest.approx(2.0 * 0.29**1.5)        # within 10 % beyond the end
-    assert np.isnan(_interpolate_log(0.2, xs, ys)) and np.isnan(_interpolate_log(0.4, xs[:1], ys[:1]))
+    assert interpolate_log(0.4, xs, ys) == pytest.approx(2.0 * 0.4**1.5)          # exact for a power law
+    assert interpolate_log(0.29, xs, ys) == pytest.approx(2.0 * 0.29**1.5)        # within 10 % beyond the end
+    assert np.isnan(interpolate_log(0.2, xs, ys)) and np.isnan(interpolate_log(0.4, xs[:1], ys[:1]))
 
 
 def test_drag_fit_recovers_a_one_over_c_bias():

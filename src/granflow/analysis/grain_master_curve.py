@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from ..dem.flow_curve import interpolate_log
 from ..dem.reference import load_flow
 from .master_curve import master_curve_dataset
 
@@ -80,15 +81,6 @@ def grain_master_curve(eps: float, threshold: float = 0.05, flow: xr.Dataset | N
     return out
 
 
-def _loglog_at(x: np.ndarray, y: np.ndarray, at: float) -> float:
-    """``y(at)`` interpolated linearly in (ln x, ln y) on the finite points of one curve (NaN outside them)."""
-    ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
-    if ok.sum() < 2 or not (x[ok].min() <= at <= x[ok].max()):
-        return float("nan")
-    order = np.argsort(x[ok])
-    return float(np.exp(np.interp(np.log(at), np.log(x[ok][order]), np.log(y[ok][order]))))
-
-
 def thinning(grains: xr.Dataset, gitt: xr.Dataset, ratio: float = 0.3) -> xr.Dataset:
     """Shear thinning of the grains against GITT's below the Bagnold point: ``y/x`` at the same ``x``.
 
@@ -114,7 +106,7 @@ def thinning(grains: xr.Dataset, gitt: xr.Dataset, ratio: float = 0.3) -> xr.Dat
         row["x"].append(x)
         row["y_over_x"].append(y / x)
         row["y_over_x_err"].append(y_err / x)
-        row["y_over_x_gitt"].append(_loglog_at(g["x"].values, g["y"].values, x) / x)
+        row["y_over_x_gitt"].append(interpolate_log(x, g["x"].values, g["y"].values, reach=1.0) / x)
     attrs = {"x": ("x = Pe/Pe_max of the grains' state", "1"), "y_over_x": ("y/x of the grains", "1"),
              "y_over_x_err": ("standard error of y/x of the grains", "1"),
              "y_over_x_gitt": ("y/x of GITT at the grains' x (log-log interpolation)", "1")}

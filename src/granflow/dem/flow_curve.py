@@ -26,7 +26,7 @@ from .driving import LangevinDriving, langevin_driving, driven_shear_rate
 from .steady_state import resummarise
 from .study import DAMPING_COLLISIONS
 
-__all__ = ["DrivenSettings", "driven_state", "driven_protocol", "flow_curve_dataset", "FLOW_VARIABLES"]
+__all__ = ["DrivenSettings", "driven_state", "driven_protocol", "flow_curve_dataset", "interpolate_log", "FLOW_VARIABLES"]
 
 #: state variables of a flow curve (each with its ``_err``), as in the GITT flow curves where they exist.
 FLOW_VARIABLES = ("pe", "mu", "tau", "pressure", "power_fluidisation", "temperature", "tau_kinetic",
@@ -147,7 +147,7 @@ def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> x
     return out
 
 
-def _interpolate_log(x, xs, ys, reach: float = 1.1):
+def interpolate_log(x, xs, ys, reach: float = 1.1):
     """``ln y`` linear in ``ln x`` through the points ``(xs, ys)`` (a local power law), extended from the end
     segments to a factor ``reach`` beyond the ends; NaN farther out or with fewer than two positive points."""
     xs, ys = np.asarray(xs, float), np.asarray(ys, float)
@@ -206,8 +206,8 @@ def driving_check(curves: Sequence[xr.Dataset], checks: Sequence[xr.Dataset], no
             curve = by_eps[e].sel(phi=p)
             for idx in np.ndindex(len(ratios), len(damping)):
                 x = out["ratio_measured"][(a, b, *idx)]
-                out["mu_nominal"][(a, b, *idx)] = _interpolate_log(x, curve["ratio_measured"], curve["mu"])
-                out["mu_nominal_err"][(a, b, *idx)] = _interpolate_log(x, curve["ratio_measured"], curve["mu_err"])
+                out["mu_nominal"][(a, b, *idx)] = interpolate_log(x, curve["ratio_measured"], curve["mu"])
+                out["mu_nominal_err"][(a, b, *idx)] = interpolate_log(x, curve["ratio_measured"], curve["mu_err"])
     diff = out["mu"] - out["mu_nominal"]
     diff[..., k0] = 0.0
     combined = np.hypot(out["mu_err"], out["mu_nominal_err"])

@@ -24,7 +24,7 @@ stress), in the reductions the models use (docs/dem.md):
 Errors are standard errors from block averages of the chunk means over the steady part. mu, tau and P are
 averaged block by block; the three power balances are ratios of energies summed over the blocks
 (:func:`~granflow.dem.sampling.ratio_of_sums`, jackknife errors): with a random driving the power input of a
-block fluctuates by up to 20 % at eps = 0.99, and the mean of block ratios would be biased by about the
+block fluctuates by about 20 % at eps = 0.99, and the mean of block ratios would be biased by about the
 square of that (docs/dem.md §13).
 """
 

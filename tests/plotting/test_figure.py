@@ -74,3 +74,20 @@ def test_load_config_fills_the_schema_defaults():
     config = load_config([REPO / "config.yaml"], REPO / "workflow")
     assert config["scenes"]["figMuS1"]["transitions"] is False  # default from the schema
     assert config["scenes"]["figMuS2"]["draw"] == "gas.curves"
+
+
+def test_save_figure_solves_the_layout_once_and_keeps_it_for_every_format(tmp_path, monkeypatch):
+    """The second format reuses the first save's axes positions; the figure keeps its layout engine."""
+    from granflow.plotting.base import new_figure, save_figure
+
+    fig = new_figure()
+    ax = fig.add_subplot()
+    ax.set_xlabel("a long label that the constrained layout must make room for")
+    engine = fig.get_layout_engine()
+    solved = []
+    monkeypatch.setattr(type(engine), "execute", lambda self, f: solved.append(f) or None)
+    paths = [tmp_path / "f.png", tmp_path / "f.pdf", tmp_path / "f.svg"]
+    save_figure(fig, paths)
+    assert all(p.stat().st_size > 0 for p in paths)
+    assert solved == [fig]
+    assert fig.get_layout_engine() is engine

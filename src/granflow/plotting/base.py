@@ -92,10 +92,20 @@ def new_figure(figsize=(6.4, 4.6)) -> Figure:
 
 
 def save_figure(fig: Figure, paths) -> None:
-    """Save ``fig`` to every path (format from the suffix)."""
-    for path in paths:
-        Path(path).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=150)
+    """Save ``fig`` to every path (format from the suffix).
+
+    The constrained layout is solved once, in the first save, and then frozen: the later formats reuse the
+    axes positions (figure coordinates, independent of the format) instead of solving the layout again,
+    which was about 40 % of a PDF save of a many-panel figure (benchmarks/figure_saves.py).
+    """
+    engine = fig.get_layout_engine()
+    try:
+        for path in paths:
+            Path(path).parent.mkdir(parents=True, exist_ok=True)
+            fig.savefig(path, dpi=150)
+            fig.set_layout_engine("none")
+    finally:
+        fig.set_layout_engine(engine)
 
 
 def axis_label(attrs: Mapping, fallback: str = "") -> str:

@@ -48,7 +48,7 @@ gitt:
   # Knob overrides of the pipeline `preset` (top of this file) for every GITT scene, e.g.
   # {points_per_block: 512}; a scene may override knobs or name another preset in its own `accuracy:`.
   # {sound_fit_step: null} falls back to the backward stencils, which leave the dilute gas unresolved
-  # (phi < 0.05: kernel stress 21 % low at phi = 0.01; docs/numerics.md §1.5, §4.1).
+  # (phi < 0.05; what they move there: docs/numerics.md §1.5, §4.1).
   accuracy: {}
   switches:                  # the reproduction defaults (granflow.gitt.switches.CHOICES, default first)
     coefficients: fixed

@@ -99,8 +99,8 @@ Presets:
 
 Scene grid densities are not accuracy-tested (their cost is linear in the number of points,
 ``benchmarks/scaling.py``): ``standard`` halves the config.yaml grids, ``reference`` doubles them.  The
-gas minima of mu(phi) are located by Brent to ~3e-8 from any scan of >= 40 points at no extra cost
-(``gas_scan_study``), so ``n_scan`` only needs to be dense enough not to miss a shallow minimum.
+gas minima of mu(phi) are located by Brent from any scan of >= 40 points at no extra cost (``gas_scan_study``,
+measured in docs/numerics.md §4), so ``n_scan`` only needs to be dense enough not to miss a shallow minimum.
 """
 
 from __future__ import annotations

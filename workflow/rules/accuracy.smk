@@ -1,5 +1,6 @@
 # The accuracy study (docs/numerics.md §4): what each numerical knob buys and what it costs.
-# Not part of `rule all` (about 20 min on 2 cores): build it with `snakemake -j2 accuracy`.
+# Not part of `rule all` (tens of minutes on 2 cores; the tables of docs/numerics.md §4 name their runs and
+# times): build it with `snakemake -j2 accuracy`.
 
 ACCURACY = config.get("accuracy", {})
 ACCURACY_PARTS = ACCURACY.get("parts", {"time_grid": ["points_per_block", "grid_m", "q_cutoff", "pe_max_rtol"],
@@ -19,7 +20,8 @@ rule accuracy:
 
 
 rule accuracy_reference:
-    """The reference setting (accuracy.reference) at the hard points (accuracy.phi x accuracy.eps; Bagnold and low Pe)."""
+    """The reference setting (accuracy.reference) at the hard points (accuracy.phi x accuracy.eps; Bagnold and low Pe):
+    what every error of the study is measured against (the measured tables: docs/numerics.md §4)."""
     output:
         "results/accuracy/reference.nc",
     params:

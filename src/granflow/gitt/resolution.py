@@ -35,8 +35,7 @@ nu_q)`` (the cutoff sound mode, ~40; in the dense liquid the collisional damping
 and is cut to 5e-4 at 0.58, 3e-4 at 0.63.  ``first_step_fraction = None`` keeps the preset's ``h0``.
 
 **Wavenumber grid.**  The grid error of mu is ~1e-4 at phi = 0.3 (5e-3 in the kernel-only dilute gas, docs/numerics.md §4.1) and grows steeply through the dense
-liquid into the sheared glass (Delta q = 0.4 against 0.2 in the accuracy study: 1.7e-3 at phi = 0.4, 1.1e-3
-at 0.55, 3.2 % at 0.58): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
+liquid into the sheared glass (Delta q = 0.4 against 0.2 in the accuracy study, docs/numerics.md §4): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
 correlators depend on the distance to it.  From ``fine_grid_phi`` on, a solve uses the grid refined
 twice at the same cutoff, ``(2M, Delta q / 2)``; ``fine_grid_phi = None`` keeps the preset's grid.
 """

@@ -39,8 +39,8 @@ transitions:
 # scene (a scene may override them under its own `gitt:`; its datasets are then named apart) and are
 # recorded in the dataset attributes. Keyword names are those of granflow.evaluate("gitt", ...).
 gitt:
-  # 10 phi per job: a job costs ~2.5 s of start-up (imports, I/O) against ~0.5 s per Bagnold point, and a
-  # longer slab is a longer continuation chain (fewer solves); 5 gave 100 jobs, 10 gives 90
+  # 10 phi per job: a job's start-up (imports, I/O) is long against one Bagnold point (README "Timings"),
+  # and a longer slab is a longer continuation chain (fewer solves) in fewer jobs
   slab_size: 10
   # dask scheduler inside a job: synchronous (snakemake -j2 already fills both cores), threads,
   # processes, or distributed (joins DASK_SCHEDULER_ADDRESS). Changing it reruns nothing.

@@ -25,8 +25,8 @@ within a strain of order one, so the error goes as N^-2; from ``fine_grid_phi`` 
 a bound on the cost in the dilute gas.  With the backward stencils the rule held there too: the kernel
 stress is carried by the cutoff modes (its weight ``k^4 S'(k)^2`` grows with k), and at phi = 0.01
 (Q = 445) its error was about ``0.1 Q/N``, so the bound left the gas unresolved.  The stencil fitted to
-the free sound (:mod:`granflow.mct.stencils`, knob ``sound_fit_step``) removes that error: the same solve
-is within 0.35 % from N = 256 on (``benchmarks/resolution_scan.py sound-fit-step``, docs/numerics.md §1.5, §4.1).
+the free sound (:mod:`granflow.mct.stencils`, knob ``sound_fit_step``) removes that error (measured with
+``benchmarks/resolution_scan.py sound-fit-step``: docs/numerics.md §1.5, §4.1).
 ``points_per_quality = None`` keeps ``N = points_per_block`` everywhere.
 
 **First step.**  The first block must resolve the fastest rate of the equation, ``r = max_q max(Omega_q,

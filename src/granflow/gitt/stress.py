@@ -60,9 +60,8 @@ def _squared_at_advected(q, dq, phi_t, factor, advected: bool, square_first: boo
     at t > 2.5 on the standard grid, while the modes live to t ~ 2/nu ~ 20 at phi = 0.01).  The
     interpolated Phi then loses amplitude between the nodes and its square falls below the mean
     ``exp(-nu t)/2`` of the continuum; the interpolated square keeps that mean.  Where Phi is smooth in k
-    both are the same to O(dq^2).  Measured on the kernel-only Bagnold point at phi = 0.01, eps = 0.99
-    against Delta q = 0.05 (``benchmarks/resolution_scan.py dilute-grid``): with Phi interpolated 22 % low
-    on Delta q = 0.4, 5.4 % on 0.2, 0.97 % on 0.1; with Phi^2 interpolated +0.53 %, +0.13 %, +0.026 %.
+    both are the same to O(dq^2).  What each interpolation gives on the gas points against Delta q = 0.05
+    (``benchmarks/resolution_scan.py dilute-grid``): docs/numerics.md §4.1, "The wavenumber grid in the dilute gas".
 
     The midpoint grid ``q_i = (i + 1/2) dq`` covers ``[0, M dq]``: the last point stands for the last
     cell, so ``Phi^2`` keeps its value at ``q_max`` up to the cutoff ``M dq`` and is zero only once

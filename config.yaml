@@ -3,9 +3,9 @@
 # workflow/schemas/config.schema.yaml, which documents every key and fills defaults.
 
 # Accuracy preset of the whole pipeline (the one table is granflow.presets.PRESETS: draft ~5 %,
-# standard ~1 %, precise ~0.1 %, reference; errors and times in README "Accuracy presets"). The API
-# and the command line default to the same preset. It sets the GITT numerics and the phi scan of the
-# gas transitions; the written scene grids change only where a scene names a preset itself.
+# standard ~1 %, precise ~0.1 %, reference; measured errors in README "Accuracy presets", times in README
+# "Timings"). The API and the command line default to the same preset. It sets the GITT numerics and the
+# phi scan of the gas transitions; the written scene grids change only where a scene names a preset itself.
 preset: standard
 
 # Gas-model datasets results/kinetic/<model>.nc: dims (convention, variant, eps, phi).

@@ -3,9 +3,9 @@
 # workflow/schemas/config.schema.yaml, which documents every key and fills defaults.
 
 # Accuracy preset of the whole pipeline (the one table is granflow.presets.PRESETS: draft ~5 %,
-# standard ~1 %, precise ~0.1 %, reference; errors and times in README "Accuracy presets"). The API
-# and the command line default to the same preset. It sets the GITT numerics and the phi scan of the
-# gas transitions; the written scene grids change only where a scene names a preset itself.
+# standard ~1 %, precise ~0.1 %, reference; measured errors in README "Accuracy presets", times in README
+# "Timings"). The API and the command line default to the same preset. It sets the GITT numerics and the
+# phi scan of the gas transitions; the written scene grids change only where a scene names a preset itself.
 preset: standard
 
 # Gas-model datasets results/kinetic/<model>.nc: dims (convention, variant, eps, phi).
@@ -39,8 +39,8 @@ transitions:
 # scene (a scene may override them under its own `gitt:`; its datasets are then named apart) and are
 # recorded in the dataset attributes. Keyword names are those of granflow.evaluate("gitt", ...).
 gitt:
-  # 10 phi per job: a job costs ~2.5 s of start-up (imports, I/O) against ~0.5 s per Bagnold point, and a
-  # longer slab is a longer continuation chain (fewer solves); 5 gave 100 jobs, 10 gives 90
+  # 10 phi per job: a job's start-up (imports, I/O) is long against one Bagnold point (README "Timings"),
+  # and a longer slab is a longer continuation chain (fewer solves) in fewer jobs
   slab_size: 10
   # dask scheduler inside a job: synchronous (snakemake -j2 already fills both cores), threads,
   # processes, or distributed (joins DASK_SCHEDULER_ADDRESS). Changing it reruns nothing.
@@ -48,7 +48,7 @@ gitt:
   # Knob overrides of the pipeline `preset` (top of this file) for every GITT scene, e.g.
   # {points_per_block: 512}; a scene may override knobs or name another preset in its own `accuracy:`.
   # {sound_fit_step: null} falls back to the backward stencils, which leave the dilute gas unresolved
-  # (phi < 0.05: kernel stress 21 % low at phi = 0.01; docs/numerics.md §1.5, §4.1).
+  # (phi < 0.05; what they move there: docs/numerics.md §1.5, §4.1).
   accuracy: {}
   switches:                  # the reproduction defaults (granflow.gitt.switches.CHOICES, default first)
     coefficients: fixed

@@ -25,8 +25,8 @@ within a strain of order one, so the error goes as N^-2; from ``fine_grid_phi`` 
 a bound on the cost in the dilute gas.  With the backward stencils the rule held there too: the kernel
 stress is carried by the cutoff modes (its weight ``k^4 S'(k)^2`` grows with k), and at phi = 0.01
 (Q = 445) its error was about ``0.1 Q/N``, so the bound left the gas unresolved.  The stencil fitted to
-the free sound (:mod:`granflow.mct.stencils`, knob ``sound_fit_step``) removes that error: the same solve
-is within 0.35 % from N = 256 on (``benchmarks/resolution_scan.py sound-fit-step``, docs/numerics.md §1.5, §4.1).
+the free sound (:mod:`granflow.mct.stencils`, knob ``sound_fit_step``) removes that error (measured with
+``benchmarks/resolution_scan.py sound-fit-step``: docs/numerics.md §1.5, §4.1).
 ``points_per_quality = None`` keeps ``N = points_per_block`` everywhere.
 
 **First step.**  The first block must resolve the fastest rate of the equation, ``r = max_q max(Omega_q,
@@ -35,8 +35,7 @@ nu_q)`` (the cutoff sound mode, ~40; in the dense liquid the collisional damping
 and is cut to 5e-4 at 0.58, 3e-4 at 0.63.  ``first_step_fraction = None`` keeps the preset's ``h0``.
 
 **Wavenumber grid.**  The grid error of mu is ~1e-4 at phi = 0.3 (5e-3 in the kernel-only dilute gas, docs/numerics.md §4.1) and grows steeply through the dense
-liquid into the sheared glass (Delta q = 0.4 against 0.2 in the accuracy study: 1.7e-3 at phi = 0.4, 1.1e-3
-at 0.55, 3.2 % at 0.58): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
+liquid into the sheared glass (Delta q = 0.4 against 0.2 in the accuracy study, docs/numerics.md §4): the glass transition of the discretised kernel moves with Delta q, and above it the sheared
 correlators depend on the distance to it.  From ``fine_grid_phi`` on, a solve uses the grid refined
 twice at the same cutoff, ``(2M, Delta q / 2)``; ``fine_grid_phi = None`` keeps the preset's grid.
 """

@@ -39,9 +39,11 @@ transitions:
 # scene (a scene may override them under its own `gitt:`; its datasets are then named apart) and are
 # recorded in the dataset attributes. Keyword names are those of granflow.evaluate("gitt", ...).
 gitt:
-  # 10 phi per job: a job's start-up (imports, I/O) is long against one Bagnold point (README "Timings"),
-  # and a longer slab is a longer continuation chain (fewer solves) in fewer jobs
-  slab_size: 10
+  # at most 25 phi per job: a job's start-up (imports, I/O, about 2 s) is as long as several Bagnold points
+  # (README "Timings"), and a longer slab is a longer continuation chain (fewer solves). On a laptop every
+  # dataset of `all` is then one job (its 15 datasets keep two cores busy); on a cluster a smaller value
+  # spreads a dataset over more jobs (slabs are balanced: their sizes differ by one at most)
+  slab_size: 25
   # dask scheduler inside a job: synchronous (snakemake -j2 already fills both cores), threads,
   # processes, or distributed (joins DASK_SCHEDULER_ADDRESS). Changing it reruns nothing.
   scheduler: synchronous

@@ -48,3 +48,30 @@ def test_the_plan_derives_the_jobs_from_one_scene_build():
     assert plan.gas_models == ["dilute_elastic", "sheared_enskog", "maxwell", "bgk"]
     assert "results/kinetic/sheared_enskog.nc" == plan.claims_inputs["sheared_enskog"]
     assert plan.model_eps("sheared_enskog").tolist() == sorted(set(plan.model_eps("sheared_enskog").tolist()))
+
+
+def _dataset(n_phi, slab_size):
+    from granflow.pipeline.gitt_jobs import GittDataset
+
+    return GittDataset(stem="bagnold/full_eps0.85", run="bagnold", effect="full", eps=0.85, pe=(), correlators=False,
+                       accuracy={}, switches={}, phi=tuple(0.01 * (i + 1) for i in range(n_phi)), slab_size=slab_size)
+
+
+@pytest.mark.parametrize("n_phi, slab_size, sizes", [(21, 10, [7, 7, 7]), (25, 10, [8, 8, 9]), (15, 10, [7, 8]),
+                                                     (10, 10, [10]), (3, 25, [3]), (11, 5, [3, 4, 4])])
+def test_slabs_are_the_fewest_of_at_most_slab_size_and_balanced(n_phi, slab_size, sizes):
+    d = _dataset(n_phi, slab_size)
+    slabs = d.slab_phi()
+    assert [len(s) for s in slabs] == sizes
+    assert [p for s in slabs for p in s] == list(d.phi)  # in order, each phi once
+
+
+def test_a_dataset_of_one_slab_is_its_own_job_and_several_slabs_are_assembled():
+    one, three = _dataset(10, 10), _dataset(21, 10)
+    assert not one.assembled and one.slab_paths() == [] and one.job_paths() == [one.path]
+    assert one.jobs() == {one.path: one.settings()} and "slab" not in one.settings() and "slabs" not in one.settings()
+    assert three.assembled and three.job_paths() == three.slab_paths() and len(three.slab_paths()) == 3
+    jobs = three.jobs()
+    assert [j["slab"] for j in jobs.values()] == [0, 1, 2]
+    assert [p for j in jobs.values() for p in j["phi"]] == list(three.phi)
+    assert three.settings()["slabs"] == three.slab_paths() and three.path not in jobs

@@ -26,16 +26,21 @@ def config():
     return yaml.safe_load((REPO / "config.yaml").read_text())
 
 
-def _slabs(config, stem):
-    return len(Plan(config).gitt_datasets[stem].slab_paths())
+def _jobs(config, stem):
+    return len(Plan(config).gitt_datasets[stem].job_paths())
+
+
+def _assembled(config, *stems):
+    return sum(Plan(config).gitt_datasets[s].assembled for s in stems)
 
 
 def test_figMas99_runs_only_its_flow_curves_analysis_and_figure(tmp_path, config):
     result = run_snakemake(tmp_path, "-n", "results/figures/figMas99.png")
     assert result.returncode == 0, result.stderr + result.stdout
     stem = "flow_curve/full_eps0.99_x0.0001-1n11"
-    assert job_counts(result.stdout) == {"gitt_flow_curve_full": _slabs(config, stem), "gitt_assemble": 1,
-                                         "master_curve": 1, "figure_figMas99": 1}
+    counts = job_counts(result.stdout)
+    assert counts.pop("gitt_assemble", 0) == _assembled(config, stem)
+    assert counts == {"gitt_flow_curve_full": _jobs(config, stem), "master_curve": 1, "figure_figMas99": 1}
     assert "results/analysis/master_curve/figMas99/full_eps0.99_x0.0001-1n11.nc" in result.stdout
     assert "eps0.85" not in result.stdout and "kinetic" not in result.stdout
 
@@ -48,25 +53,30 @@ def test_figMas85_and_toy_fit_share_the_flow_curves(tmp_path, config):
     wanted = set(load_scenes(config)["figMas85"].phi) | set(load_scenes(config)["toy_model_fit"].phi)
     assert set(ds.phi) == wanted
     # flow curves at 0.85 + the figPhi correlators (relaxation rate) for the fit
-    assert counts == {"gitt_flow_curve_full": len(ds.slab_paths()),
-                      "gitt_fixed_pe_full": _slabs(config, "fixed_pe/full_eps0.85_pe2e-07_corr"),
-                      "gitt_assemble": 2, "master_curve": 1, "toy_model_fit": 1,
+    fixed = "fixed_pe/full_eps0.85_pe2e-07_corr"
+    assembled = _assembled(config, "flow_curve/full_eps0.85_x0.0001-1n11", fixed)
+    assert counts.pop("gitt_assemble", 0) == assembled
+    assert counts == {"gitt_flow_curve_full": len(ds.job_paths()), "gitt_fixed_pe_full": _jobs(config, fixed),
+                      "master_curve": 1, "toy_model_fit": 1,
                       "figure_figMas85": 1, "figure_toy_model_fit": 1}
 
 
 def test_recap_and_regime_map_job_lists(tmp_path, config):
     # both read the liquid-gas transitions, computed from every Bagnold dataset of the full equations
     liquid_gas = Plan(config).liquid_gas_inputs
-    bagnold_jobs = sum(_slabs(config, stem) for stem in liquid_gas)
+    bagnold_jobs = sum(_jobs(config, stem) for stem in liquid_gas)
+    assembled = _assembled(config, *liquid_gas)
     result = run_snakemake(tmp_path, "-n", "results/figures/figRecap.png")
     assert result.returncode == 0, result.stderr + result.stdout
     counts = job_counts(result.stdout)
+    assert counts.pop("gitt_assemble", 0) == assembled
     assert counts == {"kinetic_model": 2, "transitions": 1, "gitt_bagnold_full": bagnold_jobs,
-                      "gitt_assemble": len(liquid_gas), "liquid_gas_transition": 1, "figure_figRecap": 1}
+                      "liquid_gas_transition": 1, "figure_figRecap": 1}
     result = run_snakemake(tmp_path, "-n", "results/figures/regime_map.png")
     assert result.returncode == 0, result.stderr + result.stdout
     counts = job_counts(result.stdout)
-    assert counts == {"transitions": 1, "gitt_bagnold_full": bagnold_jobs, "gitt_assemble": len(liquid_gas),
+    assert counts.pop("gitt_assemble", 0) == assembled
+    assert counts == {"transitions": 1, "gitt_bagnold_full": bagnold_jobs,
                       "liquid_gas_transition": 1, "figure_regime_map": 1}  # no gas-model dataset
     assert {f"bagnold/full_eps{e:g}" for e in (0.7, 0.85, 0.95, 0.99)} <= set(liquid_gas)
 
@@ -78,7 +88,7 @@ def test_switch_settings_get_their_own_small_datasets(config):
                            ("switch_unadvected", {"stress_correlator": "unadvected"})):
         path = paths[f"setting_{name}"]
         d = ds[path.removeprefix("results/gitt/").removesuffix(".nc")]
-        assert d.phi == (0.3, 0.4, 0.5, 0.55) and len(d.slab_paths()) == 1
+        assert d.phi == (0.3, 0.4, 0.5, 0.55) and d.job_paths() == [path]
         assert all(d.switches[k] == v for k, v in switches.items())
     assert paths["bagnold_full_085"] == "results/gitt/bagnold/full_eps0.85.nc"  # the defaults: shared with figMu85
     # the switch figures draw the defaults beside the switched curve: their phi are in the default dataset

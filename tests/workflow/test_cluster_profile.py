@@ -27,10 +27,10 @@ def test_local_cluster_profile_runs_the_jobs_through_the_executor_plugin(tmp_pat
     assert "with external jobid" in result.stderr + result.stdout
     submitted = (tmp_path / "results/logs/cluster/submissions.log").read_text().splitlines()
     rules = sorted(line.split("--job-name=")[1].split()[0] for line in submitted)
-    assert rules == ["gitt_assemble", "gitt_bagnold_kernel"]
+    assert rules == ["gitt_bagnold_kernel"]  # two phi: one slab, written as the dataset by its job
     slab = next(line for line in submitted if "gitt_bagnold_kernel" in line)
     assert "--cpus-per-task=1" in slab and "--mem=2000M" in slab and "--time=" in slab
     with xr.open_dataset(tmp_path / target) as ds:
         assert ds.converged.values.all() and ds.phi.values.tolist() == [0.05, 0.2]
-    logs = list((tmp_path / "results/logs/gitt_bagnold_kernel").rglob("slab*.log"))
+    logs = list((tmp_path / "results/logs/gitt_bagnold_kernel").rglob("*.log"))
     assert logs and all(p.read_text().strip() for p in logs)

@@ -45,10 +45,10 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     # the calibration map: its figure from the versioned file, no fit (workflow/rules/calibration.smk)
     assert counts.pop("figure_calibration_map") == 1
     datasets = Plan(_config()).gitt_datasets
-    assert counts.pop("gitt_assemble") == len(datasets)
+    assert counts.pop("gitt_assemble", 0) == sum(d.assembled for d in datasets.values())
     for rule in [r for r in counts if r.startswith("gitt_")]:
         run_effect = rule.removeprefix("gitt_")
-        expected = sum(len(d.slab_paths()) for d in datasets.values() if f"{d.run}_{d.effect}" == run_effect)
+        expected = sum(len(d.job_paths()) for d in datasets.values() if f"{d.run}_{d.effect}" == run_effect)
         assert counts.pop(rule) == expected, rule
     assert counts == {f"figure_{name}": 1 for name in scenes}
     for figure in ("figLun1", "figLun2", "figPS1", "figPS2", "figMuS1", "figMuS2", "figMuMu3",
@@ -58,7 +58,7 @@ def test_dry_run_of_the_default_workflow(tmp_path):
                    "figRecap", "regime_map", "switch_pressure_sign", "switch_unadvected", "switch_both"):
         assert f"figure_{figure}" in counts, figure
     # phi slabs: several phi per job, never one job per point
-    assert all(len(d.phi) / len(d.slab_paths()) >= 3 for d in datasets.values())
+    assert all(len(d.phi) / len(d.job_paths()) >= 3 for d in datasets.values())
 
 
 def test_one_scene_runs_only_its_declared_jobs(tmp_path):
@@ -82,10 +82,12 @@ def test_figPeSto_runs_gitt_bagnold_full_and_kernel_only(tmp_path):
     assert result.returncode == 0, result.stderr + result.stdout
     counts = job_counts(result.stdout)
     datasets = Plan(_config()).gitt_datasets
-    slabs = {e: len(datasets[f"bagnold/{e}_eps0.99"].slab_paths()) for e in ("full", "kernel")}
+    stems = {e: f"bagnold/{e}_eps0.99" for e in ("full", "kernel")}
+    jobs = {e: len(datasets[s].job_paths()) for e, s in stems.items()}
     # the sheared Enskog dataset (viscosity, for the closed-form Enskog curve) is no GITT job
-    assert counts == {"gitt_bagnold_full": slabs["full"], "gitt_bagnold_kernel": slabs["kernel"],
-                      "gitt_assemble": 2, "kinetic_model": 1, "figure_figPeSto": 1}
+    assert counts.pop("gitt_assemble", 0) == sum(datasets[s].assembled for s in stems.values())
+    assert counts == {"gitt_bagnold_full": jobs["full"], "gitt_bagnold_kernel": jobs["kernel"],
+                      "kinetic_model": 1, "figure_figPeSto": 1}
     assert "enskog_eps" not in result.stdout and "fixed_pe" not in result.stdout
     for effect in ("full", "kernel"):
         assert f"results/gitt/bagnold/{effect}_eps0.99.nc" in result.stdout
@@ -94,7 +96,11 @@ def test_figPeSto_runs_gitt_bagnold_full_and_kernel_only(tmp_path):
 def test_bagnold_datasets_are_shared_between_scenes(tmp_path):
     result = run_snakemake(tmp_path, "-n", *(f"results/figures/{s}.png" for s in ("figMuSto", "figPeSto", "figPeMath")))
     assert result.returncode == 0, result.stderr + result.stdout
-    assert job_counts(result.stdout)["gitt_assemble"] == 2
+    counts = job_counts(result.stdout)
+    datasets = Plan(_config()).gitt_datasets
+    stems = ("bagnold/full_eps0.99", "bagnold/kernel_eps0.99")  # one dataset per effect, not one per scene
+    assert counts.pop("gitt_assemble", 0) == sum(datasets[s].assembled for s in stems)
+    assert counts["gitt_bagnold_full"] + counts["gitt_bagnold_kernel"] == sum(len(datasets[s].job_paths()) for s in stems)
 
 
 def test_schema_rejects_a_scene_without_a_known_draw_function(tmp_path):

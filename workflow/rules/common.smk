@@ -76,18 +76,30 @@ def transitions_settings():
 GITT_DATASETS = PLAN.gitt_datasets
 
 
-def gitt_slab_settings(stem, slab):
-    """Rule params of one slab: the dataset settings with the slab's phi values."""
-    return GITT_DATASETS[stem].settings(int(slab))
+#: {(run, effect): {target: rule params}}: every computing GITT job, by the file it writes without
+#: "results/gitt/" and ".nc" (a slab, or a dataset of one slab; GittDataset.jobs)
+GITT_JOBS = {}
+for _dataset in GITT_DATASETS.values():
+    for _path, _settings in _dataset.jobs().items():
+        GITT_JOBS.setdefault((_dataset.run, _dataset.effect), {})[_path.removeprefix("results/gitt/").removesuffix(".nc")] = _settings
+#: the datasets joined from several slabs by gitt_assemble
+GITT_ASSEMBLED = [stem for stem, d in GITT_DATASETS.items() if d.assembled]
 
 
 def gitt_dataset_settings(stem):
     return GITT_DATASETS[stem].settings()
 
 
-def _slab_params(run, effect):
+def _one_of(names):
+    """A wildcard constraint matching exactly one of ``names`` (or nothing)."""
+    import re
+
+    return "|".join(re.escape(n) for n in sorted(names)) or "no_job"
+
+
+def _job_params(run, effect):
     def params(wildcards):
-        return gitt_slab_settings(f"{run}/{effect}_{wildcards.tail}", wildcards.slab)
+        return GITT_JOBS[(run, effect)][wildcards.target]
 
     return params
 
@@ -96,7 +108,7 @@ def _slab_runtime(run, effect):
     """Minutes for a cluster job: ~2 s per Bagnold point, ~5 s per fixed-Pe point, with margin."""
 
     def runtime(wildcards):
-        job = gitt_slab_settings(f"{run}/{effect}_{wildcards.tail}", wildcards.slab)
+        job = GITT_JOBS[(run, effect)][wildcards.target]
         if run == "flow_curve":  # one Bagnold search and one solve per ratio
             per_point, n = 2.0 + 0.5 * len(job["ratios"]), 1
         else:

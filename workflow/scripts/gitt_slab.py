@@ -1,4 +1,5 @@
-"""Snakemake adapter: one phi slab of a GITT dataset (Bagnold or fixed-Pe grid) -> results/gitt/slabs/...
+"""Snakemake adapter: one phi slab of a GITT dataset (Bagnold, fixed-Pe or flow-curve grid) -> results/gitt/slabs/...,
+or the whole dataset results/gitt/<run>/<stem>.nc when it is one slab.
 
 The work is in :func:`main`, run only when this file is the main script: with ``gitt.scheduler:
 processes`` every spawned dask worker re-imports it (without the injected ``snakemake`` object).
@@ -50,8 +51,8 @@ def main(smk) -> None:
              dict(zip(*np.unique(ds["status"].values, return_counts=True))))
     if n_bad:
         log.warning("%d point(s) not converged (kept, flagged by converged/status)", n_bad)
-    write_dataset(ds, smk.output[0], config=job,
-                  history=f"snakemake rule {smk.rule}, slab {job['slab']} of {job['stem']}")
+    part = f"slab {job['slab']} of {job['stem']}" if "slab" in job else f"{job['stem']} in one job"
+    write_dataset(ds, smk.output[0], config=job, history=f"snakemake rule {smk.rule}, {part}")
     log.info("wrote %s", smk.output[0])
 
 

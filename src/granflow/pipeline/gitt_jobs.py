@@ -4,9 +4,9 @@ A GITT scene's ``gitt:`` entry becomes a :class:`GittRequest` (run, effects, Pe 
 ratios, and its settings: the pipeline preset with ``gitt.accuracy`` / ``gitt.switches`` and the scene's
 overrides, :func:`gitt_settings`).  The datasets ``results/gitt/<run>/<effect>_eps<eps>[...].nc`` are
 derived from the scenes (:func:`gitt_datasets`): one per (run, effect, eps, Pe values, correlators,
-settings), holding the union of the phi of every scene asking for it, computed in phi slabs of
-``gitt.slab_size`` values (one job each, :class:`GittDataset`).  The ``enskog`` effect of a Bagnold
-scene is closed form and is no dataset.
+settings), holding the union of the phi of every scene asking for it, computed in phi slabs of at most
+``gitt.slab_size`` values (one job each, :class:`GittDataset`; a dataset of one slab is written by its job
+directly).  The ``enskog`` effect of a Bagnold scene is closed form and is no dataset.
 """
 
 from __future__ import annotations
@@ -103,28 +103,49 @@ class GittDataset:
         return gitt_path(self.stem)
 
     def slab_phi(self) -> list[list[float]]:
-        """The phi values of each slab, in order."""
-        n = max(1, int(self.slab_size))
-        return [list(self.phi[i:i + n]) for i in range(0, len(self.phi), n)]
+        """The phi values of each slab, in order: the fewest slabs of at most ``slab_size`` values, their
+        sizes differing by one at most (no short tail slab of one or two points)."""
+        n = len(self.phi)
+        count = max(1, -(-n // max(1, int(self.slab_size))))
+        bounds = [i * n // count for i in range(count + 1)]
+        return [list(self.phi[a:b]) for a, b in zip(bounds, bounds[1:])]
+
+    @property
+    def assembled(self) -> bool:
+        """Whether the dataset is assembled from several slab files (rule ``gitt_assemble``); a dataset of one
+        slab is written by its job directly."""
+        return len(self.slab_phi()) > 1
 
     def slab_path(self, index: int) -> str:
         return gitt_slab_path(self.stem, index)
 
     def slab_paths(self) -> list[str]:
-        return [self.slab_path(i) for i in range(len(self.slab_phi()))]
+        """The slab files ``gitt_assemble`` joins (none for a dataset of one slab)."""
+        return [self.slab_path(i) for i in range(len(self.slab_phi()))] if self.assembled else []
+
+    def job_paths(self) -> list[str]:
+        """The file each computing job writes, by slab: the slab files, or the dataset itself (one slab)."""
+        return self.slab_paths() or [self.path]
 
     def settings(self, slab: int | None = None) -> dict:
-        """Everything that determines the dataset (or one slab): rule params and provenance."""
+        """Everything that determines the dataset (``slab`` None) or one slab of it: rule params and
+        provenance.  A dataset of one slab is its own job: it has no ``slab`` and no ``slabs``."""
         out = {"stem": self.stem, "run": self.run, "effect": self.effect, "eps": self.eps,
                "pe": list(self.pe), "correlators": self.correlators,
                "accuracy": dict(self.accuracy), "switches": dict(self.switches)}
         if self.run == "flow_curve":
             out["ratios"] = list(self.ratios)
-        if slab is None:
-            out.update(phi=list(self.phi), slabs=self.slab_paths())
+        if slab is None or not self.assembled:
+            out["phi"] = list(self.phi)
+            if self.assembled:
+                out["slabs"] = self.slab_paths()
         else:
             out.update(phi=self.slab_phi()[slab], slab=slab)
         return out
+
+    def jobs(self) -> dict[str, dict]:
+        """``{path a computing job writes: its rule params}`` (:meth:`job_paths`, :meth:`settings`)."""
+        return {path: self.settings(i if self.assembled else None) for i, path in enumerate(self.job_paths())}
 
 
 def pipeline_preset(config: Mapping) -> str:

@@ -185,6 +185,18 @@ def test_fit_mu_of_i_recovers_parameters():
     assert np.all(hits / trials > 0.58) and np.all(hits / trials < 0.78), hits / trials
 
 
+def test_fit_mu_of_i_stops_unconverged_where_the_law_degenerates():
+    """Few liquid points on a straight line in I: the law fits only with mu2 and I0 running off together.
+    The fit stops at MU_OF_I_MAX_NFEV and says so; on the law itself it converges well inside that."""
+    i = np.array([1e-3, 2e-3, 4e-3, 8e-3, 1.6e-2])
+    for mu in (0.3 + 5.0 * i, 0.5 - 3.0 * i):
+        res = ts.fit_mu_of_i(i, mu)
+        assert not res.success and "function evaluations" in res.message
+    res = ts.fit_mu_of_i(i, ts.mu_of_i(i, 0.3, 0.6, 4e-3))
+    assert res.success
+    np.testing.assert_allclose(res.values, (0.3, 0.6, 4e-3), rtol=1e-6)
+
+
 def test_fit_mu_pade_recovers_parameters_on_independent_wi_and_i():
     wi, i = np.meshgrid(np.logspace(-3, 2, 12), np.logspace(-4, 0, 10))
     truth = (0.3, 0.7, 0.05, 0.02)

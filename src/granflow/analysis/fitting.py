@@ -117,7 +117,7 @@ def log_spacing_weights(x) -> np.ndarray:
 
 
 def weighted_fit(residual, p0, names, *, weights=None, log_params=(), absolute_sigma=False,
-                 bounds=None) -> FitResult:
+                 bounds=None, max_nfev=None) -> FitResult:
     """Minimise ``sum w_i r_i(p)^2`` and return parameters with covariance-based errors.
 
     Parameters
@@ -136,6 +136,9 @@ def weighted_fit(residual, p0, names, *, weights=None, log_params=(), absolute_s
         If True the residuals are already in units of their standard deviation (see module doc).
     bounds : (lower, upper), optional
         Bounds in the fitted variables (``ln p`` for log parameters).
+    max_nfev : int, optional
+        Most residual evaluations before the fit stops unconverged (``success`` False); default
+        ``2000 (k + 1)`` for ``k`` parameters.
 
     Returns
     -------
@@ -157,12 +160,13 @@ def weighted_fit(residual, p0, names, *, weights=None, log_params=(), absolute_s
         r = np.asarray(residual(to_p(z)), dtype=float)
         return r if sqrt_w is None else sqrt_w * r
 
+    max_nfev = max_nfev or 2000 * (len(p0) + 1)
     if bounds is None:
         sol = least_squares(fun, z0, method="lm", jac="3-point", x_scale="jac", xtol=1e-15, ftol=1e-15, gtol=1e-15,
-                            max_nfev=2000 * (len(p0) + 1))
+                            max_nfev=max_nfev)
     else:
         sol = least_squares(fun, z0, method="trf", jac="3-point", bounds=bounds, x_scale="jac", xtol=1e-15,
-                            ftol=1e-15, gtol=1e-15, max_nfev=2000 * (len(p0) + 1))
+                            ftol=1e-15, gtol=1e-15, max_nfev=max_nfev)
     r = sol.fun
     chi2 = float(r @ r)
     n, k = r.size, len(p0)

@@ -306,6 +306,13 @@ def _prepare(mu, *rates):
     return [a[keep] for a in arrays], keep
 
 
+#: Residual evaluations before a mu(I) fit stops unconverged.  On the reconstruction study's 18 fits (4-5
+#: liquid points each), the converged ones took 8-41; the others ran a parameter off to 1e5-1e7 (I0/I -> 0
+#: or infinity: the law degenerates to a constant or a line) and took 421 to the old limit of 8000, 6 of
+#: the summary job's 9 s.  Stopped here they report ``success`` False instead of a runaway value.
+MU_OF_I_MAX_NFEV = 400
+
+
 def fit_mu_of_i(inertial, mu, *, sigma=None, p0=None) -> FitResult:
     """Fit the mu(I) law (paper eqMuI) in relative residuals ``mu_law/mu - 1`` with ln-I cell weights.
 
@@ -338,7 +345,7 @@ def fit_mu_of_i(inertial, mu, *, sigma=None, p0=None) -> FitResult:
 
     w = log_spacing_weights(i_v) if np.unique(i_v).size == i_v.size else None
     return weighted_fit(residual, p0, ("mu1", "mu2", "i0"), weights=w, log_params=("i0",),
-                        absolute_sigma=sig is not None)
+                        absolute_sigma=sig is not None, max_nfev=MU_OF_I_MAX_NFEV)
 
 
 def fit_mu_pade(wi, inertial, mu, *, sigma=None, p0=None) -> FitResult:

@@ -1,6 +1,7 @@
 """Mechanism of the Bagnold friction: decay times, accumulation strains, the decomposition of mu."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -55,3 +56,21 @@ def test_mechanism_dataset_layout():
     for name in ("mu_enskog", "mu_kernel", "p1_over_p0", "p2_over_p0", "wi", "strain90_tau", "strain90_pressure"):
         assert ds[name].attrs["units"] == "1" and ds[name].attrs["description"]
         assert np.isfinite(ds[name]).all()
+
+
+def test_mechanism_reads_the_bagnold_chain_of_the_printed_reconstruction():
+    """Given the printed reconstruction of the same grid, the decomposition is the one of its own search, and a
+    dataset of other switches or another accuracy is refused."""
+    from granflow.gitt.switches import Switches
+    from granflow.studies.reconstructions import study
+
+    printed = study(["printed"], [0.2], [0.85], COARSE).sel(reconstruction="printed")
+    own = mechanism_dataset([0.2], [0.85], accuracy=COARSE)
+    read = mechanism_dataset([0.2], [0.85], accuracy=COARSE, bagnold=printed)
+    for var in ("mu", "pe_max", "mu_kernel", "p1_over_p0", "p2_over_p0", "wi", "strain90_tau"):
+        np.testing.assert_allclose(read[var].values, own[var].values, rtol=1e-12, err_msg=var)
+    assert read.converged.all()
+    with pytest.raises(ValueError, match="switches"):
+        mechanism_dataset([0.2], [0.85], Switches(kappa=1.5), accuracy=COARSE, bagnold=printed)
+    with pytest.raises(ValueError, match="accuracy"):
+        mechanism_dataset([0.2], [0.85], accuracy=replace(COARSE, pe_max_rtol=1e-2), bagnold=printed)

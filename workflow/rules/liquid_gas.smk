@@ -1,6 +1,7 @@
 # The liquid-gas study (docs/liquid_gas.md): what GITT needs for the paper's maximum of the Bagnold mu(phi).
-# * mu_decomposition: per (eps, phi) at the Bagnold point, mu split into tau^E/P, tau^K/P, P^K1/P0, P^K2/P0,
-#   the Weissenberg number and the accumulation strains (granflow.studies.mechanism), one job;
+# * mu_decomposition: per (eps, phi) at the Bagnold point (read from the `printed` reconstruction), mu split into
+#   tau^E/P, tau^K/P, P^K1/P0, P^K2/P0, the Weissenberg number and the accumulation strains
+#   (granflow.studies.mechanism), one job;
 # * reconstructions: the Bagnold mu(phi) of every reconstruction of granflow.studies.reconstructions, one job per
 #   reconstruction, assembled with the summary (maximum, mu < 1, mu(I) fit) into results/gitt/reconstructions.nc;
 # * liquid_gas_flow (not in `all`): the figMas85 flow curves of every reconstruction and their master-curve x0.
@@ -35,7 +36,10 @@ def liquid_gas_flow_settings():
 
 
 rule mu_decomposition:
-    """mu = (tau^E + tau^K)/(P0 + P^K) taken apart at the Bagnold point, with Wi and accumulation strains."""
+    """mu = (tau^E + tau^K)/(P0 + P^K) taken apart at the Bagnold point, with Wi and accumulation strains; the
+    Bagnold points are those of the `printed` reconstruction (same grid, switches and accuracy)."""
+    input:
+        bagnold="results/gitt/reconstructions/printed.nc",
     output:
         "results/gitt/mu_decomposition.nc",
     params:

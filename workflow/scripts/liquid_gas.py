@@ -31,7 +31,9 @@ if rule == "mu_decomposition":
 
     acc, rtol = _accuracy(job)
     log.info("mechanism at eps %s, phi %s, switches %s", job["eps"], job["phi"], job["switches"])
-    ds = mechanism_dataset(job["phi"], job["eps"], Switches(**job["switches"]), acc, rtol, scheduler, threads)
+    printed = read_dataset(snakemake.input.bagnold).sel(reconstruction="printed")  # noqa: F821 (the same chains)
+    ds = mechanism_dataset(job["phi"], job["eps"], Switches(**job["switches"]), acc, rtol, scheduler, threads,
+                           bagnold=printed)
     bad = int((~ds.converged).sum())
     if bad:
         log.warning("%d of %d points did not converge (NaN in the mechanism variables)", bad, ds.converged.size)

@@ -146,6 +146,9 @@ def _check_liquid_gas(config: Mapping) -> None:
     _eps("liquid_gas.eps", lg["eps"])
     _phi("liquid_gas.phi", lg["phi"])
     _reconstructions("liquid_gas.reconstructions", lg.get("reconstructions", []))
+    if "printed" not in lg.get("reconstructions", []):
+        raise ValueError("config liquid_gas.reconstructions must include 'printed': the mu decomposition "
+                         "(rule mu_decomposition) takes its Bagnold points, and the study compares against it")
     _gitt_accuracy(config, "liquid_gas.accuracy", lg.get("accuracy"))
     for name, extra in (lg.get("extra") or {}).items():
         where = f"liquid_gas.extra.{name}"

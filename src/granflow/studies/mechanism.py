@@ -43,7 +43,7 @@ from ..gitt.stress import kernel_integrands
 from ..gitt.switches import Switches
 
 __all__ = ["Q_RELAX", "PE_RELAX", "ACCUMULATED", "decay_time", "accumulation_strain", "decompose",
-           "mechanism_dataset"]
+           "bagnold_results", "mechanism_dataset"]
 
 log = logging.getLogger(__name__)
 
@@ -175,12 +175,41 @@ _META = {
 }
 
 
+#: the Bagnold outputs :func:`decompose` takes from a search
+_BAGNOLD_KEYS = ("mu", "pe_max", "tau", "pressure", "pressure_0", "tau_kernel", "tau_enskog", "omega_c", "wall_time")
+
+
+def bagnold_results(points: xr.Dataset, eps: float, phi, switches: Switches, accuracy: Accuracy) -> list[dict]:
+    """The Bagnold points of one ``eps`` along ``phi`` from a reconstruction dataset of one reconstruction
+    (:func:`granflow.studies.reconstructions.study`, dims ``(eps, phi)``), as :func:`decompose` takes them.
+
+    Raises
+    ------
+    ValueError
+        If the dataset was computed with other switches or accuracy, or lacks a (phi, eps): then its chain is
+        not the one :func:`mechanism_dataset` would run.
+    """
+    if str(points["gitt_switches"].values) != repr(switches):
+        raise ValueError(f"the Bagnold points were computed with switches {points['gitt_switches'].values}, "
+                         f"not {switches!r}")
+    wanted = accuracy.as_attrs()
+    other = {k: v for k, v in wanted.items() if str(points.attrs.get(k)) != str(v)}
+    if other:
+        raise ValueError(f"the Bagnold points were computed at another accuracy ({sorted(other)} differ)")
+    row = points.sel(eps=eps, phi=np.asarray(phi, float), method="nearest", tolerance=1e-9)
+    return [{**{k: float(row[k].values[i]) for k in _BAGNOLD_KEYS}, "status": str(row["status"].values[i]),
+             "converged": bool(row["converged"].values[i])} for i in range(row.sizes["phi"])]
+
+
 def mechanism_dataset(phi, eps, switches: Switches | None = None, accuracy: Accuracy | None = None,
-                      rtol: float = 1e-4, scheduler: str = "synchronous", num_workers: int | None = None) -> xr.Dataset:
+                      rtol: float = 1e-4, scheduler: str = "synchronous", num_workers: int | None = None,
+                      bagnold: xr.Dataset | None = None) -> xr.Dataset:
     """:func:`decompose` on an (eps, phi) grid, as a dataset with dims ``(eps, phi)``.
 
     The Bagnold points of each eps are one continuation chain along phi
-    (:func:`~granflow.gitt.bagnold.bagnold_chain`); ``scheduler`` distributes the eps chains.
+    (:func:`~granflow.gitt.bagnold.bagnold_chain`), or, when ``bagnold`` holds that chain already (the
+    ``printed`` reconstruction of the same grid, switches and accuracy: :func:`bagnold_results`), read from it;
+    ``scheduler`` distributes the eps chains.
     """
     switches = switches or Switches()
     accuracy = accuracy or Accuracy()
@@ -188,7 +217,10 @@ def mechanism_dataset(phi, eps, switches: Switches | None = None, accuracy: Accu
     eps = np.atleast_1d(np.asarray(eps, float))
 
     def chain(e):
-        bags = bagnold_chain(phi.tolist(), e, "full", switches, accuracy, rtol=rtol)
+        if bagnold is not None:
+            bags = bagnold_results(bagnold, e, phi, switches, accuracy)
+        else:
+            bags = bagnold_chain(phi.tolist(), e, "full", switches, accuracy, rtol=rtol)
         return [decompose(p, e, switches, accuracy, rtol, bag=b) for p, b in zip(phi.tolist(), bags)]
 
     done = map_points(chain, eps.tolist(), scheduler, num_workers, label="gitt mechanism chains")

@@ -116,6 +116,8 @@ _META = {
     "pe_max": Variable("Bagnold Peclet number", "1", "gammadot/omega_c solving eqPow2; NaN where the search failed"),
     "tau": Variable("shear stress tau/(nT)", "1", "tau^E + tau^K at Pe_max"),
     "tau_kernel": Variable("kernel shear stress tau^K/(nT)", "1", "eqTauGITT kernel term at Pe_max"),
+    "tau_enskog": Variable("Enskog shear stress tau^E/(nT)", "1", "(5/4) Pe_max eta*_E(phi) (docs/physics.md item 15)"),
+    "omega_c": Variable("Enskog collision frequency", "sqrt(T/m)/sigma", "24 phi chi/sqrt(pi) (docs/physics.md §2)"),
     "pressure": Variable("pressure P/(nT)", "1", "P0 + P^K at Pe_max"),
     "pressure_0": Variable("bare pressure P0/(nT)", "1", "1 + 4 phi chi"),
     "n_solves": Variable("GITT solves of the search", "1", "correlator solves of the Bagnold search", dtype="int64"),
@@ -127,12 +129,14 @@ _META = {
 #: CF attributes of the coordinates of a reconstruction dataset (phi and eps: granflow.api.coordinate_attrs).
 _COORDS = {
     "reconstruction": {"units": "1", "long_name": "reconstruction of the GITT equations",
-                       "description": "a name of granflow.gitt.reconstructions.RECONSTRUCTIONS (docs/liquid_gas.md §2)"},
+                       "description": "a name of granflow.studies.reconstructions.RECONSTRUCTIONS (docs/liquid_gas.md §2)"},
     "basis": {"units": "1", "long_name": "basis of the reconstruction", "description": "the source or reasoning behind it"},
     "supported": {"units": "1", "long_name": "reconstruction with a source",
                   "description": "True: a reading with a basis in the ITT literature; False: a probe without a source"},
     "switches": {"units": "1", "long_name": "GITT switches of the reconstruction",
                  "description": "the granflow.gitt.switches overrides, as a Python dict literal"},
+    "gitt_switches": {"units": "1", "long_name": "all GITT switches of the reconstruction",
+                      "description": "the base switches with the overrides, the repr of granflow.gitt.switches.Switches"},
     "points_per_block": {"units": "1", "long_name": "points per time-doubling block N",
                          "description": "the reconstruction's fixed N, or the preset's N_max of the adaptive N"},
 }
@@ -204,6 +208,7 @@ def study(names, phi, eps, accuracy: Accuracy | None = None, base: dict | None =
               "basis": ("reconstruction", [RECONSTRUCTIONS[n].basis for n in names]),
               "supported": ("reconstruction", [RECONSTRUCTIONS[n].supported for n in names]),
               "switches": ("reconstruction", [repr(RECONSTRUCTIONS[n].switches) for n in names]),
+              "gitt_switches": ("reconstruction", [repr(reconstruction_switches(n, base)) for n in names]),
               "points_per_block": ("reconstruction", [reconstruction_accuracy(n, accuracy).solver.points_per_block
                                                       for n in names])}
     return label_coordinates(xr.Dataset(data, coords=coords, attrs={"model": "gitt", "source": "granflow.studies.reconstructions "

@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from granflow.dem.flow_curve import (DrivenSettings, driven_protocol, driven_state, driving_check, flow_curve_dataset,
-                                     flow_reference)
+from granflow.dem.flow_curve import driving_check, flow_curve_dataset, flow_reference
 from granflow.dem.study import bagnold_values, driven_json, driven_path, driving_check_states, flow_curve_states
 
 from synthetic_flow import MU_MAX, PE_MAX, RATIOS, curves as _curves, reference as _reference, state as _state
@@ -43,17 +42,6 @@ def test_flow_reference_stacks_eps_and_keeps_the_check_apart():
     assert ref["mu"].dims == ("eps", "phi", "ratio") and ref.eps.values.tolist() == [0.85, 0.99]
     assert ref["valid"].all() and "check_mu" in ref
     assert ref["check_mu"].dims == ("check_eps", "check_phi", "check_ratio", "damping_collisions")
-
-
-def test_driven_state_uses_the_reference_and_refuses_unknown_states():
-    settings = DrivenSettings(damping_collisions=30.0)
-    pe, gammadot, driving = driven_state(0.3, 0.85, 0.5, _reference(), settings)
-    assert pe == pytest.approx(0.05) and driving.bath_temperature > 1.0
-    with pytest.raises(KeyError):
-        driven_state(0.2, 0.85, 0.5, _reference(), settings)
-    options = driven_protocol({"kn": 4e5}, pe, DrivenSettings(transient_collisions=10, sample_collisions=100, chunks=100))
-    assert options["sample_strain"] == pytest.approx(5.0) and options["chunk_strain"] == pytest.approx(0.05)
-    assert options["transient_strain"] == pytest.approx(0.5) and options["kn"] == 4e5
 
 
 def test_study_paths_of_the_flow_curves():

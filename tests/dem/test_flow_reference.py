@@ -67,7 +67,7 @@ def test_a_short_fresh_driven_run_agrees_with_the_file(flow):
     combined errors of the shipped state, and the reached Pe within 3 errors or 2 % (Pe ~ T^(-1/2) and the block
     errors of T over a short run are too small: T wanders over the drag time of the file)."""
     pytest.importorskip("lammps")
-    from granflow.dem.flow_curve import DrivenSettings, driven_protocol, driven_state
+    from granflow.dem.driven_run import DrivenSettings, driven_protocol, driven_state
     from granflow.dem.shear import ShearProtocol, run_shear
     from granflow.dem.steady_state import summarise
 

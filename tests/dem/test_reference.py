@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from granflow.dem.reference import REFERENCE_VARIABLES, load, path
+from granflow.dem.reference import load, path
+from granflow.dem.reference_build import REFERENCE_VARIABLES
 from granflow.dem.shear import ShearProtocol, run_shear
 from granflow.dem.steady_state import summarise
 

@@ -61,11 +61,29 @@ def test_gas_model_jobs_hash_their_model_only(code):
     assert "granflow.gitt.rheology" not in enskog | elastic
 
 
-def test_the_dem_run_leaves_out_its_named_exclusions(code):
-    excluded = ("granflow.dem.steady_state", "granflow.gitt.bagnold")
+def _dem_run_excluded() -> tuple[str, ...]:
+    """``DEM_RUN_EXCLUDED`` as workflow/rules/dem.smk defines it (the rules are not Python: read the assignment)."""
+    for line in (REPO / "workflow" / "rules" / "dem.smk").read_text().splitlines():
+        if line.startswith("DEM_RUN_EXCLUDED = "):
+            return ast.literal_eval(line.split("=", 1)[1].strip())
+    raise AssertionError("DEM_RUN_EXCLUDED not found in workflow/rules/dem.smk")
+
+
+#: what a LAMMPS job runs: the engine, the protocol, the contact law, the driving and the driven set-up, the
+#: steady-state detection that extends a run, the parameter checks, the Bagnold reference it reads.
+DEM_SIMULATION = ("dem.run_state", "dem.engine", "dem.shear", "dem.contact", "dem.driving", "dem.driven_run",
+                  "dem.stationarity", "dem.validity", "dem.reference", "mct.dynamics", "io")
+#: the analysis of the series and of the datasets, redone by the assemblies: an edit must rerun no simulation.
+DEM_ANALYSIS = ("dem.flow_curve", "dem.steady_state", "dem.sampling", "dem.tables", "dem.comparison", "dem.agreement",
+                "dem.size", "dem.knobs", "gitt.bagnold")
+
+
+def test_the_dem_run_hashes_the_simulation_and_not_its_analysis(code):
+    excluded = _dem_run_excluded()
     run = code.modules("granflow.dem.run_state", exclude=excluded)
     assert not set(excluded) & run
-    assert {"granflow.dem.shear", "granflow.dem.engine", "granflow.dem.sampling", "granflow.mct.dynamics"} <= run
+    assert {f"granflow.{m}" for m in DEM_SIMULATION} <= run
+    assert not {f"granflow.{m}" for m in DEM_ANALYSIS} & run, sorted({f"granflow.{m}" for m in DEM_ANALYSIS} & run)
     assert set(excluded) <= code.modules("granflow.dem.run_state")
 
 

@@ -135,3 +135,12 @@ def test_calibration_runs_in_its_own_target_and_its_figure_needs_no_gitt_run(tmp
     names = _config()["calibration"]["names"]
     assert job_counts(result.stdout) == {"calibration_fit": len(names), "calibration_data": 1, "calibration": 1,
                                          "figure_calibration_map": 1}
+
+
+def test_the_dem_flow_dry_run_works_outside_the_checkout(tmp_path):
+    """The driven runs' ``bagnold`` param reads the package's Bagnold reference, not a path relative to the working
+    directory (``-d`` elsewhere than the checkout: the parse used to fail with FileNotFoundError)."""
+    result = run_snakemake(tmp_path, "-n", "dem_flow")
+    assert result.returncode == 0, result.stderr[-3000:] + result.stdout[-3000:]
+    assert set(job_counts(result.stdout)) == {"dem_driven_run", "dem_flow_assemble", "dem_driving_check",
+                                              "dem_flow_reference", "dem_flow"}

@@ -9,8 +9,12 @@ DEM = config.get("dem", {})
 DEM_BOX = gf_dem.production_box(DEM) if DEM else 10.0
 #: Modules of a simulation (an edit reruns LAMMPS) and of the analysis of its raw series (an edit
 #: reruns only the assembly), derived from what the jobs import. Left out of a run on purpose: the
-#: analysis of the raw series (re-done by dem_assemble) and the shear-rate estimate (gitt/bagnold.py:
-#: it only sets the unit of temperature of a Bagnold state).
+#: analysis of the raw series (steady_state, re-done by dem_assemble and dem_flow_assemble; a run
+#: writes its summary too, but the assemblies replace it) and the shear-rate estimate (gitt/bagnold.py:
+#: it only sets the unit of temperature of a Bagnold state). The rest of the analysis (sampling,
+#: flow_curve) is out of the closure by construction: a run imports the set-up of a driven state
+#: (driven_run) and the steady-state detection that extends it (stationarity), not the estimators
+#: (tests/pipeline/test_hashes.py).
 DEM_RUN_EXCLUDED = ("granflow.dem.steady_state", "granflow.gitt.bagnold")
 DEM_RUN_CODE = CODE.modules("granflow.dem.run_state", exclude=DEM_RUN_EXCLUDED)
 DEM_ANALYSIS_CODE = CODE.modules("dem_assemble.py", "dem_compare.py", "dem_size.py", "dem_knobs.py", "dem_reference.py")

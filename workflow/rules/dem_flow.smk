@@ -3,6 +3,8 @@
 # driving check and the versioned flow-curve file the reproduction draws. Not part of `rule all`: build it with
 # `snakemake -j2 dem_flow` (needs the `dem` extra).
 
+from granflow.dem import reference as gf_dem_reference
+
 FLOW = DEM.get("flow_curves", {})
 
 
@@ -18,7 +20,8 @@ rule dem_driven_run:
     """One driven state (box, eps, phi, ratio, drag variant) in LAMMPS on `threads` MPI ranks.
 
     Pe_max and the Bagnold stress that sets the driving come from the versioned DEM reference (params
-    `bagnold`: the values of this state, so that a new reference reruns only the states whose values changed)."""
+    `bagnold`: the values of this state, so that a new reference reruns only the states whose values changed),
+    read where the run reads it: the package's data file, whatever the working directory (-d)."""
     output:
         "results/dem/driven/L{box}/eps{eps}_phi{phi}_r{ratio}{variant}.nc",
     wildcard_constraints:
@@ -30,7 +33,7 @@ rule dem_driven_run:
     params:
         protocol=lambda wc: gf_dem.protocol_json(DEM, float(wc.eps), float(wc.box)),
         driven=lambda wc: gf_dem.driven_json(DEM, float(wc.ratio), wc.variant.lstrip("_")),
-        bagnold=lambda wc: gf_dem.bagnold_values(gf_dem.REFERENCE_PATH, float(wc.eps), float(wc.phi)),
+        bagnold=lambda wc: gf_dem.bagnold_values(str(gf_dem_reference.path()), float(wc.eps), float(wc.phi)),
         code=code_hash(*DEM_RUN_CODE),
     log:
         "results/logs/dem/driven/L{box}/eps{eps}_phi{phi}_r{ratio}{variant}.log",

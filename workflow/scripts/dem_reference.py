@@ -1,6 +1,6 @@
 """Snakemake adapter: production datasets + size study -> the versioned reference src/granflow/data/dem_reference.nc."""
 
-from granflow.dem.reference import build
+from granflow.dem.reference_build import build
 from granflow.io import read_dataset, write_dataset
 from granflow.progress import configure_logging
 

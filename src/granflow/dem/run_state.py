@@ -24,7 +24,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--eps", type=float, required=True, help="restitution coefficient")
     p.add_argument("--protocol", default="{}", help="ShearProtocol keyword arguments as JSON")
     p.add_argument("--driven", default=None,
-                   help="a driven state below the Bagnold point (granflow.dem.flow_curve): JSON with 'ratio' = Pe/Pe_max "
+                   help="a driven state below the Bagnold point (granflow.dem.driven_run): JSON with 'ratio' = Pe/Pe_max "
                         "and the DrivenSettings fields")
     p.add_argument("--reference", default=None, help="DEM Bagnold reference of Pe_max (default the package's)")
     p.add_argument("--output", required=True, help="state file (netCDF)")
@@ -77,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
 def _driven(args, options: dict) -> dict:
     """Shear rate, driving, protocol and attributes of a driven state (``--driven``)."""
     import xarray as xr
-    from .flow_curve import DrivenSettings, driven_protocol, driven_state
+    from .driven_run import DrivenSettings, driven_protocol, driven_state
     from .reference import load
 
     spec = json.loads(args.driven)

@@ -27,7 +27,7 @@ Protocol (docs/dem.md, each choice with its reason):
    y-profiles (density, streaming velocity) and the collisional dissipation rate ``sum_contacts eta v_n^2`` (the power of
    the dashpots, computed here from positions and velocities, independently of the stress). The run
    lasts ``transient_strain + sample_strain``; the steady state starts where the MSER-5 rule on T
-   puts it (:func:`~granflow.dem.sampling.mser_truncation`).
+   puts it (:func:`~granflow.dem.stationarity.mser_truncation`).
 7. **Below the Bagnold point** (optional): a prescribed shear rate and a random driving on the peculiar
    velocities (:mod:`granflow.dem.driving`), whose power is recorded per chunk (docs/dem.md §13).
 """
@@ -48,7 +48,7 @@ from ..mct.dynamics import collision_frequency
 from .contact import HookeanContact
 from .driving import FIX_ID, LangevinDriving
 from .engine import open_lammps
-from .sampling import mser_truncation
+from .stationarity import mser_truncation
 from .validity import check_protocol
 
 __all__ = ["ShearProtocol", "ShearRun", "Contacts", "run_shear", "find_contacts", "dissipation_rate",
@@ -81,7 +81,7 @@ class ShearProtocol:
         the actual start of the steady state).
     max_extensions : int
         How often a run whose temperature is not yet stationary
-        (:func:`~granflow.dem.sampling.mser_truncation`) is extended by ``sample_strain``.
+        (:func:`~granflow.dem.stationarity.mser_truncation`) is extended by ``sample_strain``.
     chunk_strain : float
         Strain per sample (chunk).
     snapshots_per_chunk : int or None

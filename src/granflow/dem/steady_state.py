@@ -37,7 +37,8 @@ import xarray as xr
 
 from ..mct.dynamics import collision_frequency
 from ..variables import Variable
-from .sampling import block_average, block_means, homogeneity, integrated_autocorrelation, mser_truncation, ratio_of_sums
+from .sampling import homogeneity, integrated_autocorrelation, ratio_of_sums
+from .stationarity import block_average, block_means, mser_truncation
 from .shear import GRAIN_DENSITY, ShearProtocol, ShearRun, shear_heating
 from .validity import state_is_valid
 

@@ -212,7 +212,7 @@ def driven_json(dem: Mapping, ratio: float, variant: str = "") -> str:
     return json.dumps({"ratio": float(ratio), **options}, sort_keys=True, separators=(",", ":"))
 
 
-#: the drag time of the driving in collision times when the config names none (granflow.dem.flow_curve.DrivenSettings;
+#: the drag time of the driving in collision times when the config names none (granflow.dem.driven_run.DrivenSettings;
 #: 200: the driving check's bias of mu falls as 1/tau_L and is below the errors from 100 on, docs/dem.md §13)
 DAMPING_COLLISIONS = 200.0
 

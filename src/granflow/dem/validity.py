@@ -75,7 +75,7 @@ class Limits:
 
     min_chunks: int = 100
     """Fewest chunks of the run: the MSER-5 steady-state rule needs 20 batches of 5
-    (:func:`granflow.dem.sampling.mser_truncation`)."""
+    (:func:`granflow.dem.stationarity.mser_truncation`)."""
 
     power_balance_tolerance: float = 0.25
     """Largest |power balance - 1| (dissipation from the exact energy balance over shear heating) of a

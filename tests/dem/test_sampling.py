@@ -47,3 +47,57 @@ def test_ratio_of_sums_is_unbiased_where_the_mean_of_ratios_is_not():
     assert ratio_of_sums([2.0, 4.0], [1.0, 2.0]) == (2.0, 0.0)               # exact proportion: no error
     with pytest.raises(ValueError):
         ratio_of_sums([1.0], [1.0])
+
+
+def _ar1(rng, a: float, n: int, replicas: int) -> np.ndarray:
+    """Stationary AR(1) series x_t = a x_{t-1} + noise (unit noise): tau_int = (1 + a) / (2 (1 - a))."""
+    x = np.empty((replicas, n))
+    x[:, 0] = rng.standard_normal(replicas) / np.sqrt(1.0 - a * a)
+    noise = rng.standard_normal((replicas, n))
+    for t in range(1, n):
+        x[:, t] = a * x[:, t - 1] + noise[:, t]
+    return x
+
+
+def _ar1_standard_error(a: float, n: int) -> float:
+    """Exact standard error of the mean of n samples of the AR(1) series: var = sigma^2/n [1 + 2 sum (1 - t/n) a^t]."""
+    t = np.arange(1, n)
+    return float(np.sqrt((1.0 + 2.0 * np.sum((1.0 - t / n) * a**t)) / (n * (1.0 - a * a))))
+
+
+@pytest.mark.parametrize("a, bias, precise", [(0.3, 0.05, True), (0.8, 0.08, False)])
+def test_correlated_error_of_an_ar1_series_where_ten_blocks_fail(a, bias, precise):
+    """200 chunks, as a driven state; 1500 series (Monte-Carlo uncertainty of the rms about 1 %).
+
+    a = 0.3 (tau_int = 0.93, like mu): the rms error is within 5 % of the exact standard error and below 0.7 of it
+    in fewer than 5 % of the series; the standard error of 10 block means (the estimator before) is unbiased there
+    but below 0.7 in 13 % of the series (its 24 % spread). a = 0.8 (tau_int = 4.5, like T): within 8 % (the window
+    sum over a mean-subtracted series is a little low, ~6 %); 10 blocks of 20 samples are 13 % low."""
+    from granflow.dem.sampling import correlated_error
+    from granflow.dem.stationarity import block_average
+
+    n = 200
+    exact = _ar1_standard_error(a, n)
+    series = _ar1(np.random.default_rng(11), a, n, 1500)
+
+    def right(errors):
+        errors = np.asarray(errors)
+        unbiased = abs(np.sqrt(np.mean(errors**2)) / exact - 1.0) < bias
+        return unbiased and (not precise or np.mean(errors < 0.7 * exact) < 0.05)
+
+    assert right([correlated_error(x) for x in series])
+    assert not right([block_average(x, 10)[1] for x in series])
+
+
+def test_correlated_error_limits(monkeypatch, caplog):
+    """Independent samples: s/sqrt(n - 1) (the usual error); a constant series: 0; when the autocorrelation window
+    never closes (the series is too short for its correlation time) the block error of 10 blocks, and a warning."""
+    from granflow.dem import sampling
+    from granflow.dem.stationarity import block_average
+
+    x = np.random.default_rng(2).standard_normal(400)
+    assert sampling.correlated_error(x) == pytest.approx(x.std(ddof=1) / np.sqrt(x.size), rel=0.1)
+    assert sampling.correlated_error(np.ones(50)) == 0.0
+    monkeypatch.setattr(sampling, "integrated_autocorrelation", lambda series, window_factor: float("inf"))
+    assert sampling.correlated_error(x) == block_average(x, 10)[1]
+    assert "does not close" in caplog.text

@@ -13,6 +13,13 @@ detection and the block averages, is :mod:`granflow.dem.stationarity`.
   (A. Sokal, in *Functional Integration*, Plenum 1997, §3): ``tau_int = 1/2 + sum_{t=1}^{W} rho(t)``
   with the smallest window ``W >= 5 tau_int``. For an exponential autocorrelation ``exp(-t/tau)``,
   ``tau_int = tau`` up to ``O(1/tau)``: it is the relaxation time of the series in samples.
+* Error bars of the means: :func:`correlated_error`, ``sqrt(2 tau_int s^2 / (n - 2 tau_int))`` over the
+  ``n`` chunk values of a quantity (Sokal §3: ``var(mean) = 2 tau_int sigma^2 / n``; ``E[s^2] = sigma^2
+  (1 - 2 tau_int / n)`` to first order). Its relative uncertainty is about ``sqrt((2W + 1)/(2n))``, 14 % for
+  200 chunks and ``tau_int ~ 0.6`` (mu): the standard error of 10 block means has ``1/sqrt(18)`` = 24 % with
+  the same data, and it is biased low when a block is not much longer than ``tau_int`` (the temperature:
+  ``tau_int`` of 3-13 chunks against blocks of 10-40). The Flyvbjerg-Petersen blocking of the stored states
+  plateaus at this value (docs/dem.md §13).
 * Homogeneity: inelastic shear flow clusters and bands along the gradient direction y. From
   time-averaged profiles across y, the run is *homogeneous* when the density of every bin lies within
   ``density_tolerance`` of the mean and the mean streaming velocity follows the imposed linear profile
@@ -21,11 +28,16 @@ detection and the block averages, is :mod:`granflow.dem.stationarity`.
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["ratio_of_sums", "integrated_autocorrelation", "Homogeneity", "homogeneity"]
+from .stationarity import block_average
+
+__all__ = ["ratio_of_sums", "integrated_autocorrelation", "correlated_error", "Homogeneity", "homogeneity"]
+
+log = logging.getLogger(__name__)
 
 
 def ratio_of_sums(numerator, denominator) -> tuple[float, float]:
@@ -78,6 +90,34 @@ def integrated_autocorrelation(series, window_factor: float = 5.0) -> float:
     lags = np.arange(1, n)
     closed = np.nonzero(lags >= window_factor * tau)[0]
     return float(tau[closed[0]]) if closed.size else float("inf")
+
+
+def correlated_error(series, window_factor: float = 5.0, fallback_blocks: int = 10) -> float:
+    """Standard error of the mean of a stationary, correlated series (module docstring).
+
+    Parameters
+    ----------
+    series : array_like
+        Stationary samples, oldest first (the chunk values of one quantity over the steady part).
+    window_factor : float
+        Sokal's ``c`` of :func:`integrated_autocorrelation`.
+    fallback_blocks : int
+        When the window never closes (the series is too short for its correlation time), the error is the
+        block error of this many blocks (:func:`~granflow.dem.stationarity.block_average`), with a warning.
+
+    Returns
+    -------
+    float
+        ``sqrt(2 tau_int s^2 / (n - 2 tau_int))``, ``s^2`` the variance of the samples about their mean (over
+        ``n``); ``s / sqrt(n - 1)`` for independent samples (``tau_int = 1/2``); 0 for a constant series.
+    """
+    x = np.ravel(np.asarray(series, dtype=float))
+    tau = integrated_autocorrelation(x, window_factor)
+    if not np.isfinite(tau) or 2.0 * tau >= x.size:
+        log.warning("correlated_error: the autocorrelation window does not close within %d samples; "
+                    "block error of %d blocks instead", x.size, fallback_blocks)
+        return block_average(x, fallback_blocks)[1]
+    return float(np.sqrt(2.0 * tau * x.var() / (x.size - 2.0 * tau)))
 
 
 @dataclass(frozen=True)

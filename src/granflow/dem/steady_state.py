@@ -21,8 +21,11 @@ stress), in the reductions the models use (docs/dem.md):
 * ``relaxation_strain``: the integrated autocorrelation strain of T over the steady part, the strain
   over which the temperature forgets a fluctuation (``decorrelated`` when a block is at least twice it).
 
-Errors are standard errors from block averages of the chunk means over the steady part. mu, tau and P are
-averaged block by block; the three power balances are ratios of energies summed over the blocks
+mu, tau, P and the rest are averaged block by block (``protocol.n_blocks`` blocks of the chunk means over the
+steady part); their standard errors are :func:`~granflow.dem.sampling.correlated_error` of the same quantity
+chunk by chunk (its integrated autocorrelation time, Sokal's window): 10 block means give an error with a 24 %
+spread of its own, and one too small where a block is not much longer than the correlation time (T, Pe;
+docs/dem.md §13). The three power balances are ratios of energies summed over the blocks
 (:func:`~granflow.dem.sampling.ratio_of_sums`, jackknife errors): with a random driving the power input of a
 block fluctuates by about 20 % at eps = 0.99, and the mean of block ratios would be biased by about the
 square of that (docs/dem.md §13).
@@ -37,8 +40,8 @@ import xarray as xr
 
 from ..mct.dynamics import collision_frequency
 from ..variables import Variable
-from .sampling import homogeneity, integrated_autocorrelation, ratio_of_sums
-from .stationarity import block_average, block_means, mser_truncation
+from .sampling import correlated_error, homogeneity, integrated_autocorrelation, ratio_of_sums
+from .stationarity import block_means, mser_truncation
 from .shear import GRAIN_DENSITY, ShearProtocol, ShearRun, shear_heating
 from .validity import state_is_valid
 
@@ -48,6 +51,8 @@ __all__ = ["summarise", "state_dataset", "resummarise", "assemble_states", "stif
 MEASURED = ("mu", "pe", "temperature", "tau", "pressure", "tau_kinetic", "tau_contact",
             "pressure_kinetic", "pressure_contact", "pressure_bagnold", "inertial_number", "power_fluidisation",
             "power_balance", "power_balance_dashpot", "power_balance_snapshot")
+#: the measured ratios of energies summed over the blocks (jackknife errors, granflow.dem.sampling.ratio_of_sums).
+_RATIOS = ("power_balance", "power_balance_dashpot", "power_balance_snapshot")
 
 METADATA = {
     "mu": Variable("effective friction mu", "1", "mu = -P_xy/P, kinetic + contact parts (LAMMPS compute pressure)"),
@@ -80,7 +85,7 @@ METADATA = {
                                   "integrated autocorrelation time of the chunk means of T over the steady part, "
                                   "times the chunk strain (Sokal window)"),
     "decorrelated": Variable("blocks longer than twice the relaxation strain", "1",
-                             "the block errors count independent blocks"),
+                             "the blocks are nearly independent: the jackknife errors of the power balances count them"),
     "overlap_max": Variable("largest overlap", "sigma", "largest sphere overlap over the snapshots of the steady part"),
     "ranks": Variable("MPI ranks", "1", "LAMMPS domain-decomposition ranks of the run"),
     "gammadot": Variable("imposed shear rate", "1/t (LAMMPS lj units)", "fix deform xy erate"),
@@ -100,25 +105,17 @@ METADATA = {
 }
 
 
-def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
-    """Steady-state averages (with ``_err``), homogeneity and diagnostics of one run (module docstring)."""
-    start, steady = mser_truncation(run.temperature)
-    part = slice(start, None)
-    nb = protocol.n_blocks
-    t = block_means(run.temperature[part], nb)
-    pk = block_means(run.pressure_kinetic[part], nb)
-    pc = block_means(run.pressure_contact[part], nb)
-    supply_series = shear_heating(run) + run.power_driving
-    supply = block_means(supply_series[part], nb)
-    driving = block_means(run.power_driving[part], nb)
-    diss = block_means(run.dissipation[part], nb)
-    diss_int = block_means(run.dissipation_integrator[part], nb)
-    supplied, dissipated = _bookkeeping_blocks(run, supply_series, max(start, 1), nb)
-    density = run.n / run.volume
-    nt = density * t
+def _state_values(run: ShearRun, part: slice, n_blocks: int) -> dict:
+    """mu, Pe, T, the reduced stresses and pressures, the Bagnold coefficient, I and P_D/(n T omega_c) of each of
+    ``n_blocks`` blocks of the chunks ``part``, each from the block means of the series (module docstring)."""
+    t = block_means(run.temperature[part], n_blocks)
+    pk = block_means(run.pressure_kinetic[part], n_blocks)
+    pc = block_means(run.pressure_contact[part], n_blocks)
+    driving = block_means(run.power_driving[part], n_blocks)
+    nt = run.n / run.volume * t
     p_tot = (pk[:, :3].sum(axis=1) + pc[:, :3].sum(axis=1)) / 3.0
     omega = collision_frequency(run.phi) * np.sqrt(t)
-    blocks = {
+    return {
         "mu": -(pk[:, 3] + pc[:, 3]) / p_tot,
         "pe": run.gammadot / omega,
         "temperature": t,
@@ -132,11 +129,24 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
         "inertial_number": run.gammadot * np.sqrt(GRAIN_DENSITY / p_tot),
         "power_fluidisation": driving / (nt * omega),
     }
-    ratios = {"power_balance": (dissipated, supplied), "power_balance_dashpot": (diss_int, supply),
-              "power_balance_snapshot": (diss, supply)}
+
+
+def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
+    """Steady-state averages (with ``_err``), homogeneity and diagnostics of one run (module docstring)."""
+    start, steady = mser_truncation(run.temperature)
+    part = slice(start, None)
+    nb = protocol.n_blocks
+    supply_series = shear_heating(run) + run.power_driving
+    supply = block_means(supply_series[part], nb)
+    diss = block_means(run.dissipation[part], nb)
+    diss_int = block_means(run.dissipation_integrator[part], nb)
+    supplied, dissipated = _bookkeeping_blocks(run, supply_series, max(start, 1), nb)
+    blocks = _state_values(run, part, nb)
+    chunks = _state_values(run, part, run.strain.size - start)       # one block per chunk
+    ratios = dict(zip(_RATIOS, ((dissipated, supplied), (diss_int, supply), (diss, supply))))
     out = {}
     for name, values in blocks.items():
-        out[name], out[f"{name}_err"] = block_average(values, nb)
+        out[name], out[f"{name}_err"] = float(values.mean()), correlated_error(chunks[name])
     for name, (numerator, denominator) in ratios.items():
         out[name], out[f"{name}_err"] = ratio_of_sums(numerator, denominator)
     profile = slice(start, None)
@@ -193,8 +203,9 @@ def state_dataset(summary: dict, phi: float, eps: float, attrs: dict | None = No
         base = name[:-4] if name.endswith("_err") else name
         meta = METADATA[base]
         if name.endswith("_err"):
-            meta = Variable(f"standard error of {meta.long_name}", meta.units,
-                            f"block-average standard error of {base}")
+            how = ("jackknife over the blocks (granflow.dem.sampling.ratio_of_sums)" if base in _RATIOS else
+                   "from the integrated autocorrelation time of its chunk values (granflow.dem.sampling.correlated_error)")
+            meta = Variable(f"standard error of {meta.long_name}", meta.units, f"standard error of {base}, {how}")
         dtype = (bool if name in ("steady", "homogeneous", "decorrelated")
                  else np.int64 if name in ("n_particles", "extensions", "ranks") else float)
         data[name] = (("eps", "phi"), np.full((1, 1), value, dtype=dtype), meta.attrs())

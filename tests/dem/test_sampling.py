@@ -91,13 +91,17 @@ def test_correlated_error_of_an_ar1_series_where_ten_blocks_fail(a, bias, precis
 
 def test_correlated_error_limits(monkeypatch, caplog):
     """Independent samples: s/sqrt(n - 1) (the usual error); a constant series: 0; when the autocorrelation window
-    never closes (the series is too short for its correlation time) the block error of 10 blocks, and a warning."""
+    never closes (the series is too short for its correlation time) or the estimate is not positive (an alternating
+    series), the block error of 10 blocks, and a warning."""
     from granflow.dem import sampling
     from granflow.dem.stationarity import block_average
 
     x = np.random.default_rng(2).standard_normal(400)
     assert sampling.correlated_error(x) == pytest.approx(x.std(ddof=1) / np.sqrt(x.size), rel=0.1)
     assert sampling.correlated_error(np.ones(50)) == 0.0
+    alternating = np.resize([1.0, -1.0], 200) + 0.1 * x[:200]       # tau_int estimate <= 0: no square root of it
+    assert sampling.integrated_autocorrelation(alternating) <= 0.0
+    assert sampling.correlated_error(alternating) == block_average(alternating, 10)[1]
     monkeypatch.setattr(sampling, "integrated_autocorrelation", lambda series, window_factor: float("inf"))
     assert sampling.correlated_error(x) == block_average(x, 10)[1]
     assert "does not close" in caplog.text

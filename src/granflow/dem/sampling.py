@@ -102,8 +102,9 @@ def correlated_error(series, window_factor: float = 5.0, fallback_blocks: int = 
     window_factor : float
         Sokal's ``c`` of :func:`integrated_autocorrelation`.
     fallback_blocks : int
-        When the window never closes (the series is too short for its correlation time), the error is the
-        block error of this many blocks (:func:`~granflow.dem.stationarity.block_average`), with a warning.
+        When the window never closes (the series is too short for its correlation time) or the estimate of
+        ``tau_int`` is not positive (a strongly anticorrelated series), the error is the block error of this many
+        blocks (:func:`~granflow.dem.stationarity.block_average`), with a warning.
 
     Returns
     -------
@@ -113,9 +114,10 @@ def correlated_error(series, window_factor: float = 5.0, fallback_blocks: int = 
     """
     x = np.ravel(np.asarray(series, dtype=float))
     tau = integrated_autocorrelation(x, window_factor)
-    if not np.isfinite(tau) or 2.0 * tau >= x.size:
-        log.warning("correlated_error: the autocorrelation window does not close within %d samples; "
-                    "block error of %d blocks instead", x.size, fallback_blocks)
+    if not (np.isfinite(tau) and 0.0 < 2.0 * tau < x.size):
+        log.warning("correlated_error: integrated autocorrelation time %s over %d samples (the window does not "
+                    "close, or anticorrelation makes it <= 0); block error of %d blocks instead", tau, x.size,
+                    fallback_blocks)
         return block_average(x, fallback_blocks)[1]
     return float(np.sqrt(2.0 * tau * x.var() / (x.size - 2.0 * tau)))
 

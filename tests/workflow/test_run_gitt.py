@@ -45,7 +45,10 @@ def test_bagnold_datasets_carry_status_and_provenance(gitt_run):
             assert json.loads(ds.attrs["gitt_switches"])["kappa"] == 1.0
             for key in PROVENANCE:
                 assert ds.attrs.get(key), key
-            assert len(ds.attrs["slabs"].split(", ")) == len(phis) // 2  # 2 phi per job
+            if len(phis) > 2:  # 2 phi per job, assembled
+                assert len(ds.attrs["slabs"].split(", ")) == len(phis) // 2
+            else:  # one slab: written by its job, no assembly
+                assert "slabs" not in ds.attrs and "in one job" in ds.attrs["history"]
     # the enskog effect is closed form: no dataset, no job
     assert not list((gitt_run / "results/gitt").rglob("enskog*"))
 

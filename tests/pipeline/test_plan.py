@@ -57,8 +57,8 @@ def _dataset(n_phi, slab_size):
                        accuracy={}, switches={}, phi=tuple(0.01 * (i + 1) for i in range(n_phi)), slab_size=slab_size)
 
 
-@pytest.mark.parametrize("n_phi, slab_size, sizes", [(21, 10, [7, 7, 7]), (25, 10, [8, 8, 9]), (15, 10, [7, 8]),
-                                                     (10, 10, [10]), (3, 25, [3]), (11, 5, [3, 4, 4])])
+@pytest.mark.parametrize("n_phi, slab_size, sizes", [(21, 10, [7, 7, 7]), (25, 10, [9, 8, 8]), (15, 10, [8, 7]),
+                                                     (10, 10, [10]), (3, 25, [3]), (11, 5, [4, 4, 3]), (3, 2, [2, 1])])
 def test_slabs_are_the_fewest_of_at_most_slab_size_and_balanced(n_phi, slab_size, sizes):
     d = _dataset(n_phi, slab_size)
     slabs = d.slab_phi()

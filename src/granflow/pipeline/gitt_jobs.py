@@ -107,7 +107,7 @@ class GittDataset:
         sizes differing by one at most (no short tail slab of one or two points)."""
         n = len(self.phi)
         count = max(1, -(-n // max(1, int(self.slab_size))))
-        bounds = [i * n // count for i in range(count + 1)]
+        bounds = [-(-i * n // count) for i in range(count + 1)]  # the longer slabs first
         return [list(self.phi[a:b]) for a, b in zip(bounds, bounds[1:])]
 
     @property

@@ -81,7 +81,8 @@ GITT_DATASETS = PLAN.gitt_datasets
 GITT_JOBS = {}
 for _dataset in GITT_DATASETS.values():
     for _path, _settings in _dataset.jobs().items():
-        GITT_JOBS.setdefault((_dataset.run, _dataset.effect), {})[_path.removeprefix("results/gitt/").removesuffix(".nc")] = _settings
+        _target = _path.removeprefix("results/gitt/").removesuffix(".nc")
+        GITT_JOBS.setdefault((_dataset.run, _dataset.effect), {})[_target] = _settings
 #: the datasets joined from several slabs by gitt_assemble
 GITT_ASSEMBLED = [stem for stem, d in GITT_DATASETS.items() if d.assembled]
 

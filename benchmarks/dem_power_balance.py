@@ -15,7 +15,8 @@ import time
 
 from granflow.dem.collision import collision_energy_budget
 from granflow.dem.contact import HookeanContact
-from granflow.dem.shear import ShearProtocol, run_shear
+from granflow.dem.protocol import ShearProtocol
+from granflow.dem.shear import run_shear
 from granflow.dem.steady_state import summarise
 
 ESTIMATORS = ("power_balance", "power_balance_dashpot", "power_balance_snapshot")

@@ -24,7 +24,8 @@ def worker(n: int, steps: int) -> None:
     """One rank of a run (started by mpiexec): rank 0 prints the seconds of the sheared steps."""
     from granflow.dem.contact import HookeanContact
     from granflow.dem.engine import open_lammps
-    from granflow.dem.shear import ShearProtocol, _setup, target_shear_rate
+    from granflow.dem.protocol import ShearProtocol, target_shear_rate
+    from granflow.dem.shear import _setup
 
     phi, eps = 0.4, 0.85
     box = (n * math.pi / 6.0 / phi) ** (1.0 / 3.0)

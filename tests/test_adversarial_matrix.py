@@ -253,7 +253,8 @@ DEM_REFUSED = [
 
 @pytest.mark.parametrize("case, overrides, phi, eps, expected", DEM_REFUSED, ids=[c[0] for c in DEM_REFUSED])
 def test_dem_protocol_refused_before_lammps(case, overrides, phi, eps, expected):
-    from granflow.dem.shear import ShearProtocol, run_shear
+    from granflow.dem.protocol import ShearProtocol
+    from granflow.dem.shear import run_shear
 
     with pytest.raises(ValueError) as info:
         run_shear(phi, eps, ShearProtocol(**overrides), progress=False)  # refused before LAMMPS is opened
@@ -262,7 +263,7 @@ def test_dem_protocol_refused_before_lammps(case, overrides, phi, eps, expected)
 
 
 def test_dem_protocol_defaults_are_valid():
-    from granflow.dem.shear import ShearProtocol
+    from granflow.dem.protocol import ShearProtocol
     from granflow.dem.validity import check_protocol, protocol_defaults
 
     assert protocol_defaults() == {k: getattr(ShearProtocol(), k) for k in protocol_defaults()}
@@ -300,7 +301,7 @@ def test_dem_state_judged(case, changes, problem, steady):
 
 def test_dem_summary_of_a_broken_run_is_not_steady():
     """summarise() on a synthetic stationary run whose dissipation is 5662 x the shear heating."""
-    from granflow.dem.shear import ShearProtocol, ShearRun
+    from granflow.dem.protocol import ShearProtocol, ShearRun
     from granflow.dem.steady_state import summarise
 
     rng = np.random.default_rng(1)

@@ -127,10 +127,7 @@ def test_every_module_imports_first_in_a_fresh_interpreter():
 
 #: Modules longer than LONG_MODULE lines whose docstring does not say why yet, each with the reason it is
 #: left as it is.  Kept exact: the test fails once an entry is no longer needed.
-LONG_UNEXPLAINED = {
-    "granflow.dem.shear": "the split (snapshot contacts and energy apart from the LAMMPS session) changes the "
-                          "code hash of every DEM run, which reruns every LAMMPS state: left for a quiet machine",
-}
+LONG_UNEXPLAINED: dict[str, str] = {}
 LONG_MODULE = 400
 
 

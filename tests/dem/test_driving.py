@@ -46,7 +46,8 @@ def test_a_driven_run_measures_the_power_the_driving_supplies():
     """A short driven LAMMPS run: the driving's own tally agrees with the mean Langevin power at the measured T,
     the energy balance closes with it, and the state sits below the Bagnold point (P_D > 0)."""
     pytest.importorskip("lammps")
-    from granflow.dem.shear import ShearProtocol, run_shear
+    from granflow.dem.protocol import ShearProtocol
+    from granflow.dem.shear import run_shear
     from granflow.dem.steady_state import summarise
 
     phi, eps = 0.3, 0.85

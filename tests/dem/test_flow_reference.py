@@ -68,7 +68,8 @@ def test_a_short_fresh_driven_run_agrees_with_the_file(flow):
     errors of T over a short run are too small: T wanders over the drag time of the file)."""
     pytest.importorskip("lammps")
     from granflow.dem.driven_run import DrivenSettings, driven_protocol, driven_state
-    from granflow.dem.shear import ShearProtocol, run_shear
+    from granflow.dem.protocol import ShearProtocol
+    from granflow.dem.shear import run_shear
     from granflow.dem.steady_state import summarise
 
     phi, eps, ratio = 0.4, 0.85, 0.45

@@ -5,7 +5,8 @@ import pytest
 
 from granflow.dem.reference import load, path
 from granflow.dem.reference_build import REFERENCE_VARIABLES
-from granflow.dem.shear import ShearProtocol, run_shear
+from granflow.dem.protocol import ShearProtocol
+from granflow.dem.shear import run_shear
 from granflow.dem.steady_state import summarise
 
 

@@ -7,7 +7,7 @@ from matplotlib.figure import Figure
 
 from granflow.dem import study
 from granflow.dem.comparison import comparison_table
-from granflow.dem.shear import ShearProtocol
+from granflow.dem.protocol import ShearProtocol
 from granflow.plotting.figure import resolve_draw
 
 DEM = {"eps": [0.85, 0.99], "phi": [0.05, 0.3, 0.58], "box": 10, "protocol": {"kn": 1.0e5, "sample_strain": 24.0},

@@ -69,10 +69,11 @@ def _dem_run_excluded() -> tuple[str, ...]:
     raise AssertionError("DEM_RUN_EXCLUDED not found in workflow/rules/dem.smk")
 
 
-#: what a LAMMPS job runs: the engine, the protocol, the contact law, the driving and the driven set-up, the
-#: steady-state detection that extends a run, the parameter checks, the Bagnold reference it reads.
-DEM_SIMULATION = ("dem.run_state", "dem.engine", "dem.shear", "dem.contact", "dem.driving", "dem.driven_run",
-                  "dem.stationarity", "dem.validity", "dem.reference", "mct.dynamics", "io")
+#: what a LAMMPS job runs: the engine, the protocol, the run loop, the contact law, the snapshot energy
+#: bookkeeping, the driving and the driven set-up, the steady-state detection that extends a run, the parameter
+#: checks, the Bagnold reference it reads.
+DEM_SIMULATION = ("dem.run_state", "dem.engine", "dem.protocol", "dem.shear", "dem.contact", "dem.energy", "dem.driving",
+                  "dem.driven_run", "dem.stationarity", "dem.validity", "dem.reference", "mct.dynamics", "io")
 #: the analysis of the series and of the datasets, redone by the assemblies: an edit must rerun no simulation.
 DEM_ANALYSIS = ("dem.flow_curve", "dem.steady_state", "dem.sampling", "dem.tables", "dem.comparison", "dem.agreement",
                 "dem.size", "dem.knobs", "gitt.bagnold")
@@ -85,6 +86,8 @@ def test_the_dem_run_hashes_the_simulation_and_not_its_analysis(code):
     assert {f"granflow.{m}" for m in DEM_SIMULATION} <= run
     assert not {f"granflow.{m}" for m in DEM_ANALYSIS} & run, sorted({f"granflow.{m}" for m in DEM_ANALYSIS} & run)
     assert set(excluded) <= code.modules("granflow.dem.run_state")
+
+
 
 
 def test_hash_changes_with_the_source_of_a_hashed_module_only(tmp_path):

@@ -8,7 +8,7 @@ additionalProperties: false
 $defs:
   dem_protocol:
     description: >
-      overrides of granflow.dem.shear.ShearProtocol (kn, steps_per_contact, ...); the box edge is `dem.box`
+      overrides of granflow.dem.protocol.ShearProtocol (kn, steps_per_contact, ...); the box edge is `dem.box`
       (production) and `dem.size_study.boxes`, never a protocol override
     type: object
     additionalProperties: false

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from .contact import HookeanContact
 from .engine import open_lammps
-from .shear import GRAIN_DENSITY
+from .protocol import GRAIN_DENSITY
 
 __all__ = ["measured_restitution", "collision_energy_budget"]
 
@@ -66,7 +66,7 @@ def collision_energy_budget(contact: HookeanContact, steps_per_contact: int = 50
     """Kinetic energy lost in one head-on LAMMPS collision, and the work the dashpot did in it.
 
     The collision is stepped one time step at a time; at each step the dashpot work of the integrator is
-    ``dt eta v_n^{(n-1/2)} v_n^{(n)}`` (:func:`granflow.dem.shear.integrator_dissipation_rate`). The two
+    ``dt eta v_n^{(n-1/2)} v_n^{(n)}`` (:func:`granflow.dem.energy.integrator_dissipation_rate`). The two
     differ by the net work of the spring over the collision, which velocity Verlet does not make zero
     when the force also depends on the (half-step) velocity: an error of the discrete dynamics that
     vanishes with the time step (docs/dem.md §8).

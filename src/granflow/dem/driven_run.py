@@ -60,7 +60,7 @@ class DrivenSettings:
 
 
 def driven_protocol(options: Mapping, pe: float, settings: DrivenSettings) -> dict:
-    """The :class:`~granflow.dem.shear.ShearProtocol` keywords of a driven state at Pe ``pe``.
+    """The :class:`~granflow.dem.protocol.ShearProtocol` keywords of a driven state at Pe ``pe``.
 
     The strains are ``collisions x pe`` (at the temperature the driving holds, strain = Pe x collision times);
     the preparation starts at that temperature.

@@ -22,7 +22,7 @@ from dataclasses import fields, replace
 import numpy as np
 import xarray as xr
 
-from .shear import ShearProtocol, ShearRun
+from .protocol import ShearProtocol, ShearRun
 from .steady_state import summarise
 
 __all__ = ["knob_study", "truncated_sample", "SAMPLE_FRACTIONS"]

@@ -36,7 +36,8 @@ def main(argv: list[str] | None = None) -> int:
     """Run one state and write it (rank 0). Returns the exit code."""
     args = _parser().parse_args(argv)
     from .engine import open_lammps
-    from .shear import ShearProtocol, run_shear
+    from .protocol import ShearProtocol
+    from .shear import run_shear
     from .steady_state import state_dataset, summarise
     from ..io import write_dataset
     from ..progress import configure_logging

@@ -1,6 +1,6 @@
 """The simulated Bagnold state of one run: steady-state averages with errors, homogeneity, power balance.
 
-From a :class:`~granflow.dem.shear.ShearRun` (LAMMPS sign convention: pressure tensor = minus the
+From a :class:`~granflow.dem.protocol.ShearRun` (LAMMPS sign convention: pressure tensor = minus the
 stress), in the reductions the models use (docs/dem.md):
 
 * ``mu = -P_xy / P`` with ``P = (P_xx + P_yy + P_zz)/3``, kinetic + contact parts;
@@ -42,7 +42,8 @@ from ..mct.dynamics import collision_frequency
 from ..variables import Variable
 from .sampling import correlated_error, homogeneity, integrated_autocorrelation, ratio_of_sums
 from .stationarity import block_means, mser_truncation
-from .shear import GRAIN_DENSITY, ShearProtocol, ShearRun, shear_heating
+from .energy import shear_heating
+from .protocol import GRAIN_DENSITY, ShearProtocol, ShearRun
 from .validity import state_is_valid
 
 __all__ = ["summarise", "state_dataset", "resummarise", "assemble_states", "stiffness_check", "METADATA", "MEASURED"]
@@ -195,7 +196,7 @@ def state_dataset(summary: dict, phi: float, eps: float, attrs: dict | None = No
                   run: ShearRun | None = None) -> xr.Dataset:
     """One state as a Dataset with dims ``(eps, phi)`` of length 1 (assembled along phi later).
 
-    With ``run``, the raw series are kept too (:meth:`~granflow.dem.shear.ShearRun.to_dataset`), so
+    With ``run``, the raw series are kept too (:meth:`~granflow.dem.protocol.ShearRun.to_dataset`), so
     that the analysis can be redone from the file; :func:`assemble_states` drops them.
     """
     data = {}

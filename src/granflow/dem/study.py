@@ -130,7 +130,7 @@ def _variant_options(dem: Mapping, variant: str, kn: float) -> dict:
 
 
 def protocol_options(dem: Mapping, eps: float, box: float | None = None, variant: str = "") -> dict:
-    """Keyword arguments of :class:`~granflow.dem.shear.ShearProtocol` for one state (module docstring)."""
+    """Keyword arguments of :class:`~granflow.dem.protocol.ShearProtocol` for one state (module docstring)."""
     box = production_box(dem) if box is None else float(box)
     options = dict(dem.get("protocol", {}))
     options.update(dict(_lookup(dem.get("by_eps", {}), eps)))

@@ -5,7 +5,7 @@ simulation uses soft spheres (Hookean spring-dashpot, :mod:`granflow.dem.contact
 finite time step in a finite periodic box, so it is the models' system only within limits.  They are
 the frozen :data:`LIMITS` (each field documents its physical reason; docs/dem.md §12):
 
-* :func:`check_protocol` refuses, before LAMMPS starts, a :class:`~granflow.dem.shear.ShearProtocol`
+* :func:`check_protocol` refuses, before LAMMPS starts, a :class:`~granflow.dem.protocol.ShearProtocol`
   (or a mapping of its overrides) and a state ``(phi, eps)`` outside them, with a ``ValueError`` that
   names the knob and its value;
 * :func:`state_problems` judges a finished state (power balance, overlap, particle count); a state with
@@ -15,7 +15,7 @@ the frozen :data:`LIMITS` (each field documents its physical reason; docs/dem.md
 
 Cheap to import (no LAMMPS, xarray or scipy): the workflow checks the ``dem:`` section of the config at
 parse time with :func:`check_protocol`.  The protocol defaults are read from the source of
-:class:`~granflow.dem.shear.ShearProtocol` (:func:`protocol_defaults`) so they are not written twice.
+:class:`~granflow.dem.protocol.ShearProtocol` (:func:`protocol_defaults`) so they are not written twice.
 """
 
 from __future__ import annotations
@@ -98,8 +98,8 @@ _POSITIVE = ("box", "kn", "transient_strain", "sample_strain", "chunk_strain", "
 
 @functools.lru_cache(maxsize=None)
 def protocol_defaults() -> dict:
-    """The field defaults of :class:`granflow.dem.shear.ShearProtocol`, read from its source (no import)."""
-    tree = ast.parse(open(importlib.util.find_spec("granflow.dem.shear").origin, encoding="utf-8").read())
+    """The field defaults of :class:`granflow.dem.protocol.ShearProtocol`, read from its source (no import)."""
+    tree = ast.parse(open(importlib.util.find_spec("granflow.dem.protocol").origin, encoding="utf-8").read())
     cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "ShearProtocol")
     return {n.target.id: ast.literal_eval(n.value) for n in cls.body
             if isinstance(n, ast.AnnAssign) and isinstance(n.target, ast.Name) and n.value is not None}
@@ -234,7 +234,7 @@ def max_overlap(x, box_matrix, origin=None, diameter: float = 1.0) -> float:
         Positions.
     box_matrix : ndarray (3, 3)
         Upper-triangular cell matrix with the edge vectors as columns (``[[Lx, xy, xz], [0, Ly, yz],
-        [0, 0, Lz]]``), as :func:`granflow.dem.shear.dissipation_rate`; the minimum image through it
+        [0, 0, Lz]]``), as :func:`granflow.dem.energy.find_contacts`; the minimum image through it
         covers the Lees-Edwards images of the tilted box.
     origin : ndarray (3,), optional
         Lower corner of the box (default 0).

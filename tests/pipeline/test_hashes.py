@@ -88,6 +88,16 @@ def test_the_dem_run_hashes_the_simulation_and_not_its_analysis(code):
     assert set(excluded) <= code.modules("granflow.dem.run_state")
 
 
+#: the LAMMPS session of a run (its set-up and chunk loop, the engine, the driving fix), which no analysis executes
+DEM_LAMMPS = ("dem.shear", "dem.engine", "dem.driving")
+
+
+def test_the_dem_analysis_hashes_no_lammps_session(code):
+    """The assemblies and the flow curves read state files: an edit of the run loop reruns the runs, not them."""
+    analysis = code.modules("dem_assemble.py", "dem_compare.py", "dem_size.py", "dem_knobs.py", "dem_reference.py",
+                            "dem_flow.py")
+    assert {"granflow.dem.protocol", "granflow.dem.energy", "granflow.dem.steady_state"} <= analysis
+    assert not {f"granflow.{m}" for m in DEM_LAMMPS} & analysis, sorted({f"granflow.{m}" for m in DEM_LAMMPS} & analysis)
 
 
 def test_hash_changes_with_the_source_of_a_hashed_module_only(tmp_path):

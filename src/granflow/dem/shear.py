@@ -14,9 +14,10 @@ Protocol (docs/dem.md, each choice with its reason):
    order 1 and the typical overlap is ``sqrt(m_eff T/kn) ~ 1.1e-3 sigma`` at the default ``kn = 4e5``.
    In the hard-sphere limit the Bagnold state does not depend on gammadot (T ~ gammadot^2): the
    choice only fixes the unit of temperature.
-4. **Preparation.** Random insertion without overlap at ``min(phi, insert_phi)``, then (denser states)
-   an isotropic compression to ``phi`` with a Berendsen thermostat at T = 1, then the affine
-   velocity profile ``u_x = gammadot (y - y_lo)`` is added.
+4. **Preparation.** Random insertion without overlap at ``min(phi, insert_phi)`` with velocities at
+   ``start_temperature``, then (denser states) an isotropic compression to ``phi`` with a Berendsen
+   thermostat at ``start_temperature``, then the affine velocity profile ``u_x = gammadot (y - y_lo)``
+   is added.
 5. **Shear.** ``fix deform xy erate gammadot remap v`` (Lees-Edwards boundaries on the tilted
    triclinic box, ``flip yes``), ``fix nve/sphere``, no thermostat. The granular temperature is
    ``compute temp/deform`` (peculiar velocities, 3N degrees of freedom); the pressure tensor is
@@ -74,7 +75,7 @@ def _split(steps: int, parts: int) -> list[int]:
 
 
 def _setup(lmp, phi: float, contact: HookeanContact, protocol: ShearProtocol, dt: float) -> int:
-    """Insert, compress and equilibrate at T = 1; returns the number of particles."""
+    """Insert, and compress with a thermostat at ``start_temperature``; returns the number of particles."""
     L = protocol.box
     n = n_particles(phi, L)
     phi0 = min(phi, protocol.insert_phi)

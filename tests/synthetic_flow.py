@@ -34,7 +34,8 @@ def state(phi, ratio, eps=0.85, damping=50.0, shift=1.0):
                 n_particles=(("eps", "phi"), [[191]]), gammadot=(("eps", "phi"), [[0.1]]))
     return xr.Dataset(data, coords={"eps": [eps], "phi": [phi]},
                       attrs={"driven_eps": eps, "driven_phi": phi, "driven_ratio": ratio,
-                             "driven_damping_collisions": damping, "protocol_kn": 4e5, "lammps_version": "x"})
+                             "driven_damping_collisions": damping, "driven_sample_collisions": 200.0 if ratio > 0.3 else 800.0,
+                             "protocol_kn": 4e5, "lammps_version": "x"})
 
 
 RATIOS = (0.3, 0.5, 0.7, 1.0)

@@ -7,7 +7,8 @@ import pytest
 import xarray as xr
 
 from granflow.dem.flow_curve import driving_check, flow_curve_dataset, flow_reference
-from granflow.dem.study import bagnold_values, driven_json, driven_path, driving_check_states, flow_curve_states
+from granflow.dem.study import (bagnold_values, driven_json, driven_path, driving_check_states, flow_curve_states,
+                                sample_collisions)
 
 from synthetic_flow import MU_MAX, PE_MAX, RATIOS, curves as _curves, reference as _reference, state as _state
 
@@ -57,6 +58,17 @@ def test_study_paths_of_the_flow_curves():
         driven_json(dem, 0.5, "kn2")
 
 
+def test_a_state_listed_for_longer_sampling_samples_longer_and_the_driving_check_does_not():
+    dem = {"box": 10, "flow_curves": {"eps": [0.99], "phi": [0.3, 0.5], "ratios": [0.3, 1.0],
+                                      "settings": {"sample_collisions": 200},
+                                      "longer_sampling": [{"eps": 0.99, "phi": 0.5, "ratios": [0.3], "sample_collisions": 1200}]}}
+    assert sample_collisions(dem, 0.99, 0.5, 0.3) == 1200.0
+    assert sample_collisions(dem, 0.99, 0.5, 1.0) is None and sample_collisions(dem, 0.99, 0.3, 0.3) is None
+    assert json.loads(driven_json(dem, 0.3, "", 0.99, 0.5))["sample_collisions"] == 1200.0
+    assert json.loads(driven_json(dem, 1.0, "", 0.99, 0.5))["sample_collisions"] == 200
+    assert json.loads(driven_json(dem, 0.3, "c50", 0.99, 0.5))["sample_collisions"] == 200
+
+
 def test_bagnold_values_name_the_state_a_driven_run_is_built_from(tmp_path):
     path = tmp_path / "ref.nc"
     _reference().to_netcdf(path)
@@ -101,3 +113,10 @@ def test_the_production_box_bagnold_mu_is_kept_beside_the_extrapolated_one():
     ds = flow_curve_dataset([_state(p, r) for p in PE_MAX for r in RATIOS], ref)
     np.testing.assert_allclose(ds["mu_max_box"], ds["mu_max"] * 1.02)
     np.testing.assert_allclose(_curves()["mu_max_box"], _curves()["mu_max"])
+
+
+def test_the_flow_curves_record_the_sampled_length_of_each_state():
+    ds = _curves()
+    assert ds["sample_collisions"].dims == ("phi", "ratio")
+    assert (ds["sample_collisions"].sel(ratio=0.3) == 800.0).all() and (ds["sample_collisions"].sel(ratio=1.0) == 200.0).all()
+    assert "driven_sample_collisions" not in ds.attrs  # one value per state, not one for the file

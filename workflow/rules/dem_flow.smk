@@ -32,7 +32,7 @@ rule dem_driven_run:
         variant="(_c[0-9.]+)?",
     params:
         protocol=lambda wc: gf_dem.protocol_json(DEM, float(wc.eps), float(wc.box)),
-        driven=lambda wc: gf_dem.driven_json(DEM, float(wc.ratio), wc.variant.lstrip("_")),
+        driven=lambda wc: gf_dem.driven_json(DEM, float(wc.ratio), wc.variant.lstrip("_"), float(wc.eps), float(wc.phi)),
         bagnold=lambda wc: gf_dem.bagnold_values(str(gf_dem_reference.path()), float(wc.eps), float(wc.phi)),
         code=code_hash(*DEM_RUN_CODE),
     log:

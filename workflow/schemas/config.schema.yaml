@@ -288,6 +288,20 @@ properties:
               sample_collisions: {type: number, exclusiveMinimum: 0}
               chunks: {type: integer, minimum: 100}
               temperature: {type: number, exclusiveMinimum: 0}
+          longer_sampling:
+            description: >
+              flow-curve states sampled longer than settings.sample_collisions (granflow.dem.study.driven_json):
+              each entry sets sample_collisions for its ratios at one (eps, phi); the driving check keeps the nominal
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [eps, phi, ratios, sample_collisions]
+              properties:
+                eps: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+                phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}
+                ratios: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, minItems: 1}
+                sample_collisions: {type: number, exclusiveMinimum: 0}
           driving_check:
             description: flow-curve states run again with other drag times of the driving (collision times)
             type: object

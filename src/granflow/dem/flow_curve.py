@@ -74,9 +74,17 @@ def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> x
                              {"long_name": "standard error of mu_max_box", "units": "1"})
     out["ratio_measured"] = (("phi", "ratio"), out["pe"].values / out["pe_max"].values[:, None],
                              {"long_name": "measured Pe / Pe_max", "units": "1"})
+    sampled = np.full(shape, np.nan)
+    for ds in states:
+        sampled[phis.index(float(ds.attrs["driven_phi"])), ratios.index(float(ds.attrs["driven_ratio"]))] = \
+            float(ds.attrs.get("driven_sample_collisions", np.nan))
+    out["sample_collisions"] = (("phi", "ratio"), sampled, {
+        "long_name": "sampled collision times", "units": "1",
+        "description": "omega_c t of the sampled part of the run (config dem.flow_curves: settings.sample_collisions, "
+                       "or longer_sampling for a state whose mu error was above the target at that length)"})
     out.attrs = {"title": f"granflow DEM flow curves below the Bagnold point, eps = {eps:g}", "model": "dem",
                  **{k: v for k, v in states[0].attrs.items() if k.startswith(("protocol_kn", "driven_", "lammps_version"))
-                    and k not in ("driven_phi", "driven_ratio")}}
+                    and k not in ("driven_phi", "driven_ratio", "driven_sample_collisions")}}
     return out
 
 

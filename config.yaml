@@ -137,14 +137,17 @@ dem:
     phi: [0.1, 0.2, 0.3, 0.4, 0.5]
     ratios: [0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
     settings: {damping_collisions: 200, transient_collisions: 40, sample_collisions: 200, chunks: 200}
-    # eps = 0.99 states whose mu error at 200 collision times was above 5 %, sampled (err / 4.5 %)^2 times longer
-    # (rounded up, at most 12 times): the error of a mean falls as the square root of the sampled time (docs/dem.md §13)
+    # the states whose mu error at 200 collision times was above 5 %, sampled (err / 4.5 %)^2 times longer
+    # (rounded up, at most 12 times): the error of a mean falls as the square root of the sampled time; three states
+    # still above 5 % after that got a second factor from their new error, one a third (docs/dem.md §13)
     longer_sampling:
+      - {eps: 0.85, phi: 0.1, ratios: [0.45], sample_collisions: 400}
       - {eps: 0.99, phi: 0.3, ratios: [0.3], sample_collisions: 2400}
-      - {eps: 0.99, phi: 0.3, ratios: [0.45], sample_collisions: 600}
+      - {eps: 0.99, phi: 0.3, ratios: [0.45], sample_collisions: 1400}
       - {eps: 0.99, phi: 0.3, ratios: [0.6], sample_collisions: 800}
-      - {eps: 0.99, phi: 0.3, ratios: [0.75], sample_collisions: 400}
-      - {eps: 0.99, phi: 0.4, ratios: [0.3, 0.45, 0.6], sample_collisions: 800}
+      - {eps: 0.99, phi: 0.3, ratios: [0.75], sample_collisions: 700}
+      - {eps: 0.99, phi: 0.4, ratios: [0.3], sample_collisions: 1100}
+      - {eps: 0.99, phi: 0.4, ratios: [0.45, 0.6], sample_collisions: 800}
       - {eps: 0.99, phi: 0.4, ratios: [0.75, 1.0], sample_collisions: 400}
       - {eps: 0.99, phi: 0.5, ratios: [0.3], sample_collisions: 1200}
       - {eps: 0.99, phi: 0.5, ratios: [0.45], sample_collisions: 1600}

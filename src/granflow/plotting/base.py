@@ -95,8 +95,8 @@ def save_figure(fig: Figure, paths) -> None:
     """Save ``fig`` to every path (format from the suffix).
 
     The constrained layout is solved once, in the first save, and then frozen: the later formats reuse the
-    axes positions (figure coordinates, independent of the format) instead of solving the layout again,
-    which was about 40 % of a PDF save of a many-panel figure (benchmarks/figure_saves.py).
+    axes positions (figure coordinates, independent of the format) instead of solving the layout again
+    (what that saves: benchmarks/figure_saves.py).
     """
     engine = fig.get_layout_engine()
     try:

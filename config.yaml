@@ -39,7 +39,7 @@ transitions:
 # scene (a scene may override them under its own `gitt:`; its datasets are then named apart) and are
 # recorded in the dataset attributes. Keyword names are those of granflow.evaluate("gitt", ...).
 gitt:
-  # at most 25 phi per job: a job's start-up (imports, I/O, about 2 s) is as long as several Bagnold points
+  # at most 25 phi per job: a job's start-up (imports, I/O) is as long as several Bagnold points
   # (README "Timings"), and a longer slab is a longer continuation chain (fewer solves). On a laptop every
   # dataset of `all` is then one job (its 15 datasets keep two cores busy); on a cluster a smaller value
   # spreads a dataset over more jobs (slabs are balanced: their sizes differ by one at most)
@@ -138,10 +138,16 @@ dem:
     ratios: [0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
     settings: {damping_collisions: 200, transient_collisions: 40, sample_collisions: 200, chunks: 200}
     # the states whose mu error at 200 collision times was above 5 %, sampled (err / 4.5 %)^2 times longer
-    # (rounded up, at most 12 times): the error of a mean falls as the square root of the sampled time; three states
-    # still above 5 % after that got a second factor from their new error, one a third (docs/dem.md §13)
+    # (rounded up, at most 12 times): the error of a mean falls as the square root of the sampled time; the states
+    # still above 5 % after that got a further factor from their new error (docs/dem.md §13)
     longer_sampling:
       - {eps: 0.85, phi: 0.1, ratios: [0.45], sample_collisions: 400}
+      - {eps: 0.99, phi: 0.2, ratios: [0.3], sample_collisions: 2400}
+      - {eps: 0.99, phi: 0.2, ratios: [0.45], sample_collisions: 2000}
+      - {eps: 0.99, phi: 0.2, ratios: [0.6], sample_collisions: 700}
+      - {eps: 0.99, phi: 0.2, ratios: [0.75], sample_collisions: 400}
+      - {eps: 0.99, phi: 0.2, ratios: [0.9], sample_collisions: 600}
+      - {eps: 0.99, phi: 0.2, ratios: [1.0], sample_collisions: 800}
       - {eps: 0.99, phi: 0.3, ratios: [0.3], sample_collisions: 2400}
       - {eps: 0.99, phi: 0.3, ratios: [0.45], sample_collisions: 1400}
       - {eps: 0.99, phi: 0.3, ratios: [0.6], sample_collisions: 800}

@@ -1,6 +1,7 @@
 """The generated tables of the simulated flow curves."""
 
 import numpy as np
+import pytest
 
 from granflow.analysis.grain_flow_tables import MARKERS, bagnold_match, lowest_ratio, markdown, write
 from granflow.dem.flow_curve import flow_reference
@@ -28,3 +29,23 @@ def test_ratio_one_match_and_markdown(tmp_path):
     doc.write_text(f"a\n{MARKERS[0]}\nold\n{MARKERS[1]}\nb\n")
     write(doc, flow)
     assert "\nold\n" not in doc.read_text() and "**eps = 0.85**" in doc.read_text()
+
+
+def test_power_balance_is_the_inverse_variance_mean_of_the_valid_states():
+    from granflow.analysis.grain_flow_tables import power_balance
+
+    one = flow_reference([curves(0.85)]).sel(eps=0.85)
+    balance = one["power_balance"].copy(data=np.full(one["power_balance"].shape, 1.0))
+    balance[0, 0], balance[0, 1] = 1.03, 0.99
+    errors = one["power_balance_err"].copy(data=np.full(balance.shape, 0.01))
+    errors[0, 0] = 0.02
+    one = one.assign(power_balance=balance, power_balance_err=errors)
+    one["valid"][-1, -1] = False
+    n = int(one["valid"].sum())
+    w = np.full(n, 1e4)
+    w[0] = 2500.0                                  # the 0.02 error
+    x = np.ones(n)
+    x[0], x[1] = 1.03, 0.99
+    mean, err, worst, count = power_balance(one)
+    assert count == n and mean == pytest.approx((w * x).sum() / w.sum()) and err == pytest.approx(w.sum() ** -0.5)
+    assert worst == pytest.approx(1.5)             # 0.03 / 0.02 against 0.01 / 0.01

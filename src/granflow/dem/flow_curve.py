@@ -49,8 +49,10 @@ def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> x
     names = [*FLOW_VARIABLES, *(f"{v}_err" for v in FLOW_VARIABLES), *_FLAGS]
     data = {name: np.full(shape, False if name in ("steady", "homogeneous") else np.nan) for name in names}
     attrs = {}
+    sampled = np.full(shape, np.nan)
     for ds in states:
         i, j = phis.index(float(ds.attrs["driven_phi"])), ratios.index(float(ds.attrs["driven_ratio"]))
+        sampled[i, j] = float(ds.attrs.get("driven_sample_collisions", np.nan))
         for name in names:
             if name in ds:
                 data[name][i, j] = ds[name].values.squeeze()
@@ -74,10 +76,6 @@ def flow_curve_dataset(states: Sequence[xr.Dataset], reference: xr.Dataset) -> x
                              {"long_name": "standard error of mu_max_box", "units": "1"})
     out["ratio_measured"] = (("phi", "ratio"), out["pe"].values / out["pe_max"].values[:, None],
                              {"long_name": "measured Pe / Pe_max", "units": "1"})
-    sampled = np.full(shape, np.nan)
-    for ds in states:
-        sampled[phis.index(float(ds.attrs["driven_phi"])), ratios.index(float(ds.attrs["driven_ratio"]))] = \
-            float(ds.attrs.get("driven_sample_collisions", np.nan))
     out["sample_collisions"] = (("phi", "ratio"), sampled, {
         "long_name": "sampled collision times", "units": "1",
         "description": "omega_c t of the sampled part of the run (config dem.flow_curves: settings.sample_collisions, "

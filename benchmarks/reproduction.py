@@ -5,7 +5,8 @@ Runs the default target of this checkout's workflow in a fresh temporary directo
 of Snakemake and every job) and, from Snakemake's metadata of each job (start and end time), the
 job-seconds of every rule: how many jobs, their sum and the longest one.  Prints the table.
 
-Run: ``python benchmarks/reproduction.py [--jobs 2] [--config preset=precise] [--save] [--workdir DIR]``
+Run: ``python benchmarks/reproduction.py [--jobs 2] [--config preset=precise] [--save] [--workdir DIR]``; then
+``python benchmarks/reproduction.py --startup DIR``: how much of each rule's job-seconds is start-up (:func:`startup`).
 (``--workdir``: run in the new directory DIR and keep it, e.g. to read its claims table afterwards).  ``--save``
 writes the run to :data:`RESULT` (``benchmarks/results/reproduction.json``) and rewrites the block of
 README.md generated from it; ``python benchmarks/reproduction.py --write`` rewrites the block from the
@@ -20,8 +21,10 @@ import base64
 import contextlib
 import json
 import os
+import re
 import resource
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -51,6 +54,33 @@ def job_times(workdir: Path) -> list[dict]:
         key = (meta["rule"], meta.get("job_hash"))
         jobs[key] = {"rule": meta["rule"], "seconds": float(meta["endtime"]) - float(meta["starttime"])}
     return list(jobs.values())
+
+
+_ELAPSED = re.compile(r"\[\s*([0-9.]+)s\]")
+
+
+def startup(workdir: Path) -> list[dict]:
+    """Per rule family of a finished run in ``workdir``: the start-up of its jobs, i.e. the job's seconds minus the
+    last elapsed time its log shows (granflow's log lines count from ``configure_logging``, called once a script's
+    imports are done): the interpreter, Snakemake's script wrapper and the imports.  Jobs without such a log line
+    are left out.  ``[{"rule", "jobs", "median", "startup", "logged"}]``, seconds, largest first."""
+    rows = defaultdict(lambda: ([], []))
+    seen = set()
+    for record in (workdir / ".snakemake" / "metadata").iterdir():
+        meta = json.loads(record.read_text())
+        key = (meta["rule"], meta.get("job_hash"))
+        if meta.get("starttime") is None or meta.get("endtime") is None or key in seen or not meta.get("log"):
+            continue
+        seen.add(key)
+        log = workdir / meta["log"][0]
+        stamps = _ELAPSED.findall(log.read_text()) if log.exists() else []
+        if stamps:
+            seconds = float(meta["endtime"]) - float(meta["starttime"])
+            rows[_family(meta["rule"])][0].append(seconds - float(stamps[-1]))
+            rows[_family(meta["rule"])][1].append(float(stamps[-1]))
+    out = [{"rule": r, "jobs": len(s), "median": statistics.median(s), "startup": sum(s), "logged": sum(t)}
+           for r, (s, t) in rows.items()]
+    return sorted(out, key=lambda r: -r["startup"])
 
 
 def _family(rule: str) -> str:
@@ -104,9 +134,19 @@ def main(argv=None) -> None:
     parser.add_argument("--save", action="store_true", help=f"save the run to {RESULT.relative_to(ROOT)} and rewrite the README block")
     parser.add_argument("--write", action="store_true", help="only rewrite the README block from the saved run")
     parser.add_argument("--workdir", type=Path, help="run in this new directory and keep it (default: a temporary one)")
+    parser.add_argument("--startup", type=Path, metavar="DIR",
+                        help="only print the start-up of the jobs of the finished run kept in DIR (--workdir)")
     args = parser.parse_args(argv)
     if args.write:
         print(write())
+        return
+    if args.startup is not None:
+        rows = startup(args.startup)
+        print("| rule | jobs | median start-up | start-up | after it (logged) |\n|---|---|---|---|---|")
+        for r in rows:
+            print(f"| `{r['rule']}` | {r['jobs']} | {r['median']:.2f} s | {r['startup']:.0f} s | {r['logged']:.0f} s |")
+        print(f"| all | {sum(r['jobs'] for r in rows)} | | {sum(r['startup'] for r in rows):.0f} s | "
+              f"{sum(r['logged'] for r in rows):.0f} s |")
         return
     load_before = os.getloadavg()
     if args.workdir is not None:

@@ -306,10 +306,11 @@ def _prepare(mu, *rates):
     return [a[keep] for a in arrays], keep
 
 
-#: Residual evaluations before a mu(I) fit stops unconverged.  On the reconstruction study's 18 fits (4-5
-#: liquid points each), the converged ones took 8-41; the others ran a parameter off to 1e5-1e7 (I0/I -> 0
-#: or infinity: the law degenerates to a constant or a line) and took 421 to the old limit of 8000, 6 of
-#: the summary job's 9 s.  Stopped here they report ``success`` False instead of a runaway value.
+#: Residual evaluations before a mu(I) fit stops unconverged.  A fit the data constrain converges in a few
+#: tens of evaluations (a one-off count on the reconstruction study's 18 fits of 4-5 liquid points: 8-41);
+#: where the law degenerates (I0/I -> 0 or infinity: a constant or a line), a parameter runs off to 1e5-1e7
+#: for thousands.  Stopped here such a fit reports ``success`` False instead of a runaway value
+#: (tests/analysis/test_timescale.py).
 MU_OF_I_MAX_NFEV = 400
 
 

@@ -67,3 +67,21 @@ def test_the_reproduction_block_is_current():
     block = reproduction.markdown(_script("saved_runs").load(reproduction.RESULT))  # None: says there is no run yet
     begin, end = reproduction.MARKERS
     assert f"{begin}\n\n{block}\n\n{end}" in (REPO / "README.md").read_text()
+
+
+def test_the_start_up_of_a_job_is_its_time_before_the_log_begins(tmp_path):
+    reproduction = _script("reproduction")
+    meta = tmp_path / ".snakemake" / "metadata"
+    meta.mkdir(parents=True)
+    (tmp_path / "results/logs").mkdir(parents=True)
+    for name, rule, seconds, stamps in (("a", "figure_x", 3.0, [0.02, 1.0]), ("b", "figure_y", 2.5, [0.5]),
+                                        ("c", "gitt_bagnold_full", 10.0, [0.01, 8.5]), ("d", "claims", 4.0, [])):
+        log = f"results/logs/{name}.log"
+        (tmp_path / log).write_text("".join(f"12:00:00 [{t:9.2f}s] INFO x: line\n" for t in stamps))
+        (meta / name).write_text(json.dumps({"rule": rule, "job_hash": name, "starttime": 100.0,
+                                             "endtime": 100.0 + seconds, "log": [log]}))
+    rows = {r["rule"]: r for r in reproduction.startup(tmp_path)}
+    assert set(rows) == {"figure_* (one rule per figure)", "gitt_bagnold_full"}   # no log line: left out
+    figures = rows["figure_* (one rule per figure)"]
+    assert figures["jobs"] == 2 and figures["startup"] == 4.0 and figures["median"] == 2.0 and figures["logged"] == 1.5
+    assert rows["gitt_bagnold_full"]["startup"] == 1.5

@@ -53,3 +53,16 @@ def test_standard_grid_is_midpoint():
     assert q[0] == pytest.approx(0.2) and q[-1] == pytest.approx(39.8)
     np.testing.assert_allclose(np.diff(q), 0.4)
     assert st.number_density(0.5) == pytest.approx(3 / np.pi)
+
+
+@pytest.mark.parametrize("phi", [0.05, 0.5])
+def test_compiled_statics_match_the_numpy_expression(phi):
+    # both sides of SERIES_BELOW, a 2-d array, with and without the derivative
+    q = np.concatenate([np.linspace(1e-6, 0.35, 40), np.linspace(0.3, 120.0, 200)]).reshape(8, 30)
+    c0, dc0 = st._c_and_dc_numpy(q, phi)
+    c1, dc1 = st._c_and_dc(q, phi)
+    assert c1.shape == q.shape and dc1.shape == q.shape
+    np.testing.assert_allclose(c1, c0, rtol=1e-14, atol=1e-14 * np.abs(c0).max())
+    np.testing.assert_allclose(dc1, dc0, rtol=1e-12, atol=1e-13 * np.abs(dc0).max())
+    c2, none = st._c_and_dc(q, phi, derivative=False)
+    assert none is None and np.array_equal(c2, c1)

@@ -24,6 +24,11 @@ from math import factorial
 
 import numpy as np
 
+try:  # numba is optional: the numpy expressions compute the same statics (both are tested)
+    from numba import njit
+except ImportError:  # pragma: no cover - exercised only without numba
+    njit = None
+
 from ..grids import STANDARD_GRID, Grid, grid_from_name, midpoint_grid  # noqa: F401 (the wavenumber grids of the statics)
 
 __all__ = [
@@ -66,6 +71,12 @@ def _series_coefficients(phi: float) -> np.ndarray:
     return 4.0 * np.pi * (-1.0) ** n / _SERIES_FACTORIALS * (a / (2 * n + 3) + b / (2 * n + 4) + d / (2 * n + 6))
 
 
+@lru_cache(maxsize=256)
+def _series_derivative_coefficients(phi: float) -> np.ndarray:
+    """Coefficients of ``(dc/dq)/q`` in powers of ``q^2``: ``2 (n+1) c_(n+1)``."""
+    return 2.0 * np.arange(1, _N_SERIES) * _series_coefficients(phi)[1:]
+
+
 def _closed_form(q: np.ndarray, phi: float, derivative: bool = True):
     """Closed forms of c(q) and (if ``derivative``) dc/dq (docs/physics.md §3), valid away from q = 0."""
     a, b, d = py_coefficients(phi)
@@ -96,12 +107,12 @@ def _series(q: np.ndarray, phi: float, derivative: bool = True):
     if not derivative:
         return c, None
     # d/dq sum c_n q^(2n) = sum 2 n c_n q^(2n-1) = q * sum 2 (n+1) c_(n+1) q^(2n)
-    dcoef = 2.0 * np.arange(1, _N_SERIES) * coef[1:]
+    dcoef = _series_derivative_coefficients(float(phi))
     dc = q * np.polynomial.polynomial.polyval(q2, dcoef)
     return c, dc
 
 
-def _c_and_dc(q, phi: float, derivative: bool = True):
+def _c_and_dc_numpy(q, phi: float, derivative: bool = True):
     """c(q) and dc/dq: closed form, replaced by the series where |q| < SERIES_BELOW (evaluated there only)."""
     q = np.asarray(q, dtype=float)
     small = np.abs(q) < SERIES_BELOW
@@ -115,6 +126,60 @@ def _c_and_dc(q, phi: float, derivative: bool = True):
         dc = np.array(dc, copy=True)
         dc[small] = dcs
     return c, dc
+
+
+def _c_and_dc_loop(q, a, b, d, coef, dcoef, derivative, c, dc):
+    """:func:`_c_and_dc_numpy` as one loop over the flat ``q`` (compiled by numba): the same closed form and
+    series term by term, written into ``c`` and ``dc``, without the temporaries of the array expression.
+
+    The series is Horner's rule in q^2, as :func:`numpy.polynomial.polynomial.polyval` evaluates it.
+    """
+    four_pi = 4 * np.pi
+    for k in range(q.shape[0]):
+        x = q[k]
+        q2 = x * x
+        if abs(x) < SERIES_BELOW:
+            s = coef[coef.shape[0] - 1]
+            for n in range(coef.shape[0] - 2, -1, -1):
+                s = coef[n] + s * q2
+            c[k] = s
+            if derivative:
+                s = dcoef[dcoef.shape[0] - 1]
+                for n in range(dcoef.shape[0] - 2, -1, -1):
+                    s = dcoef[n] + s * q2
+                dc[k] = x * s
+            continue
+        cos, sin = np.cos(x), np.sin(x)
+        poly_cos = 24 * d - 2 * (b + 6 * d) * q2 + (a + b + d) * q2 * q2
+        g = 24 * d - 2 * b * q2 - poly_cos * cos + x * (-24 * d + (a + 2 * b + 4 * d) * q2) * sin
+        q6 = q2 ** 3
+        c[k] = four_pi * g / q6
+        if derivative:
+            dpoly_cos = -4 * (b + 6 * d) * x + 4 * (a + b + d) * q2 * x
+            poly_sin = -24 * d * x + (a + 2 * b + 4 * d) * q2 * x
+            dpoly_sin = -24 * d + 3 * (a + 2 * b + 4 * d) * q2
+            dg = -4 * b * x - dpoly_cos * cos + poly_cos * sin + dpoly_sin * sin + poly_sin * cos
+            dc[k] = four_pi * (dg / q6 - 6 * g / (q6 * x))
+
+
+if njit is not None:
+    _c_and_dc_loop = njit(cache=True, nogil=True)(_c_and_dc_loop)
+
+#: evaluate c(q) and dc/dq with the compiled loop (False: the numpy expression; both are tested to agree).
+USE_NUMBA = njit is not None
+
+
+def _c_and_dc(q, phi: float, derivative: bool = True):
+    """c(q) and dc/dq (docs/physics.md §3): the closed form, the series where |q| < SERIES_BELOW."""
+    if not USE_NUMBA:
+        return _c_and_dc_numpy(q, phi, derivative)
+    q = np.asarray(q, dtype=float)
+    flat = np.ascontiguousarray(q).reshape(-1)
+    coef = _series_coefficients(float(phi))
+    c = np.empty_like(flat)
+    dc = np.empty_like(flat) if derivative else np.empty(0)
+    _c_and_dc_loop(flat, *py_coefficients(phi), coef, _series_derivative_coefficients(float(phi)), derivative, c, dc)
+    return c.reshape(q.shape), (dc.reshape(q.shape) if derivative else None)
 
 
 def direct_correlation(q, phi: float) -> np.ndarray:

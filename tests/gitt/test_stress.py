@@ -91,3 +91,15 @@ def test_advected_square_keeps_the_mean_of_dephased_sound_and_agrees_where_phi_i
     for rule in (True, False):
         got = _squared_at_advected(q, 0.4, smooth, factor, True, square_first=rule)[1][inner]
         np.testing.assert_allclose(got, exact[inner], rtol=4e-4)   # O(dq^2): (0.1 dq)^2 / 8 = 2e-4
+
+
+def test_advected_interpolation_is_numpy_interp_with_the_cell_rule():
+    # the compiled walk against np.interp row by row, zero beyond the last cell (q_max + dq/2), bitwise
+    from granflow.gitt.stress import _squared_at_advected
+    q = (np.arange(100) + 0.5) * 0.4
+    values = np.random.default_rng(3).uniform(-0.2, 1.0, (40, q.size))
+    factor = np.concatenate([[1.0], np.sqrt(1.0 + np.linspace(0.0, 3.0, 39) ** 2)])
+    expected = np.array([np.where(q * f <= q[-1] + 0.2, np.interp(q * f, q, v * v), 0.0) for f, v in zip(factor, values)])
+    got = _squared_at_advected(q, 0.4, values, factor, True)
+    assert np.array_equal(got, expected)
+    assert got[0, -1] == values[0, -1] ** 2 and got[-1, -1] == 0.0

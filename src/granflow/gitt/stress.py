@@ -71,13 +71,43 @@ def _squared_at_advected(q, dq, phi_t, factor, advected: bool, square_first: boo
     """
     if not advected:
         return phi_t * phi_t
-    values = phi_t * phi_t if square_first else phi_t
-    cutoff = q[-1] + 0.5 * dq
-    out = np.empty_like(phi_t)
-    for i in range(phi_t.shape[0]):
-        kt = q * factor[i]
-        out[i] = np.where(kt <= cutoff, np.interp(kt, q, values[i]), 0.0)
+    values = np.ascontiguousarray(phi_t * phi_t if square_first else phi_t, dtype=float)
+    out = np.empty_like(values)
+    _interpolate_advected(np.ascontiguousarray(q, dtype=float), values, np.ascontiguousarray(factor, dtype=float),
+                          float(q[-1] + 0.5 * dq), out)
     return out if square_first else out * out
+
+
+def _interpolate_advected(q, values, factor, cutoff, out):
+    """``out[i, j] = values[i]`` linearly interpolated at ``q_j factor_i`` (0 beyond ``cutoff``): the arithmetic of
+    :func:`numpy.interp` (slope times offset plus the left value; the node value on a node or at the last
+    node; the last value beyond it), walking the sorted ``q_j factor_i`` instead of a binary search per point.
+    Compiled by numba when it is installed."""
+    m = q.shape[0]
+    for i in range(values.shape[0]):
+        f = factor[i]
+        j = 0
+        for k in range(m):
+            x = q[k] * f
+            if not x <= cutoff:
+                out[i, k] = 0.0
+                continue
+            while j < m - 1 and q[j + 1] <= x:
+                j += 1
+            if j == m - 1 or q[j] == x:
+                out[i, k] = values[i, j]
+            elif x < q[0]:
+                out[i, k] = values[i, 0]
+            else:
+                slope = (values[i, j + 1] - values[i, j]) / (q[j + 1] - q[j])
+                out[i, k] = slope * (x - q[j]) + values[i, j]
+
+
+try:  # numba is optional: the loop above is then plain Python (same values)
+    from numba import njit
+    _interpolate_advected = njit(cache=True, nogil=True)(_interpolate_advected)
+except ImportError:  # pragma: no cover - exercised only without numba
+    pass
 
 
 #: the kernel terms of :func:`kernel_integrands` / :func:`kernel_integrals`.

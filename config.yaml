@@ -169,6 +169,11 @@ liquid_gas:
   phi: [0.05, 0.2, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.58]
   reconstructions: [printed, gamma_c_kernel_0.1, gamma_c_stress_0.1, gamma_c_both_0.1, gamma_c_stress_20,
                     pressure_trace, unadvected_integrands, two_time, exact_angles]
+  # the readings of the study no reproduction figure draws beside the grains: `all` reads their Bagnold points from
+  # the versioned src/granflow/data/gitt_reconstructions.nc (a test recomputes a point of each against it), and
+  # `snakemake -j2 liquid_gas_stored -R reconstructions_stored` recomputes them (their cost and the reason: docs/liquid_gas.md §5)
+  stored: [gamma_c_kernel_0.1, gamma_c_stress_0.1, gamma_c_both_0.1, gamma_c_stress_20, pressure_trace,
+           unadvected_integrands, two_time]
   # extra sets (targets liquid_gas_<set>; in `all` only with `in_all: true`). two_time: the two-time kernel runs with N = 64 points
   # per block (it costs ~N/2 one-time solves per solve); this set checks it against printed at the same N.
   extra:

@@ -32,7 +32,9 @@ def test_dry_run_of_the_default_workflow(tmp_path):
     assert counts.pop("liquid_gas_transition") == 1
     # the liquid-gas study (workflow/rules/liquid_gas.smk): one job per reconstruction, its figures
     assert counts.pop("mu_decomposition") == 1 and counts.pop("reconstructions") == 1
-    assert counts.pop("reconstruction") == len(_config()["liquid_gas"]["reconstructions"])
+    # the stored readings come from their versioned file: no job of theirs in `all`
+    study = _config()["liquid_gas"]
+    assert counts.pop("reconstruction") == len(set(study["reconstructions"]) - set(study["stored"])) > 0
     assert counts.pop("figure_mu_decomposition") == 1 and counts.pop("figure_reconstruction_map") == 1
     # against the grains (workflow/rules/grains.smk): the extra sets in `all`, the validity map, the stress split
     in_all = [own for own in _config()["liquid_gas"]["extra"].values() if own.get("in_all")]
@@ -141,6 +143,15 @@ def test_calibration_runs_in_its_own_target_and_its_figure_needs_no_gitt_run(tmp
     names = _config()["calibration"]["names"]
     assert job_counts(result.stdout) == {"calibration_fit": len(names), "calibration_data": 1, "calibration": 1,
                                          "figure_calibration_map": 1}
+
+
+def test_the_stored_readings_run_in_their_own_target(tmp_path):
+    result = run_snakemake(tmp_path, "-n", "liquid_gas_stored", "-R", "reconstructions_stored")
+    assert result.returncode == 0, result.stderr + result.stdout
+    stored = _config()["liquid_gas"]["stored"]
+    assert job_counts(result.stdout) == {"reconstruction": len(stored), "reconstructions_stored": 1, "liquid_gas_stored": 1}
+    for name in stored:
+        assert f"reconstruction={name}" in result.stdout, name
 
 
 def test_the_dem_flow_dry_run_works_outside_the_checkout(tmp_path):

@@ -4,11 +4,18 @@
 #   (granflow.studies.mechanism), one job;
 # * reconstructions: the Bagnold mu(phi) of every reconstruction of granflow.studies.reconstructions, one job per
 #   reconstruction, assembled with the summary (maximum, mu < 1, mu(I) fit) into results/gitt/reconstructions.nc;
+#   the readings of `liquid_gas.stored` come from the versioned src/granflow/data/gitt_reconstructions.nc instead
+#   (`snakemake -j2 liquid_gas_stored -R reconstructions_stored` recomputes them and writes that file; docs/liquid_gas.md §5);
 # * liquid_gas_flow (not in `all`): the figMas85 flow curves of every reconstruction and their master-curve x0.
 # Settings: `liquid_gas:` in config.yaml; accuracy defaults to gitt.accuracy.
 
 LIQUID_GAS = config.get("liquid_gas") or {}
 LIQUID_GAS_NAMES = list(LIQUID_GAS.get("reconstructions", []))
+#: the readings `all` takes from the versioned file, and the ones it computes
+LIQUID_GAS_STORED = [n for n in LIQUID_GAS.get("stored", []) if n in LIQUID_GAS_NAMES]
+LIQUID_GAS_COMPUTED = [n for n in LIQUID_GAS_NAMES if n not in LIQUID_GAS_STORED]
+#: the versioned file of the stored readings, in the checkout whatever the working directory (-d)
+STORED_RECONSTRUCTIONS_FILE = str(Path(workflow.basedir) / "src/granflow/data/gitt_reconstructions.nc")
 #: extra reconstruction sets with their own accuracy (e.g. the costly two-time kernel), in `all` only with in_all
 LIQUID_GAS_EXTRA = dict(LIQUID_GAS.get("extra") or {})
 
@@ -95,7 +102,7 @@ rule reconstruction_extra:
 
 def _reconstruction_inputs(wc):
     if not wc.get("extra"):
-        return expand("results/gitt/reconstructions/{reconstruction}.nc", reconstruction=LIQUID_GAS_NAMES)
+        return expand("results/gitt/reconstructions/{reconstruction}.nc", reconstruction=LIQUID_GAS_COMPUTED)
     names = LIQUID_GAS_EXTRA[wc.extra]["reconstructions"]
     return expand(f"results/gitt/reconstructions_{wc.extra}/{{reconstruction}}.nc", reconstruction=names)
 
@@ -131,13 +138,15 @@ for _extra in LIQUID_GAS_EXTRA:
 
 
 rule reconstructions:
-    """All reconstructions in one dataset, with the summary: interior maximum, mu < 1, mu(I) fit."""
+    """All reconstructions in one dataset, with the summary: interior maximum, mu < 1, mu(I) fit; the stored readings
+    from the versioned file (params `job.stored_data`: a new file reassembles)."""
     input:
         _reconstruction_inputs,
     output:
         "results/gitt/reconstructions.nc",
     params:
-        job={"step": "assemble"},
+        job={"step": "assemble", "names": LIQUID_GAS_NAMES, "stored": LIQUID_GAS_STORED,
+             "stored_data": _file_digest(STORED_RECONSTRUCTIONS_FILE) if LIQUID_GAS_STORED else "none"},
         code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/reconstructions.log",
@@ -146,6 +155,31 @@ rule reconstructions:
     conda: "../envs/granflow.yaml"
     script:
         "../scripts/liquid_gas.py"
+
+
+rule reconstructions_stored:
+    """The versioned readings of `liquid_gas.stored` (their Bagnold points on the study's grid, at its accuracy)."""
+    input:
+        expand("results/gitt/reconstructions/{reconstruction}.nc", reconstruction=LIQUID_GAS_STORED),
+    output:
+        STORED_RECONSTRUCTIONS_FILE,
+    params:
+        job={"step": "stored", "names": LIQUID_GAS_STORED, **liquid_gas_settings()},
+        code=CODE("liquid_gas.py"),
+    log:
+        "results/logs/liquid_gas/reconstructions_stored.log",
+    threads: 1
+    localrule: True
+    conda: "../envs/granflow.yaml"
+    script:
+        "../scripts/liquid_gas.py"
+
+
+rule liquid_gas_stored:
+    """Target: the stored readings' versioned file (`snakemake -j2 liquid_gas_stored -R reconstructions_stored`
+    recomputes it; without -R only a change of code or config does; not in `all`, which reads the file)."""
+    input:
+        STORED_RECONSTRUCTIONS_FILE,
 
 
 rule liquid_gas_flow_curves:

@@ -326,6 +326,12 @@ properties:
       eps: {$ref: "#/$defs/grid"}
       phi: {$ref: "#/$defs/grid"}
       reconstructions: {type: array, items: {type: string}, minItems: 1}
+      stored:
+        description: >
+          reconstructions whose Bagnold points `all` reads from the versioned src/granflow/data/gitt_reconstructions.nc
+          instead of recomputing them (`snakemake -j2 liquid_gas_stored -R reconstructions_stored` recomputes them and rewrites the file)
+        type: array
+        items: {type: string}
       accuracy: {$ref: "#/$defs/gitt_accuracy", description: "overrides of gitt.accuracy"}
       extra:
         description: extra reconstruction sets (target liquid_gas_<set>), each with its own accuracy overrides

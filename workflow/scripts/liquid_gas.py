@@ -1,7 +1,7 @@
 """Snakemake adapter of the liquid-gas study (granflow.studies.mechanism, granflow.studies.reconstructions).
 
-Rules mu_decomposition, reconstruction (one reconstruction), reconstructions (assemble + summary) and
-liquid_gas_flow_curves (figMas85 flow curves and master-curve x0 per reconstruction).
+Rules mu_decomposition, reconstruction (one reconstruction), reconstructions (assemble, with the stored readings,
++ summary), reconstructions_stored (the versioned readings) and liquid_gas_flow_curves (figMas85 flow curves and master-curve x0 per reconstruction).
 """
 
 import numpy as np
@@ -51,8 +51,8 @@ elif rule in ("reconstruction", "reconstruction_extra"):
         log.info("eps=%g mu(phi) = %s", e, dict(zip(ds.phi.values.round(3).tolist(), mu.values.round(4).tolist())))
     write_dataset(ds, snakemake.output[0], config=job, history="snakemake rule reconstruction",  # noqa: F821
                   title=f"granflow GITT Bagnold mu(phi), reconstruction {name}")
-elif rule in ("reconstructions", "reconstructions_extra"):
-    from granflow.studies.reconstructions import label_coordinates, summary
+elif rule in ("reconstructions", "reconstructions_extra", "reconstructions_stored"):
+    from granflow.studies.reconstructions import label_coordinates, load_stored, summary, with_stored
 
     parts = []
     for path in snakemake.input:  # noqa: F821
@@ -61,15 +61,23 @@ elif rule in ("reconstructions", "reconstructions_extra"):
             part = part.assign_coords(points_per_block=("reconstruction", [int(part.attrs["solver_points_per_block"])]))
         parts.append(part)
     ds = xr.concat(parts, dim="reconstruction")
-    ds = label_coordinates(ds.merge(summary(ds)))
-    for name in ds.reconstruction.values:
-        for e in ds.eps.values:
-            s = ds.sel(reconstruction=name, eps=e)
-            log.info("%s eps=%g: largest mu %.3f at phi %.3f (interior %s), mu < 1: %s, mu(I) mu1 %.3g mu2 %.3g",
-                     name, e, float(s.mu_max), float(s.phi_max), bool(s.interior_maximum), bool(s.mu_below_1),
-                     float(s.mu1), float(s.mu2))
-    write_dataset(ds, snakemake.output[0], config={"inputs": list(snakemake.input)},  # noqa: F821
-                  history="snakemake rule reconstructions", title="granflow GITT reconstruction study")
+    if rule == "reconstructions_stored":   # the versioned readings: the Bagnold points only, the summary is the study's
+        write_dataset(label_coordinates(ds), snakemake.output[0], config=job,  # noqa: F821
+                      history="snakemake rule reconstructions_stored (snakemake -j2 liquid_gas_stored)",
+                      title="granflow GITT reconstruction readings read by rule all (docs/liquid_gas.md §5)")
+    else:
+        if job.get("stored"):
+            log.info("readings from the versioned file (docs/liquid_gas.md §5): %s", ", ".join(job["stored"]))
+            ds = with_stored(ds, load_stored(), job["names"])
+        ds = label_coordinates(ds.merge(summary(ds)))
+        for name in ds.reconstruction.values:
+            for e in ds.eps.values:
+                s = ds.sel(reconstruction=name, eps=e)
+                log.info("%s eps=%g: largest mu %.3f at phi %.3f (interior %s), mu < 1: %s, mu(I) mu1 %.3g mu2 %.3g",
+                         name, e, float(s.mu_max), float(s.phi_max), bool(s.interior_maximum), bool(s.mu_below_1),
+                         float(s.mu1), float(s.mu2))
+        write_dataset(ds, snakemake.output[0], config={"inputs": list(snakemake.input), **job},  # noqa: F821
+                      history="snakemake rule reconstructions", title="granflow GITT reconstruction study")
 elif rule == "liquid_gas_flow_curves":
     from granflow.analysis.master_curve import master_curve_dataset
     from granflow.gitt.flowcurve import flow_curves

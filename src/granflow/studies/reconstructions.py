@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field, replace
+from importlib import resources
 
 import numpy as np
 import xarray as xr
@@ -21,7 +22,7 @@ from ..gitt.bagnold import bagnold_chain
 from ..gitt.rheology import Accuracy
 from ..gitt.switches import Switches
 
-__all__ = ["label_coordinates", "Reconstruction", "RECONSTRUCTIONS", "reconstruction_switches", "reconstruction_accuracy", "study", "summary", "interior_maximum",
+__all__ = ["STORED_FILE", "stored_path", "load_stored", "with_stored", "label_coordinates", "Reconstruction", "RECONSTRUCTIONS", "reconstruction_switches", "reconstruction_accuracy", "study", "summary", "interior_maximum",
            "markdown_table", "PAPER_PHI_MAX", "LIQUID_PHI_MIN"]
 
 log = logging.getLogger(__name__)
@@ -289,3 +290,46 @@ def markdown_table(ds: xr.Dataset) -> str:
             lines.append(f"| {name} | {e:g} | " + " | ".join(mus) + f" | {where} | {'yes' if bool(s.mu_below_1) else 'no'} | "
                          f"{float(s.mu1):.3g}, {float(s.mu2):.3g} |")
     return "\n".join(lines)
+
+
+#: the versioned Bagnold points of the readings that ``rule all`` reads instead of recomputing (config
+#: ``liquid_gas.stored``; written by ``snakemake -j2 liquid_gas_stored -R reconstructions_stored``, docs/liquid_gas.md §5)
+STORED_FILE = "gitt_reconstructions.nc"
+
+#: the attributes that say at which numerics a reconstruction dataset was computed (they must agree to merge)
+_ACCURACY_ATTRS = ("grid_M", "grid_dq", "accuracy_preset", "accuracy_knobs", "accuracy_overrides", "pe_max_rtol")
+
+
+def stored_path():
+    """Location of the versioned reconstruction readings inside the installed package."""
+    return resources.files("granflow") / "data" / STORED_FILE
+
+
+def load_stored(path=None) -> xr.Dataset:
+    """The versioned reconstruction readings (:data:`STORED_FILE`, or ``path``) as an in-memory Dataset."""
+    with resources.as_file(stored_path() if path is None else path) as p, xr.open_dataset(p) as ds:
+        return ds.load()
+
+
+def with_stored(computed: xr.Dataset, stored: xr.Dataset, names) -> xr.Dataset:
+    """The study of ``names`` (in that order): the reconstructions ``computed`` holds, the others from ``stored``.
+
+    Both must be on the same (eps, phi) grid at the same numerics (:data:`_ACCURACY_ATTRS`), else the stored
+    readings are of another setting: a ``ValueError`` says so and how to recompute them.
+    """
+    missing = [n for n in names if n not in computed.reconstruction.values and n not in stored.reconstruction.values]
+    redo = "recompute them with `snakemake -j2 liquid_gas_stored -R reconstructions_stored`"
+    if missing:
+        raise ValueError(f"the stored reconstruction readings lack {missing}: {redo}")
+    for dim in ("eps", "phi"):
+        if computed[dim].size != stored[dim].size or not np.allclose(computed[dim].values, stored[dim].values,
+                                                                     rtol=0, atol=1e-12):
+            raise ValueError(f"the stored reconstruction readings are on {dim} = {stored[dim].values.tolist()}, the "
+                             f"study on {computed[dim].values.tolist()}: {redo}")
+    differ = [k for k in _ACCURACY_ATTRS if str(computed.attrs.get(k)) != str(stored.attrs.get(k))]
+    if differ:
+        raise ValueError(f"the stored reconstruction readings were computed at other numerics ({', '.join(differ)}): {redo}")
+    parts = [computed.sel(reconstruction=[n]) if n in computed.reconstruction.values
+             else stored.sel(reconstruction=[n]).assign_coords(eps=computed.eps, phi=computed.phi) for n in names]
+    out = xr.concat(parts, dim="reconstruction", combine_attrs="override")
+    return label_coordinates(out)

@@ -16,7 +16,7 @@ try:  # numba is optional: the numpy functions below compute the same per-point 
 except ImportError:  # pragma: no cover - exercised only without numba
     njit = None
 
-__all__ = ["Anderson", "USE_NUMBA", "NEWTON_AFTER"]
+__all__ = ["Anderson", "USE_NUMBA", "NEWTON_AFTER", "cell_moments"]
 
 
 def _history_numpy(phi, m, dphi, dm, i):
@@ -101,9 +101,18 @@ def _update_loop(cm, mx, rhs, den, x, atol, rtol):
     return gx, change, ok
 
 
+def cell_moments(phi, m, dphi, dm, i):
+    """Trapezoid moments of the cell ending at point i: ``dPhi_i = (Phi_(i-1) + Phi_i)/2``, ``dM_i`` likewise
+    (docs/physics.md §6), in place; a loop compiled by numba when it is installed (the same operations)."""
+    for q in range(phi.shape[1]):
+        dphi[i, q] = 0.5 * (phi[i - 1, q] + phi[i, q])
+        dm[i, q] = 0.5 * (m[i - 1, q] + m[i, q])
+
+
 if njit is not None:
     _prepare_loop = njit(cache=True, nogil=True)(_prepare_loop)
     _update_loop = njit(cache=True, nogil=True)(_update_loop)
+    cell_moments = njit(cache=True, nogil=True)(cell_moments)
 
 #: use the numba per-point functions (False: the numpy ones; both give the same solution to rounding).
 USE_NUMBA = njit is not None
@@ -189,7 +198,7 @@ def _solve_point(eq, block, i, t, c, w, settings, history=None):
         kern = _frozen_kernel(eq.kernel, t)
     else:
         rhs, den, cm, x, kern = history.prepare(block, i, t, c, w)
-    acc = Anderson(settings.anderson_depth)
+    acc = None   # created at the first accelerated step: most points converge before it
     atol, rtol = float(settings.atol), float(settings.rtol)
     change = np.inf
     for it in range(1, settings.max_iterations + 1):
@@ -204,8 +213,11 @@ def _solve_point(eq, block, i, t, c, w, settings, history=None):
             return it, change, "ok"
         if it >= NEWTON_AFTER:
             x = _newton_step(kern, x, gx, cm, den)
+        elif it > settings.plain_iterations:
+            acc = acc or Anderson(settings.anderson_depth)
+            x = acc.step(x, gx)
         else:
-            x = acc.step(x, gx) if it > settings.plain_iterations else gx
+            x = gx
     block.phi[i] = x
     block.m[i] = kern(x)
     return settings.max_iterations, change, "max_iterations"

@@ -129,10 +129,15 @@ class Stencils:
         #: time up to which each component keeps its fitted row, its free-sound lifetime (the rows of the
         #: components not fitted are the backward ones)
         self.until = np.where(fit & (b > 0), FREE_SOUND_LIFETIME * a_safe / np.where(b > 0, b, 1.0), np.inf)
+        self._all_alive_before, self._none_alive_from = float(self.until.min()), float(self.until.max())
 
     def at(self, t: float) -> np.ndarray:
         """The rows ``(M, 4)`` at time ``t`` (C-contiguous)."""
         if self.fitted is None:
+            return self.backward
+        if t < self._all_alive_before:      # every component still on its fitted row (no array work per point)
+            return self.fitted
+        if t >= self._none_alive_from:
             return self.backward
         alive = t < self.until
         if alive.all():

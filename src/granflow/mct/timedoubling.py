@@ -147,9 +147,8 @@ class _Block:
         self.dm = np.zeros((n, size))
 
     def set_moments(self, i: int) -> None:
-        """Trapezoid moments of the cell ending at point i."""
-        self.dphi[i] = 0.5 * (self.phi[i - 1] + self.phi[i])
-        self.dm[i] = 0.5 * (self.m[i - 1] + self.m[i])
+        """Trapezoid moments of the cell ending at point i (:func:`iteration.cell_moments`)."""
+        iteration.cell_moments(self.phi, self.m, self.dphi, self.dm, i)
 
     def decimate(self) -> None:
         """Halve the grid (h -> 2h): points 2j -> j, moments averaged exactly (docs/physics.md §6 step 6)."""

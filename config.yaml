@@ -137,6 +137,12 @@ dem:
     phi: [0.1, 0.2, 0.3, 0.4, 0.5]
     ratios: [0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
     settings: {damping_collisions: 200, transient_collisions: 40, sample_collisions: 200, chunks: 200}
+    # ratios run at one (eps, phi) only, so that each curve has six valid ratios with mu within 5 % from its lowest
+    # valid one to 1 (at eps 0.99, phi 0.1 the states at 0.3 and 0.45 are inhomogeneous; at phi 0.2 the one at 0.3 is
+    # above 5 % at the 12x cap; docs/dem.md §13)
+    extra_ratios:
+      - {eps: 0.99, phi: 0.1, ratios: [0.675, 0.825]}
+      - {eps: 0.99, phi: 0.2, ratios: [0.525]}
     # the states whose mu error at 200 collision times was above 5 %, sampled (err / 4.5 %)^2 times longer
     # (rounded up, at most 12 times): the error of a mean falls as the square root of the sampled time; the states
     # still above 5 % after that got a further factor from their new error (docs/dem.md §13)
@@ -157,6 +163,12 @@ dem:
       - {eps: 0.99, phi: 0.4, ratios: [0.75, 1.0], sample_collisions: 400}
       - {eps: 0.99, phi: 0.5, ratios: [0.3], sample_collisions: 1200}
       - {eps: 0.99, phi: 0.5, ratios: [0.45], sample_collisions: 1600}
+      # eps 0.99, phi 0.1 from x = 0.6 and the extra ratios; a new state starts from the mean of its neighbours'
+      # errors at 200 collision times (phi 0.2: of 0.45 and 0.6, scaled back from their longer runs)
+      - {eps: 0.99, phi: 0.1, ratios: [0.6], sample_collisions: 1600}
+      - {eps: 0.99, phi: 0.1, ratios: [0.675], sample_collisions: 1000}
+      - {eps: 0.99, phi: 0.1, ratios: [0.75, 0.825, 0.9, 1.0], sample_collisions: 600}
+      - {eps: 0.99, phi: 0.2, ratios: [0.525], sample_collisions: 1000}
     driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4, 0.5], ratios: [0.3, 1.0], damping_collisions: [20, 50, 100]}
 
 # The liquid-gas study (docs/liquid_gas.md; rules in workflow/rules/liquid_gas.smk): the mechanism of the GITT

@@ -288,6 +288,20 @@ properties:
               sample_collisions: {type: number, exclusiveMinimum: 0}
               chunks: {type: integer, minimum: 100}
               temperature: {type: number, exclusiveMinimum: 0}
+          extra_ratios:
+            description: >
+              ratios run at one (eps, phi) only, besides `ratios` (granflow.dem.study.flow_ratios): eps must be one of
+              flow_curves.eps and phi one of flow_curves.phi; the flow-curve file of that eps holds the union of the
+              ratios, NaN where a phi has no state
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [eps, phi, ratios]
+              properties:
+                eps: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+                phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}
+                ratios: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, minItems: 1}
           longer_sampling:
             description: >
               flow-curve states sampled longer than settings.sample_collisions (granflow.dem.study.driven_json):

@@ -9,8 +9,9 @@ The study (docs/dem.md §7-§10):
 * the **stiffness check**: the densest phi of each eps at ``stiffness_factors`` x kn;
 * the **knob study**: a few states run again with one protocol knob changed (``knobs.variants``);
 * the **flow curves** (``flow_curves``, docs/dem.md §13): driven states at ``Pe = ratio Pe_max`` for each
-  ``eps`` x ``phi`` x ``ratios`` at the production box, and the **driving check**: a few of them again with
-  another drag time of the driving (variant ``c<damping_collisions>``).
+  ``eps`` x ``phi`` x ``ratios`` at the production box, plus the ``extra_ratios`` of one (eps, phi) (:func:`flow_ratios`),
+  and the **driving check**: a few of them again with another drag time of the driving (variant
+  ``c<damping_collisions>``).
 
 A state's protocol is ``protocol``, then the overrides of its eps (``by_eps``), of its box
 (``size_study.by_box``) and of its variant, in that order. A variant is a name such as ``kn2`` (kn
@@ -27,7 +28,7 @@ from collections.abc import Mapping
 __all__ = ["state_path", "state_paths", "dataset_path", "size_path", "stiffness_path", "knobs_path",
            "study_paths", "size_study_paths", "phi_values", "size_phi", "protocol_options", "protocol_json", "ranks", "kn_variant",
            "knob_states", "REFERENCE_PATH", "FLOW_REFERENCE_PATH", "driven_path", "flow_curve_path",
-           "driving_check_path", "flow_curve_states", "driving_check_states", "sample_collisions", "driven_json",
+           "driving_check_path", "flow_ratios", "flow_curve_states", "driving_check_states", "sample_collisions", "driven_json",
            "flow_curve_eps",
            "DAMPING_COLLISIONS", "nominal_damping", "bagnold_values"]
 
@@ -185,10 +186,30 @@ def flow_curve_eps(dem: Mapping) -> list[float]:
     return [float(e) for e in dem.get("flow_curves", {}).get("eps", [])]
 
 
-def flow_curve_states(dem: Mapping, eps: float) -> list[str]:
-    """Every driven state file of the flow curves at one eps (production box, nominal driving)."""
+def _same(a: float, b: float) -> bool:
+    return abs(float(a) - float(b)) < 1e-9
+
+
+def flow_ratios(dem: Mapping, eps: float, phi: float) -> list[float]:
+    """The nominal ratios Pe/Pe_max of the flow curve at (eps, phi), ascending: ``flow_curves.ratios`` plus the
+    ``ratios`` of every ``flow_curves.extra_ratios`` entry of that (eps, phi).
+
+    An extra ratio adds a state at one (eps, phi) only; the flow-curve file of that eps then holds the union of
+    the ratios on its ``ratio`` axis, with NaN and ``steady = homogeneous = False`` where a phi has no state
+    (:func:`granflow.dem.flow_curve.flow_curve_dataset`).
+    """
     flow = dem["flow_curves"]
-    return [driven_path(production_box(dem), eps, phi, ratio) for phi in flow["phi"] for ratio in flow["ratios"]]
+    ratios = [float(r) for r in flow["ratios"]]
+    for entry in flow.get("extra_ratios") or []:
+        if _same(entry["eps"], eps) and _same(entry["phi"], phi):
+            ratios += [float(r) for r in entry["ratios"] if not any(_same(r, q) for q in ratios)]
+    return sorted(ratios)
+
+
+def flow_curve_states(dem: Mapping, eps: float) -> list[str]:
+    """Every driven state file of the flow curves at one eps (production box, nominal driving; :func:`flow_ratios`)."""
+    return [driven_path(production_box(dem), eps, phi, ratio) for phi in dem["flow_curves"]["phi"]
+            for ratio in flow_ratios(dem, eps, float(phi))]
 
 
 def driving_check_states(dem: Mapping) -> list[tuple[float, float, float, str]]:
@@ -208,8 +229,7 @@ def sample_collisions(dem: Mapping, eps: float, phi: float, ratio: float) -> flo
     the square root of the sampled time (docs/dem.md §13 gives the factors and their basis).
     """
     for entry in dem.get("flow_curves", {}).get("longer_sampling") or []:
-        if (abs(float(entry["eps"]) - eps) < 1e-9 and abs(float(entry["phi"]) - phi) < 1e-9
-                and any(abs(float(r) - ratio) < 1e-9 for r in entry["ratios"])):
+        if _same(entry["eps"], eps) and _same(entry["phi"], phi) and any(_same(r, ratio) for r in entry["ratios"]):
             return float(entry["sample_collisions"])
     return None
 

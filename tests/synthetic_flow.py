@@ -43,3 +43,10 @@ RATIOS = (0.3, 0.5, 0.7, 1.0)
 
 def curves(eps=0.85):
     return flow_curve_dataset([state(p, r, eps) for p in PE_MAX for r in RATIOS], reference(eps))
+
+
+def curves_with_extra(eps=0.85, extra=0.6):
+    """:func:`curves` plus a state at the ``extra`` ratio at phi 0.1 only (``dem.flow_curves.extra_ratios``): the
+    ratio axis is the union, phi 0.3 has no state there."""
+    return flow_curve_dataset([state(p, r, eps) for p in PE_MAX for r in RATIOS] + [state(0.1, extra, eps)],
+                              reference(eps))

@@ -105,6 +105,13 @@ CONFIG_REFUSED = [
     ("dem seed 0", "dem: {protocol: {seed: 0}}", ["seed", "0"]),
     ("dem short run", "dem: {protocol: {sample_strain: 1.0}}", ["dem.protocol", "chunk_strain", "chunks"]),
     ("dem stiffness factor 1", "dem: {stiffness_factors: [1.0]}", ["stiffness_factors", "1.0"]),
+    ("dem extra ratio past 1", "dem: {flow_curves: {extra_ratios: [{eps: 0.99, phi: 0.1, ratios: [1.5]}]}}",
+     ["extra_ratios", "1.5"]),
+    ("dem extra ratios at an eps not run", "dem: {flow_curves: {extra_ratios: [{eps: 0.9, phi: 0.1, ratios: [0.5]}]}}",
+     ["dem.flow_curves.extra_ratios[0]", "eps = 0.9", "0.85, 0.99"]),
+    ("dem longer sampling of a ratio not run",
+     "dem: {flow_curves: {longer_sampling: [{eps: 0.99, phi: 0.3, ratios: [0.525], sample_collisions: 400}]}}",
+     ["dem.flow_curves.longer_sampling[0]", "[0.525]", "phi = 0.3"]),
     # gitt
     ("gitt h0 above t_max", "gitt: {accuracy: {h0: 1.0e+11}}", ["h0 = 1e+11", "t_max"]),
     ("gitt preset typo", "gitt: {accuracy: {preset: standrad}}", ["standrad", "standard"]),

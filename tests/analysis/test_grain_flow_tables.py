@@ -6,16 +6,29 @@ import pytest
 from granflow.analysis.grain_flow_tables import MARKERS, bagnold_match, lowest_ratio, markdown, write
 from granflow.dem.flow_curve import flow_reference
 
-from synthetic_flow import curves
+from synthetic_flow import curves, curves_with_extra
 
 
 def test_lowest_ratio_is_where_every_state_up_to_one_has_five_percent():
     one = flow_reference([curves(0.85)]).sel(eps=0.85)
-    assert lowest_ratio(one).tolist() == [0.3, 0.3]             # 1 % errors everywhere
+    low, count = lowest_ratio(one)
+    assert low.tolist() == [0.3, 0.3] and count.tolist() == [4, 4]     # 1 % errors everywhere
     one["mu_err"][0, 1] = 0.2 * float(one["mu"][0, 1])           # phi 0.1, ratio 0.5 too noisy
     one["valid"][1, 3] = False                                  # phi 0.3, ratio 1 flagged
-    low = lowest_ratio(one)
-    assert low[0] == 0.7 and np.isnan(low[1])
+    low, count = lowest_ratio(one)
+    assert low[0] == 0.7 and count[0] == 2 and np.isnan(low[1]) and count[1] == 0
+
+
+def test_lowest_ratio_skips_a_ratio_not_run_at_that_phi():
+    """The union ratio axis (an extra ratio at phi 0.1 only): phi 0.3 has no state at 0.6, which neither ends its
+    run of valid states nor counts; a flagged state that ran does end it."""
+    one = flow_reference([curves_with_extra(0.85)]).sel(eps=0.85)
+    low, count = lowest_ratio(one)
+    assert low.tolist() == [0.3, 0.3] and count.tolist() == [5, 4]
+    one["valid"].loc[{"phi": 0.1, "ratio": 0.6}] = False
+    low, count = lowest_ratio(one)
+    assert low.tolist() == [0.7, 0.3] and count.tolist() == [2, 4]
+    assert "phi 0.1: 0.7 (2), phi 0.3: 0.3 (4)" in markdown(one.expand_dims("eps"))
 
 
 def test_ratio_one_match_and_markdown(tmp_path):

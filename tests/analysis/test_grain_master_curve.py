@@ -6,7 +6,7 @@ import pytest
 from granflow.analysis.grain_master_curve import grain_flow_curves, grain_master_curve
 from granflow.dem.flow_curve import flow_reference
 
-from synthetic_flow import PE_MAX, RATIOS, curves as _curves, law
+from synthetic_flow import PE_MAX, RATIOS, curves as _curves, curves_with_extra, law
 
 
 def test_grain_master_curve_recovers_the_law_of_the_curves():
@@ -27,6 +27,17 @@ def test_invalid_states_are_left_out():
     flow["valid"][0, 0, 1] = False
     curves = grain_flow_curves(0.85, flow)
     assert np.isnan(float(curves.mu[0, 1])) and np.isfinite(float(curves.mu[0, 0]))
+
+
+def test_a_ratio_one_phi_lacks_leaves_the_analysis_unchanged():
+    """An extra ratio at phi 0.1 only: phi 0.3 has NaN there, its noise floor is the mean over its own states, and
+    the law is recovered as without it."""
+    flow = flow_reference([curves_with_extra(0.85)])
+    mc = grain_master_curve(0.85, flow=flow, normalise="bagnold")
+    assert mc.ratio.values.tolist() == [0.3, 0.5, 0.6, 0.7, 1.0] and np.isnan(float(mc.y.sel(phi=0.3, ratio=0.6)))
+    assert float(mc.x0_global) == pytest.approx(0.5, rel=1e-3) and (mc.collapse_metric.values < 1e-3).all()
+    plain = grain_master_curve(0.85, flow=flow_reference([_curves(0.85)]), normalise="bagnold")
+    assert float(mc.collapse_noise.sel(phi=0.3)) == pytest.approx(float(plain.collapse_noise.sel(phi=0.3)), rel=1e-12)
 
 
 def test_both_normalisations():

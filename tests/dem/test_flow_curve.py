@@ -8,9 +8,10 @@ import xarray as xr
 
 from granflow.dem.flow_curve import driving_check, flow_curve_dataset, flow_reference
 from granflow.dem.study import (bagnold_values, driven_json, driven_path, driving_check_states, flow_curve_states,
-                                sample_collisions)
+                                flow_ratios, sample_collisions)
 
-from synthetic_flow import MU_MAX, PE_MAX, RATIOS, curves as _curves, reference as _reference, state as _state
+from synthetic_flow import (MU_MAX, PE_MAX, RATIOS, curves as _curves, curves_with_extra, law,
+                            reference as _reference, state as _state)
 
 def test_flow_curve_dataset_has_the_gitt_names_on_phi_and_ratio():
     ds = _curves()
@@ -56,6 +57,29 @@ def test_study_paths_of_the_flow_curves():
     assert json.loads(driven_json(dem, 0.5, "c20")) == {"ratio": 0.5, "damping_collisions": 20.0}
     with pytest.raises(ValueError):
         driven_json(dem, 0.5, "kn2")
+
+
+def test_extra_ratios_add_states_at_their_eps_and_phi_only():
+    dem = {"box": 10, "flow_curves": {"eps": [0.85, 0.99], "phi": [0.1, 0.2], "ratios": [0.6, 1.0],
+                                      "extra_ratios": [{"eps": 0.99, "phi": 0.1, "ratios": [0.825, 0.675, 1.0]}]}}
+    assert flow_ratios(dem, 0.99, 0.1) == [0.6, 0.675, 0.825, 1.0]        # ascending, 1.0 not twice
+    assert flow_ratios(dem, 0.99, 0.2) == flow_ratios(dem, 0.85, 0.1) == [0.6, 1.0]
+    assert flow_curve_states(dem, 0.99) == [driven_path(10, 0.99, phi, r) for phi, r in
+                                            ((0.1, 0.6), (0.1, 0.675), (0.1, 0.825), (0.1, 1.0), (0.2, 0.6), (0.2, 1.0))]
+    assert len(flow_curve_states(dem, 0.85)) == 4
+
+
+def test_a_ratio_one_phi_lacks_is_nan_and_flagged_in_the_curves_and_the_file():
+    ds = curves_with_extra(0.99)
+    assert ds.ratio.values.tolist() == [0.3, 0.5, 0.6, 0.7, 1.0]
+    hole = ds.sel(phi=0.3, ratio=0.6)
+    assert np.isnan(float(hole.mu)) and np.isnan(float(hole.sample_collisions))
+    assert not bool(hole.steady) and not bool(hole.homogeneous) and ds["steady"].dtype == bool
+    assert float(ds.mu.sel(phi=0.1, ratio=0.6)) == pytest.approx(float(law(0.1, 0.6 * PE_MAX[0.1])))
+    ref = flow_reference([_curves(0.85), ds])                         # another eps without the extra ratio
+    assert ref.ratio.values.tolist() == [0.3, 0.5, 0.6, 0.7, 1.0] and ref["valid"].dtype == bool
+    assert int(ref["valid"].sum()) == 2 * 2 * len(RATIOS) + 1
+    assert not bool(ref["valid"].sel(eps=0.85, phi=0.1, ratio=0.6))
 
 
 def test_a_state_listed_for_longer_sampling_samples_longer_and_the_driving_check_does_not():

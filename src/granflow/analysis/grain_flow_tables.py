@@ -25,19 +25,27 @@ def _pm(value, err, digits=4) -> str:
     return f"{value:.{digits}f} ± {err:.{digits}f}" if np.isfinite(value) else "-"
 
 
-def lowest_ratio(one: xr.Dataset, max_error: float = 0.05) -> np.ndarray:
+def lowest_ratio(one: xr.Dataset, max_error: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
     """Per phi: the smallest nominal ratio from which every valid state up to 1 has ``mu_err/mu <= max_error``
-    (NaN if even the ratio-1 state has more)."""
-    out = np.full(one.sizes["phi"], np.nan)
+    (NaN if even the ratio-1 state has more), and the number of states from there to 1.
+
+    A ratio with no state at that phi (NaN: the ratio axis is the union over phi of the ratios run,
+    :func:`granflow.dem.study.flow_ratios`) is skipped; a state that ran and is flagged, or above ``max_error``,
+    ends the run.
+    """
+    lowest, count = np.full(one.sizes["phi"], np.nan), np.zeros(one.sizes["phi"], int)
     for i in range(one.sizes["phi"]):
-        rel = (one["mu_err"] / np.abs(one["mu"])).isel(phi=i).values
-        ok = (rel <= max_error) & one["valid"].isel(phi=i).values.astype(bool)
-        ratios = one["ratio"].values
-        for k in range(ratios.size - 1, -1, -1):
+        row = one.isel(phi=i)
+        ran = np.isfinite(row["n_particles"].values)
+        ok = (row["mu_err"] / np.abs(row["mu"])).values <= max_error
+        ok &= row["valid"].values.astype(bool)
+        for k in range(row.sizes["ratio"] - 1, -1, -1):
+            if not ran[k]:
+                continue
             if not ok[k]:
                 break
-            out[i] = ratios[k]
-    return out
+            lowest[i], count[i] = float(row["ratio"].values[k]), count[i] + 1
+    return lowest, count
 
 
 def power_balance(one: xr.Dataset) -> tuple[float, float, float, int]:
@@ -143,11 +151,11 @@ def markdown(flow: xr.Dataset) -> str:
              "y = mu/mu(Pe_max) with mu of the driven state at ratio 1 (granflow.analysis.grain_master_curve).", ""]
     for eps in flow["eps"].values:
         one = flow.sel(eps=eps)
-        lowest = lowest_ratio(one)
+        lowest, count = lowest_ratio(one)
         lines += [f"**eps = {float(eps):g}**", "", *_state_table(one), ""]
-        lines.append("- lowest ratio from which every state has mu error <= 5 %: "
-                     + ", ".join(f"phi {float(p):g}: {'none' if not np.isfinite(r) else f'{r:g}'}"
-                                 for p, r in zip(one.phi.values, lowest)))
+        lines.append("- lowest ratio from which every state has mu error <= 5 % (the number of states from there to 1): "
+                     + ", ".join(f"phi {float(p):g}: {'none' if not np.isfinite(r) else f'{r:g} ({n})'}"
+                                 for p, r, n in zip(one.phi.values, lowest, count)))
         mean, err, worst, count = power_balance(one)
         lines.append(f"- power balance over the {count} valid states (inverse-variance weights): {_pm(mean, err)}; "
                      f"largest deviation from 1: {worst:.2f} errors")

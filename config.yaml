@@ -167,7 +167,8 @@ dem:
       # errors at 200 collision times (phi 0.2: of 0.45 and 0.6, scaled back from their longer runs)
       - {eps: 0.99, phi: 0.1, ratios: [0.6], sample_collisions: 1600}
       - {eps: 0.99, phi: 0.1, ratios: [0.675], sample_collisions: 1000}
-      - {eps: 0.99, phi: 0.1, ratios: [0.75, 0.825, 0.9, 1.0], sample_collisions: 600}
+      - {eps: 0.99, phi: 0.1, ratios: [0.75], sample_collisions: 1200}
+      - {eps: 0.99, phi: 0.1, ratios: [0.825, 0.9, 1.0], sample_collisions: 600}
       - {eps: 0.99, phi: 0.2, ratios: [0.525], sample_collisions: 1000}
     driving_check: {eps: [0.85, 0.99], phi: [0.2, 0.4, 0.5], ratios: [0.3, 1.0], damping_collisions: [20, 50, 100]}
 

@@ -20,11 +20,22 @@ def test_flow_file_contract(flow):
     for name in ("pe", "mu", "tau", "pressure", "power_fluidisation", "temperature"):
         assert flow[name].attrs["units"] and flow[name].attrs["long_name"], name
         assert f"{name}_err" in flow, name
-    valid = flow["valid"].values
-    assert valid.mean() >= 0.9
+    ran = np.isfinite(flow["n_particles"].values)      # the ratio axis is the union of the ratios run per phi
+    assert ran.mean() >= 0.6 and not flow["valid"].values[~ran].any()
+    assert flow["valid"].values[ran].mean() >= 0.9
     ref = load()
     for eps in flow.eps.values:    # Pe_max and mu_max are the simulated Bagnold values of the reference
         np.testing.assert_allclose(flow["pe_max"].sel(eps=eps), ref["pe"].sel(eps=eps, phi=flow.phi.values))
+
+
+def test_six_ratios_with_five_percent_mu_errors_on_every_curve(flow):
+    """Every (eps, phi) has at least six valid states from its lowest ratio with mu within 5 % up to 1, that lowest
+    ratio at most 0.6 (docs/dem.md §13)."""
+    from granflow.analysis.grain_flow_tables import lowest_ratio
+
+    for eps in flow.eps.values:
+        lowest, count = lowest_ratio(flow.sel(eps=eps))
+        assert (lowest <= 0.6 + 1e-9).all() and (count >= 6).all(), (float(eps), lowest, count)
 
 
 def test_the_energy_balance_closes_with_the_driving(flow):

@@ -151,11 +151,11 @@ def markdown(flow: xr.Dataset) -> str:
              "y = mu/mu(Pe_max) with mu of the driven state at ratio 1 (granflow.analysis.grain_master_curve).", ""]
     for eps in flow["eps"].values:
         one = flow.sel(eps=eps)
-        lowest, count = lowest_ratio(one)
+        lowest, states = lowest_ratio(one)
         lines += [f"**eps = {float(eps):g}**", "", *_state_table(one), ""]
         lines.append("- lowest ratio from which every state has mu error <= 5 % (the number of states from there to 1): "
                      + ", ".join(f"phi {float(p):g}: {'none' if not np.isfinite(r) else f'{r:g} ({n})'}"
-                                 for p, r, n in zip(one.phi.values, lowest, count)))
+                                 for p, r, n in zip(one.phi.values, lowest, states)))
         mean, err, worst, count = power_balance(one)
         lines.append(f"- power balance over the {count} valid states (inverse-variance weights): {_pm(mean, err)}; "
                      f"largest deviation from 1: {worst:.2f} errors")

@@ -5,11 +5,7 @@ inserts the spheres at phi = 0.3, compresses them to 0.4 and shears them for a f
 only the sheared steps are timed. 1 and 2 ranks alternate, ``--repeats`` times; the medians and their
 ratio (the speedup) are printed. The machine is shared: run it idle.
 
-    python benchmarks/dem_ranks.py [--repeats 3] [--steps 3000] [--n 1000 4000 9000] [--processors "1 1 *"]
-
-``--processors`` sets LAMMPS's processor grid of the 2-rank runs (default: LAMMPS's own choice, which cuts a
-cubic box across x, the flow direction; "1 1 *" cuts it across z, the vorticity direction, whose halo the
-shear tilt does not widen).
+    python benchmarks/dem_ranks.py [--repeats 3] [--steps 3000] [--n 1000 4000 9000]
 """
 
 from __future__ import annotations
@@ -24,7 +20,7 @@ import sys
 import time
 
 
-def worker(n: int, steps: int, processors: str = "") -> None:
+def worker(n: int, steps: int) -> None:
     """One rank of a run (started by mpiexec): rank 0 prints the seconds of the sheared steps."""
     from granflow.dem.contact import HookeanContact
     from granflow.dem.engine import open_lammps
@@ -37,8 +33,6 @@ def worker(n: int, steps: int, processors: str = "") -> None:
     contact = HookeanContact(eps, protocol.kn)
     dt = contact.contact_time / protocol.steps_per_contact
     lmp = open_lammps()
-    if processors:
-        lmp.command(f"processors {processors}")
     _setup(lmp, phi, contact, protocol, dt)
     gammadot = target_shear_rate(phi, eps)
     lmp.commands_string(f"velocity all ramp vx 0 {gammadot * box} y 0 {box} sum yes units box\n"
@@ -52,10 +46,9 @@ def worker(n: int, steps: int, processors: str = "") -> None:
         lmp.finalize()
 
 
-def _run(ranks: int, n: int, steps: int, processors: str = "") -> dict:
+def _run(ranks: int, n: int, steps: int) -> dict:
     mpiexec = shutil.which("mpiexec")
-    extra = ["--processors", processors] if processors and ranks > 1 else []
-    out = subprocess.run([mpiexec, "-n", str(ranks), sys.executable, __file__, "--worker", str(n), str(steps), *extra],
+    out = subprocess.run([mpiexec, "-n", str(ranks), sys.executable, __file__, "--worker", str(n), str(steps)],
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
@@ -65,18 +58,17 @@ def main() -> None:
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--steps", type=int, default=3000)
     p.add_argument("--n", type=int, nargs="+", default=[1000, 4000, 9000])
-    p.add_argument("--processors", default="", help='LAMMPS processor grid of the 2-rank runs, e.g. "1 1 *"')
     p.add_argument("--worker", type=int, nargs=2, help=argparse.SUPPRESS)
     args = p.parse_args()
     if args.worker:
-        worker(*args.worker, args.processors)
+        worker(*args.worker)
         return
     print(f"{'spheres':>8} {'1 rank (s)':>11} {'2 ranks (s)':>12} {'speedup':>8}   (medians of {args.repeats})")
     for n in args.n:
         times = {1: [], 2: []}
         for _ in range(args.repeats):
             for ranks in (1, 2):
-                result = _run(ranks, n, args.steps, args.processors)
+                result = _run(ranks, n, args.steps)
                 times[ranks].append(result["seconds"])
         one, two = statistics.median(times[1]), statistics.median(times[2])
         print(f"{result['n']:>8} {one:>11.2f} {two:>12.2f} {one / two:>8.2f}", flush=True)

@@ -29,6 +29,8 @@ from pathlib import Path
 import xarray as xr
 import yaml
 
+from .xarray_dask import defer as _defer_dask
+
 __all__ = [
     "ENGINE",
     "PAPER_REFERENCE",
@@ -42,6 +44,8 @@ __all__ = [
     "check_inputs",
     "CorruptResultError",
 ]
+
+_defer_dask()  # reading a file does not import dask.array (granflow.xarray_dask)
 
 #: The one netCDF engine used for reading and writing (docs/pipeline.md §2).
 ENGINE = "netcdf4"

@@ -25,7 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import least_squares
 
 __all__ = ["FitResult", "log_spacing_weights", "weighted_fit", "is_constrained"]
 
@@ -159,6 +158,8 @@ def weighted_fit(residual, p0, names, *, weights=None, log_params=(), absolute_s
     def fun(z):
         r = np.asarray(residual(to_p(z)), dtype=float)
         return r if sqrt_w is None else sqrt_w * r
+
+    from scipy.optimize import least_squares  # here: drawing a fitted law (is_constrained) needs no scipy.optimize
 
     max_nfev = max_nfev or 2000 * (len(p0) + 1)
     if bounds is None:

@@ -36,7 +36,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 if TYPE_CHECKING:  # pragma: no cover - annotation only
     from .protocol import ShearRun
@@ -101,6 +100,8 @@ def find_contacts(x, box_matrix, origin, diameter: float = 1.0) -> Contacts:
     """
     h_inv = np.linalg.inv(box_matrix)
     s = np.mod((x - origin) @ h_inv.T, 1.0)
+    from scipy.spatial import cKDTree  # here: the readers of DEM summaries (figures, claims) need no KD-tree
+
     tree = cKDTree(s, boxsize=1.0)
     pairs = tree.query_pairs(np.linalg.norm(h_inv, 2) * diameter * (1.0 + 1e-9), output_type="ndarray")
     empty = np.zeros(0)

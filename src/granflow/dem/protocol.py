@@ -31,8 +31,6 @@ from typing import ClassVar
 import numpy as np
 import xarray as xr
 
-from ..gitt.bagnold import pe_max_enskog
-from ..mct.dynamics import collision_frequency
 
 __all__ = ["ShearProtocol", "ShearRun", "n_particles", "target_shear_rate", "GRAIN_DENSITY"]
 
@@ -224,5 +222,8 @@ def n_particles(phi: float, box: float) -> int:
 
 def target_shear_rate(phi: float, eps: float) -> float:
     """``gammadot = Pe_E omega_c(T = 1)``: the shear rate whose Bagnold temperature is of order 1 (module docstring)."""
+    from ..gitt.bagnold import pe_max_enskog  # here: the readers of DEM runs (figures, claims) need no GITT solver
+    from ..mct.dynamics import collision_frequency
+
     pe = float(pe_max_enskog(phi, 1.0 - eps))
     return pe * collision_frequency(phi)

@@ -38,7 +38,6 @@ from dataclasses import fields
 import numpy as np
 import xarray as xr
 
-from ..mct.dynamics import collision_frequency
 from ..variables import Variable
 from .sampling import correlated_error, homogeneity, integrated_autocorrelation, ratio_of_sums
 from .stationarity import block_means, mser_truncation
@@ -115,6 +114,8 @@ def _state_values(run: ShearRun, part: slice, n_blocks: int) -> dict:
     driving = block_means(run.power_driving[part], n_blocks)
     nt = run.n / run.volume * t
     p_tot = (pk[:, :3].sum(axis=1) + pc[:, :3].sum(axis=1)) / 3.0
+    from ..mct.dynamics import collision_frequency  # here: reading DEM summaries (figures) needs no MCT module
+
     omega = collision_frequency(run.phi) * np.sqrt(t)
     return {
         "mu": -(pk[:, 3] + pc[:, 3]) / p_tot,

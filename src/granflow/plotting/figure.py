@@ -85,7 +85,9 @@ def render_datasets(draw: str, inputs: Mapping[str, str], outputs: Sequence[str]
     """Draw a figure that is not a scene (the accuracy study) from named netCDF ``inputs`` and save it:
     ``draw`` is called with ``{name: Dataset}``."""
     log = configure_logging(log_path, f"figure.{draw}")
+    start = time.perf_counter()
     datasets = {k: xr.load_dataset(p) for k, p in inputs.items()}
+    log.info("loaded %d file(s) in %.2f s; drawing with %s", len(datasets), time.perf_counter() - start, draw)
     save_figure(resolve_draw(draw)(datasets), outputs)
-    log.info("wrote %s", ", ".join(map(str, outputs)))
+    log.info("wrote %s (%.2f s)", ", ".join(map(str, outputs)), time.perf_counter() - start)
     return [str(p) for p in outputs]

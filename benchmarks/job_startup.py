@@ -7,19 +7,22 @@ times that part alone, per adapter, for the code of this checkout and of a basel
 
 * The jobs are the real ones: the DAG of ``all`` is built with Snakemake's API from this checkout's Snakefile and
   ``config.yaml`` in a temporary directory, and one job per rule (a few figures: ``--figures``) is kept.  Its inputs
-  are copied there from ``--results`` (default: the main checkout's ``results/``, only read).
-* Each job runs as Snakemake runs a script: a file with Snakemake's own preamble (the pickled ``snakemake`` object)
-  followed by the adapter (``workflow/scripts/<name>.py`` of the checkout, or of ``--baseline`` with that
-  revision's ``src/`` on ``PYTHONPATH``, both unpacked by ``git archive``).  The first log record of level INFO or
-  above ends the interpreter (``os._exit``): wall and CPU time (user + system) of the whole process are the job's
-  start-up.  Nothing is computed or written but the job's log.
+  are copied there from ``--results`` (a finished run's ``results/``, only read; default: this checkout's).
+* Each job runs as Snakemake runs a script: a file with the statements of Snakemake's preamble
+  (``snakemake.script.PythonScript.generate_preamble``: the pickled ``snakemake`` object) followed by the adapter
+  (``workflow/scripts/<name>.py`` of the checkout, or of ``--baseline`` with that revision's ``src/`` on
+  ``PYTHONPATH``, both unpacked by ``git archive``).  The first log record of level INFO or above ends the
+  interpreter (``os._exit``): wall and CPU time (user + system) of the whole process are the job's start-up.
+  Most jobs compute nothing before that line; none writes anything but its log.
 * Repeats alternate baseline and current after one untimed warm-up of each (bytecode and numba caches); medians.
+* ``--whole``: the jobs run to their end instead (chosen with ``--rules``: a GITT or reconstruction job computes for
+  seconds to a minute).
 * The total weighs each rule's median CPU-s by its number of jobs in ``all`` (figures: the median of the figures
-  timed).
+  timed).  A job whose first log line comes only at its end (``claims``) is timed whole.
 
-Run: ``nice -n 10 python benchmarks/job_startup.py [--baseline REV (default: where HEAD left main)] [--repeats 5] [--figures figMu85 figLun1 ...]
-[--rules figure kinetic_model ...] [--keep]`` (about 4 min at 5 repeats).  The machine is shared: the load average
-before and after is printed.
+Run: ``nice -n 10 python benchmarks/job_startup.py --results DIR/results [--baseline REV] [--repeats 5]
+[--figures figMu85 figLun1 ...] [--rules figure kinetic_model ...] [--whole] [--keep]`` (about 8 min at 5 repeats;
+default baseline: where HEAD left ``main``).  The machine is shared: the load average before and after is printed.
 """
 
 from __future__ import annotations
@@ -40,9 +43,9 @@ from collections import Counter
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-#: one figure per drawing module that the rule ``all`` draws
-FIGURES = ("figLun1", "figMu85", "figMas85", "regime_map", "quiescent_correlators", "mu_decomposition",
-           "validity_map")
+#: one scene figure per drawing module of the scenes (a figure drawn from named datasets, e.g. validity_map, logged
+#: nothing before its save until 2026-12-22: against an older baseline its "start-up" includes drawing and saving)
+FIGURES = ("figLun1", "figMu85", "figPhi", "figMas85", "regime_map", "quiescent_correlators")
 #: the first log record at INFO or above ends the job (appended after Snakemake's preamble)
 HOOK = """
 import logging as _bench_logging, os as _bench_os
@@ -58,14 +61,19 @@ _bench_logging.Logger.handle = _bench_first_line
 def unpack(rev: str, dest: Path) -> Path:
     """``src/`` and ``workflow/scripts/`` of git revision ``rev`` in ``dest`` (``git archive``)."""
     data = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src", "workflow/scripts"], check=True,
-                          capture_output=True).stdout
+                          capture_output=True).stdout  # bytes: not _git
     with tarfile.open(fileobj=io.BytesIO(data)) as tar:
         tar.extractall(dest, filter="data")
     return dest
 
 
-def dag_jobs(workdir: Path) -> list:
-    """Every job of the rule ``all`` (forced), built by Snakemake from this checkout's Snakefile in ``workdir``."""
+def _git(*args: str) -> str:
+    return subprocess.run(["git", "-C", str(ROOT), *args], check=True, capture_output=True, text=True).stdout.strip()
+
+
+def dag_jobs(workdir: Path) -> tuple[list, dict]:
+    """Every job of the rule ``all`` (forced), built by Snakemake from this checkout's Snakefile in ``workdir``, and
+    the config Snakemake hands to them."""
     from snakemake.api import SnakemakeApi
     from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, ResourceSettings
 
@@ -80,8 +88,9 @@ def dag_jobs(workdir: Path) -> list:
         return [j for j in workflow.dag.jobs if j.rule.name != "all"], workflow.config
 
 
-def job_script(job, config: dict, scripts: Path) -> str:
-    """The file Snakemake would run for ``job`` with the adapter of ``scripts``: its preamble, the hook, the adapter."""
+def job_script(job, config: dict, scripts: Path, whole: bool = False) -> str:
+    """The file Snakemake would run for ``job`` with the adapter of ``scripts``: its preamble, the hook (unless
+    ``whole``: the job runs to its end), the adapter."""
     from snakemake.iocontainers import Snakemake
     from snakemake.script import get_snakemake_searchpaths
 
@@ -92,11 +101,11 @@ def job_script(job, config: dict, scripts: Path) -> str:
                 f"snakemake = pickle.loads({pickle.dumps(smk, protocol=4)!r}); from snakemake.logging import logger; "
                 f"from snakemake.iocontainers import Snakemake; __real_file__ = __file__; __file__ = "
                 f"{str(scripts / name)!r};\n")
-    return preamble + HOOK + (scripts / name).read_text()
+    return preamble + ("" if whole else HOOK) + (scripts / name).read_text()
 
 
 def run_once(script: Path, workdir: Path, src: Path) -> tuple[float, float]:
-    """Wall and CPU seconds of ``python script`` in ``workdir`` with ``src`` first on the path, until its first log line."""
+    """Wall and CPU seconds of ``python script`` in ``workdir``, ``src`` first on the path (to its first log line)."""
     env = dict(os.environ, PYTHONPATH=str(src))
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
@@ -116,14 +125,16 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--baseline", default=None, help="git revision of the baseline (default: where HEAD left main)")
     parser.add_argument("--repeats", type=int, default=5)
-    parser.add_argument("--results", type=Path, default=Path("/work/main/results"),
-                        help="a finished run's results/ to copy the inputs from (only read)")
+    parser.add_argument("--results", type=Path, default=ROOT / "results",
+                        help="a finished run's results/ to copy the inputs from (only read; default: this checkout's)")
     parser.add_argument("--figures", nargs="*", default=list(FIGURES), help="the scenes whose figure jobs are timed")
     parser.add_argument("--rules", nargs="*", help="only these rules (figure: the --figures)")
-    parser.add_argument("--keep", action="store_true", help="keep the temporary directory (its job scripts, to profile)")
+    parser.add_argument("--whole", action="store_true",
+                        help="run each job to its end (its outputs go to the temporary directory): what a change "
+                             "saves over the whole job, e.g. an import no longer made after the first log line")
+    parser.add_argument("--keep", action="store_true", help="keep the temporary directory (to profile its job scripts)")
     args = parser.parse_args(argv)
-    args.baseline = args.baseline or subprocess.run(["git", "-C", str(ROOT), "merge-base", "HEAD", "main"], check=True,
-                                                    capture_output=True, text=True).stdout.strip()
+    args.baseline = args.baseline or _git("merge-base", "HEAD", "main")
 
     tmp = Path(tempfile.mkdtemp(prefix="granflow-startup-"))
     try:
@@ -153,12 +164,12 @@ def main(argv=None) -> None:
         for i, job in enumerate(chosen):
             for side, (src, folder) in sides.items():
                 path = workdir / ".snakemake" / "scripts" / f"tmp{i:02d}_{side}.{Path(job.rule.script).name}"
-                path.write_text(job_script(job, config, folder))
+                path.write_text(job_script(job, config, folder, args.whole))
                 scripts[job.rule.name, side] = (path, src)
-        print(f"baseline {args.baseline} ({subprocess.run(['git', '-C', str(ROOT), 'rev-parse', '--short', args.baseline], capture_output=True, text=True).stdout.strip()}), "
-              f"current {ROOT} (HEAD {subprocess.run(['git', '-C', str(ROOT), 'rev-parse', '--short', 'HEAD'], capture_output=True, text=True).stdout.strip()}"
-              f"{' + changes' if subprocess.run(['git', '-C', str(ROOT), 'status', '--porcelain', 'src', 'workflow'], capture_output=True, text=True).stdout.strip() else ''}); "
-              f"{args.repeats} repeats; load average before {os.getloadavg()[0]:.2f}")
+        changes = " + uncommitted changes" if _git("status", "--porcelain", "src", "workflow") else ""
+        print(f"baseline {_git('rev-parse', '--short', args.baseline)}, current {ROOT} (HEAD "
+              f"{_git('rev-parse', '--short', 'HEAD')}{changes}); {args.repeats} repeats; load average before "
+              f"{os.getloadavg()[0]:.2f}")
         times = {key: [] for key in scripts}
         for key, (path, src) in scripts.items():  # warm-up: bytecode of both trees, numba caches
             run_once(path, workdir, src)
@@ -174,8 +185,8 @@ def main(argv=None) -> None:
             b = [statistics.median(x) for x in zip(*times[job.rule.name, "baseline"])]
             c = [statistics.median(x) for x in zip(*times[job.rule.name, "current"])]
             cpu.setdefault(family(job.rule.name), []).append((b[1], c[1]))
-            print(f"| `{job.rule.name}` ({Path(job.rule.script).name}) | {b[0]:.2f} s | {c[0]:.2f} s | {c[0] / b[0]:.2f} | "
-                  f"{b[1]:.2f} s | {c[1]:.2f} s | {c[1] / b[1]:.2f} |")
+            print(f"| `{job.rule.name}` ({Path(job.rule.script).name}) | {b[0]:.2f} s | {c[0]:.2f} s | "
+                  f"{c[0] / b[0]:.2f} | {b[1]:.2f} s | {c[1]:.2f} s | {c[1] / b[1]:.2f} |")
         print("\n| rule | jobs in all | CPU-s baseline | CPU-s current | saved |\n|---|---|---|---|---|")
         total_b = total_c = 0.0
         for fam, pairs in cpu.items():

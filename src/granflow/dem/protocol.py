@@ -31,7 +31,6 @@ from typing import ClassVar
 import numpy as np
 import xarray as xr
 
-
 __all__ = ["ShearProtocol", "ShearRun", "n_particles", "target_shear_rate", "GRAIN_DENSITY"]
 
 #: mass density of the grains, m / (pi sigma^3 / 6) with sigma = m = 1.

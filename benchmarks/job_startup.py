@@ -61,7 +61,7 @@ _bench_logging.Logger.handle = _bench_first_line
 def unpack(rev: str, dest: Path) -> Path:
     """``src/`` and ``workflow/scripts/`` of git revision ``rev`` in ``dest`` (``git archive``)."""
     data = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src", "workflow/scripts"], check=True,
-                          capture_output=True).stdout  # bytes: not _git
+                          capture_output=True).stdout
     with tarfile.open(fileobj=io.BytesIO(data)) as tar:
         tar.extractall(dest, filter="data")
     return dest
@@ -105,7 +105,7 @@ def job_script(job, config: dict, scripts: Path, whole: bool = False) -> str:
 
 
 def run_once(script: Path, workdir: Path, src: Path) -> tuple[float, float]:
-    """Wall and CPU seconds of ``python script`` in ``workdir``, ``src`` first on the path (to its first log line)."""
+    """Wall and CPU seconds of ``python script`` in ``workdir`` with ``src`` first on the path."""
     env = dict(os.environ, PYTHONPATH=str(src))
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
@@ -113,7 +113,7 @@ def run_once(script: Path, workdir: Path, src: Path) -> tuple[float, float]:
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode:
-        raise RuntimeError(f"{script.name} failed before its first log line:\n{proc.stderr[-3000:]}")
+        raise RuntimeError(f"{script.name} failed (exit code {proc.returncode}):\n{proc.stderr[-3000:]}")
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import granflow
@@ -139,6 +139,7 @@ def _refused_by_name(exc: ValueError) -> bool:
 @settings(max_examples=300, deadline=None)
 @given(model=st.sampled_from(GAS), phi=_finite, eps=_finite, variant_index=st.integers(0, 2),
        convention=st.sampled_from(["paper", "consistent"]))
+@example(model="maxwell", phi=0.125, eps=0.125, variant_index=1, convention="paper")  # eps_expanded: P = 0.02 P0
 def test_gas_models_refuse_by_name_or_return_finite_values(model, phi, eps, variant_index, convention):
     variant = model_variants(model)[variant_index]
     try:
@@ -153,6 +154,8 @@ def test_gas_models_refuse_by_name_or_return_finite_values(model, phi, eps, vari
     bag = granflow.bagnold(model, phi, eps, convention=convention, variant=variant)
     if model == "dilute_elastic" and variant == "virial2":  # mu only: no temperature, no Pe_max
         assert not bool(bag.converged) and str(bag.status.values) == "undefined"
+    elif str(bag.status.values) == "pressure_cancelled":  # the O((1 - eps)^2) closure cancels the bare pressure
+        assert not bool(bag.converged) and variant == "eps_expanded" and str(ds.status.values) == "pressure_cancelled"
     else:
         assert bool(bag.converged) and str(bag.status.values) == "closed_form" and np.isfinite(float(bag.pe_max))
 

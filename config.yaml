@@ -183,7 +183,8 @@ liquid_gas:
   reconstructions: [printed, gamma_c_kernel_0.1, gamma_c_stress_0.1, gamma_c_both_0.1, gamma_c_stress_20,
                     pressure_trace, unadvected_integrands, two_time, exact_angles]
   # the readings of the study no reproduction figure draws beside the grains: `all` reads their Bagnold points from
-  # the versioned src/granflow/data/gitt_reconstructions.nc (a test recomputes a point of each against it), and
+  # the versioned src/granflow/data/gitt_reconstructions.nc when it was computed at this study's settings (else `all`
+  # computes them; a test recomputes a point of each against the file), and
   # `snakemake -j2 liquid_gas_stored -R reconstructions_stored` recomputes them (their cost and the reason: docs/liquid_gas.md §5)
   stored: [gamma_c_kernel_0.1, gamma_c_stress_0.1, gamma_c_both_0.1, gamma_c_stress_20, pressure_trace,
            unadvected_integrands, two_time]

@@ -145,6 +145,13 @@ def test_calibration_runs_in_its_own_target_and_its_figure_needs_no_gitt_run(tmp
                                          "figure_calibration_map": 1}
 
 
+def test_at_another_preset_all_computes_every_reading(tmp_path):
+    # the versioned readings were computed at the study's default numerics: they stand in for those only
+    result = run_snakemake(tmp_path, "-n", "--config", "preset=draft")
+    assert result.returncode == 0, result.stderr + result.stdout
+    assert job_counts(result.stdout)["reconstruction"] == len(_config()["liquid_gas"]["reconstructions"])
+
+
 def test_the_stored_readings_run_in_their_own_target(tmp_path):
     result = run_snakemake(tmp_path, "-n", "liquid_gas_stored", "-R", "reconstructions_stored")
     assert result.returncode == 0, result.stderr + result.stdout

@@ -9,13 +9,10 @@
 # * liquid_gas_flow (not in `all`): the figMas85 flow curves of every reconstruction and their master-curve x0.
 # Settings: `liquid_gas:` in config.yaml; accuracy defaults to gitt.accuracy.
 
+from granflow.pipeline import versioned as gf_versioned
+
 LIQUID_GAS = config.get("liquid_gas") or {}
 LIQUID_GAS_NAMES = list(LIQUID_GAS.get("reconstructions", []))
-#: the readings `all` takes from the versioned file, and the ones it computes
-LIQUID_GAS_STORED = [n for n in LIQUID_GAS.get("stored", []) if n in LIQUID_GAS_NAMES]
-LIQUID_GAS_COMPUTED = [n for n in LIQUID_GAS_NAMES if n not in LIQUID_GAS_STORED]
-#: the versioned file of the stored readings, in the checkout whatever the working directory (-d)
-STORED_RECONSTRUCTIONS_FILE = str(Path(workflow.basedir) / "src/granflow/data/gitt_reconstructions.nc")
 #: extra reconstruction sets with their own accuracy (e.g. the costly two-time kernel), in `all` only with in_all
 LIQUID_GAS_EXTRA = dict(LIQUID_GAS.get("extra") or {})
 
@@ -32,6 +29,17 @@ def liquid_gas_settings(name=None, extra=None):
     if name is not None:
         out["reconstruction"] = name
     return out
+
+
+#: the versioned file of the stored readings, in the checkout whatever the working directory (-d)
+STORED_RECONSTRUCTIONS_FILE = str(Path(workflow.basedir) / "src/granflow/data/gitt_reconstructions.nc")
+#: the readings of `liquid_gas.stored` (the target liquid_gas_stored computes them) and those `all` takes from the
+#: versioned file: all of them when the file was computed at this study's grids, accuracy and switches, none otherwise
+#: (e.g. `--config preset=precise`: `all` then computes every reading)
+STORED_NAMES = [n for n in LIQUID_GAS.get("stored", []) if n in LIQUID_GAS_NAMES]
+LIQUID_GAS_STORED = STORED_NAMES if STORED_NAMES and gf_versioned.computed_at(
+    STORED_RECONSTRUCTIONS_FILE, liquid_gas_settings(), ("phi", "eps", "accuracy", "switches")) else []
+LIQUID_GAS_COMPUTED = [n for n in LIQUID_GAS_NAMES if n not in LIQUID_GAS_STORED]
 
 
 def liquid_gas_flow_settings():
@@ -160,11 +168,11 @@ rule reconstructions:
 rule reconstructions_stored:
     """The versioned readings of `liquid_gas.stored` (their Bagnold points on the study's grid, at its accuracy)."""
     input:
-        expand("results/gitt/reconstructions/{reconstruction}.nc", reconstruction=LIQUID_GAS_STORED),
+        expand("results/gitt/reconstructions/{reconstruction}.nc", reconstruction=STORED_NAMES),
     output:
         STORED_RECONSTRUCTIONS_FILE,
     params:
-        job={"step": "stored", "names": LIQUID_GAS_STORED, **liquid_gas_settings()},
+        job={"step": "stored", "names": STORED_NAMES, **liquid_gas_settings()},
         code=CODE("liquid_gas.py"),
     log:
         "results/logs/liquid_gas/reconstructions_stored.log",

@@ -12,6 +12,7 @@ Cheap to import (pure Python + numpy, no xarray or scipy): every parse of the Sn
 * :mod:`.paths` -- the paths of the result files;
 * :mod:`.hashes` -- the rerun hash of a job, from the static import closure of the code it runs;
 * :mod:`.config_checks` -- the domain rules applied to every other section of the config at parse time;
+* :mod:`.versioned` -- the settings a versioned result file was computed at (read at parse time, netCDF4 only);
 * :mod:`.workflow_config` -- the config as Snakemake sees it, loaded and validated outside Snakemake (the
   command line);
 * :mod:`.slabs` -- assembling a GITT dataset from its phi slabs (the ``gitt_assemble`` job).

@@ -19,6 +19,11 @@ from __future__ import annotations
 
 import numpy as np
 
+try:  # numba is optional: without it the interpolation loop below runs as plain Python (the same values)
+    from numba import njit
+except ImportError:  # pragma: no cover - exercised only without numba
+    njit = None
+
 from ..hard_spheres import chi as contact_value
 from ..kinetic.sheared_enskog import coefficients
 from ..mct import statics
@@ -103,11 +108,8 @@ def _interpolate_advected(q, values, factor, cutoff, out):
                 out[i, k] = slope * (x - q[j]) + values[i, j]
 
 
-try:  # numba is optional: the loop above is then plain Python (same values)
-    from numba import njit
+if njit is not None:
     _interpolate_advected = njit(cache=True, nogil=True)(_interpolate_advected)
-except ImportError:  # pragma: no cover - exercised only without numba
-    pass
 
 
 #: the kernel terms of :func:`kernel_integrands` / :func:`kernel_integrals`.

@@ -137,11 +137,7 @@ class Stencils:
             return self.backward
         if t < self._all_alive_before:      # every component still on its fitted row (no array work per point)
             return self.fitted
-        if t >= self._none_alive_from:
+        if t >= self._none_alive_from:      # every component back on the backward row
             return self.backward
-        alive = t < self.until
-        if alive.all():
-            return self.fitted
-        if not alive.any():
-            return self.backward
+        alive = t < self.until              # between the two: some of each
         return np.ascontiguousarray(np.where(alive[:, None], self.fitted, self.backward))

@@ -2,8 +2,12 @@
 
 At about 1,000, 4,000 and 9,000 spheres (phi = 0.4, eps = 0.85, the production contact law), each run
 inserts the spheres at phi = 0.3, compresses them to 0.4 and shears them for a fixed number of steps;
-only the sheared steps are timed. 1 and 2 ranks alternate, ``--repeats`` times; the medians and their
-ratio (the speedup) are printed. The machine is shared: run it idle.
+only the sheared steps are timed. Each rank count runs with its own LAMMPS settings
+(``granflow.dem.shear.decomposition_settings``: Newton flag and neighbour skin), as in production; a third
+run gives one rank the two-rank skin (with Newton's third law on, which one rank never loses by), so
+that the speedup is also given against the best one-rank settings measured. The
+three alternate, ``--repeats`` times; the medians and their ratios are printed. The machine is shared:
+run it idle.
 
     python benchmarks/dem_ranks.py [--repeats 3] [--steps 3000] [--n 1000 4000 9000]
 """
@@ -20,8 +24,9 @@ import sys
 import time
 
 
-def worker(n: int, steps: int) -> None:
-    """One rank of a run (started by mpiexec): rank 0 prints the seconds of the sheared steps."""
+def worker(n: int, steps: int, newton: str, skin: float) -> None:
+    """One rank of a run (started by mpiexec) with that Newton flag and skin: rank 0 prints the seconds
+    of the sheared steps."""
     from granflow.dem.contact import HookeanContact
     from granflow.dem.engine import open_lammps
     from granflow.dem.protocol import ShearProtocol, target_shear_rate
@@ -33,7 +38,7 @@ def worker(n: int, steps: int) -> None:
     contact = HookeanContact(eps, protocol.kn)
     dt = contact.contact_time / protocol.steps_per_contact
     lmp = open_lammps()
-    _setup(lmp, phi, contact, protocol, dt)
+    _setup(lmp, phi, contact, protocol, dt, settings=(newton, skin))
     gammadot = target_shear_rate(phi, eps)
     lmp.commands_string(f"velocity all ramp vx 0 {gammadot * box} y 0 {box} sum yes units box\n"
                         f"fix shear all deform 1 xy erate {gammadot} remap v flip yes\nrun 200")
@@ -46,9 +51,10 @@ def worker(n: int, steps: int) -> None:
         lmp.finalize()
 
 
-def _run(ranks: int, n: int, steps: int) -> dict:
+def _run(ranks: int, n: int, steps: int, settings: tuple[str, float]) -> dict:
     mpiexec = shutil.which("mpiexec")
-    out = subprocess.run([mpiexec, "-n", str(ranks), sys.executable, __file__, "--worker", str(n), str(steps)],
+    out = subprocess.run([mpiexec, "-n", str(ranks), sys.executable, __file__, "--worker", str(n), str(steps),
+                          *map(str, settings)],
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
@@ -58,21 +64,26 @@ def main() -> None:
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--steps", type=int, default=3000)
     p.add_argument("--n", type=int, nargs="+", default=[1000, 4000, 9000])
-    p.add_argument("--worker", type=int, nargs=2, help=argparse.SUPPRESS)
+    p.add_argument("--worker", nargs=4, help=argparse.SUPPRESS)
     args = p.parse_args()
     if args.worker:
-        worker(*args.worker)
+        n, steps, newton, skin = args.worker
+        worker(int(n), int(steps), newton, float(skin))
         return
-    print(f"{'spheres':>8} {'1 rank (s)':>11} {'2 ranks (s)':>12} {'speedup':>8}   (medians of {args.repeats})")
-    for n in args.n:
-        times = {1: [], 2: []}
-        for _ in range(args.repeats):
-            for ranks in (1, 2):
-                result = _run(ranks, n, args.steps)
-                times[ranks].append(result["seconds"])
-        one, two = statistics.median(times[1]), statistics.median(times[2])
-        print(f"{result['n']:>8} {one:>11.2f} {two:>12.2f} {one / two:>8.2f}", flush=True)
+    from granflow.dem.shear import decomposition_settings
 
+    multi = decomposition_settings(2)
+    runs = {"1 rank": (1, decomposition_settings(1)), "2 ranks": (2, multi), "1 rank, 2-rank skin": (1, ("on", multi[1]))}
+    print(f"{'spheres':>8} {'1 rank (s)':>11} {'2 ranks (s)':>12} {'speedup':>8} {'1 rank, 2-rank skin (s)':>24}"
+          f" {'speedup against it':>19}   (medians of {args.repeats})")
+    for n in args.n:
+        times = {name: [] for name in runs}
+        for _ in range(args.repeats):
+            for name, (ranks, settings) in runs.items():
+                result = _run(ranks, n, args.steps, settings)
+                times[name].append(result["seconds"])
+        one, two, same = (statistics.median(times[name]) for name in runs)
+        print(f"{result['n']:>8} {one:>11.2f} {two:>12.2f} {one / two:>8.2f} {same:>24.2f} {same / two:>19.2f}", flush=True)
 
 if __name__ == "__main__":
     main()

@@ -67,3 +67,28 @@ def test_sampled_strain_knob_truncates_the_analysis(tiny, tmp_path):
     whole = truncated_sample(state, 1.0)
     assert whole["mu"] == pytest.approx(s["mu"]) and whole["wall_time"] == pytest.approx(run.wall_time)
     assert half["sampled_strain"] < whole["sampled_strain"] and half["wall_time"] < whole["wall_time"]
+
+
+def test_decomposition_settings_change_no_force():
+    """Newton off and the smaller skin of a multi-rank run give the same forces and contact virial."""
+    from granflow.dem.contact import HookeanContact
+    from granflow.dem.engine import open_lammps
+    from granflow.dem.shear import _gather, _setup, decomposition_settings
+
+    protocol = ShearProtocol(box=6.0)
+    contact = HookeanContact(0.85, protocol.kn)
+    dt = contact.contact_time / protocol.steps_per_contact
+    results = []
+    for settings in (decomposition_settings(1), decomposition_settings(2)):
+        lmp = open_lammps()
+        n = _setup(lmp, 0.3, contact, protocol, dt, settings=settings)   # inserted at phi = 0.3: no dynamics yet
+        # the same affine squeeze in both instances overlaps the closest pairs
+        lmp.commands_string("change_box all x scale 0.9 y scale 0.9 z scale 0.9 remap\n"
+                            "compute pcon all pressure NULL virial\nthermo_style custom step c_pcon\nrun 0")
+        results.append((_gather(lmp, "f", n), lmp.extract_compute("pcon", 0, 0)))
+        lmp.close()
+    (f1, p1), (f2, p2) = results
+    assert decomposition_settings(1) != decomposition_settings(2)
+    assert np.abs(f1).max() > 1.0                      # contacts are loaded
+    np.testing.assert_allclose(f2, f1, rtol=0, atol=1e-9 * np.abs(f1).max())
+    assert p2 == pytest.approx(p1, rel=1e-12)

@@ -54,7 +54,7 @@ from .protocol import GRAIN_DENSITY, ShearProtocol, ShearRun, n_particles, targe
 from .stationarity import mser_truncation
 from .validity import check_protocol
 
-__all__ = ["run_shear"]
+__all__ = ["run_shear", "decomposition_settings"]
 
 log = logging.getLogger(__name__)
 
@@ -74,13 +74,34 @@ def _split(steps: int, parts: int) -> list[int]:
     return [base + (1 if k < extra else 0) for k in range(parts)]
 
 
-def _setup(lmp, phi: float, contact: HookeanContact, protocol: ShearProtocol, dt: float) -> int:
-    """Insert, and compress with a thermostat at ``start_temperature``; returns the number of particles."""
+def decomposition_settings(ranks: int) -> tuple[str, float]:
+    """LAMMPS's Newton flag and neighbour skin (sigma) for a run on ``ranks`` MPI ranks (docs/dem.md §6).
+
+    Neither changes a force: the skin only sets which pairs the neighbour list holds (every one within
+    ``diameter + skin``, rebuilt as soon as an atom has moved half of it, so no contact is ever missed),
+    and Newton's third law only decides whether a pair that straddles two subdomains is computed once
+    (its force sent back to the other rank) or on both ranks. On one rank: ``newton on`` and skin 0.2, the
+    protocol the stored one-rank states were run with. On several: ``newton off``, which saves the
+    reverse exchange of forces and torques every step, and skin 0.1, which halves the candidate pairs of
+    the pair loop and shrinks the ghost shell every step exchanges, at twice the list builds
+    (``benchmarks/dem_ranks.py`` measures both).
+    """
+    return ("on", 0.2) if ranks <= 1 else ("off", 0.1)
+
+
+def _setup(lmp, phi: float, contact: HookeanContact, protocol: ShearProtocol, dt: float,
+           settings: tuple[str, float] | None = None) -> int:
+    """Insert, and compress with a thermostat at ``start_temperature``; returns the number of particles.
+
+    ``settings`` (Newton flag, skin) default to the :func:`decomposition_settings` of the instance's ranks.
+    """
     L = protocol.box
     n = n_particles(phi, L)
     phi0 = min(phi, protocol.insert_phi)
     L0 = L * (phi / phi0) ** (1.0 / 3.0)
+    newton, skin = settings or decomposition_settings(int(lmp.extract_setting("world_size")))
     lmp.commands_string(f"""
+newton {newton}
 units lj
 atom_style sphere
 boundary p p p
@@ -92,7 +113,7 @@ velocity all create {protocol.start_temperature} {protocol.seed + 1} dist gaussi
 pair_style granular
 pair_coeff * * hooke {contact.kn} {contact.damping} tangential linear_nohistory 0 0 damping velocity
 comm_modify vel yes
-neighbor 0.2 bin
+neighbor {skin} bin
 neigh_modify every 1 delay 0 check yes
 fix integrate all nve/sphere
 timestep {dt}

@@ -335,6 +335,20 @@ def test_dem_summary_of_a_broken_run_is_not_steady():
     assert summarise(run, protocol)["steady"] is False
 
 
+def test_relaxation_strain_of_an_anticorrelated_temperature_is_half_a_chunk(caplog):
+    """T alternating from chunk to chunk: Sokal's sum is below 0, the relaxation strain half a chunk."""
+    from granflow.dem.sampling import integrated_autocorrelation
+    from granflow.dem.steady_state import _relaxation_strain
+
+    t = 1.0 + 0.01 * (-1.0) ** np.arange(200)
+    assert integrated_autocorrelation(t) < 0.0
+    with caplog.at_level("WARNING", logger="granflow.dem.steady_state"):
+        assert _relaxation_strain(t, 0.1) == pytest.approx(0.05)
+    assert "anticorrelated" in caplog.text
+    smooth = 1.0 + 0.01 * np.sin(np.arange(200) / 10.0)                  # correlated over ~10 chunks
+    assert _relaxation_strain(smooth, 0.1) > 0.2                          # several chunks, not raised
+
+
 def test_max_overlap_of_a_snapshot_through_the_lees_edwards_image():
     from granflow.dem.validity import max_overlap
 

@@ -75,8 +75,9 @@ def integrated_autocorrelation(series, window_factor: float = 5.0) -> float:
     Returns
     -------
     float
-        ``tau_int >= 1/2`` (1/2 for independent samples); ``inf`` if the window never closes within
-        the series (the series is too short for its correlation time).
+        ``tau_int``: 1/2 for independent samples, above it for positively correlated ones, below it (down
+        to 0 or less, where the window closes at the first lag) for anticorrelated ones; ``inf`` if the
+        window never closes within the series (the series is too short for its correlation time).
     """
     x = np.asarray(series, dtype=float)
     x = x - x.mean()

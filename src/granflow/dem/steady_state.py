@@ -33,6 +33,7 @@ square of that (docs/dem.md §13).
 
 from __future__ import annotations
 
+import logging
 from dataclasses import fields
 
 import numpy as np
@@ -44,6 +45,8 @@ from .stationarity import block_means, mser_truncation
 from .energy import shear_heating
 from .protocol import GRAIN_DENSITY, ShearProtocol, ShearRun
 from .validity import state_is_valid
+
+log = logging.getLogger(__name__)
 
 __all__ = ["summarise", "state_dataset", "resummarise", "assemble_states", "stiffness_check", "METADATA", "MEASURED"]
 
@@ -158,7 +161,7 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
     flags = homogeneity(counts, u_mean, y_mean, run.gammadot, protocol.box,
                         protocol.density_tolerance, protocol.velocity_tolerance)
     chunk_strain = float(run.strain[1] - run.strain[0])
-    relaxation = integrated_autocorrelation(run.temperature[part]) * chunk_strain
+    relaxation = _relaxation_strain(run.temperature[part], chunk_strain)
     block_strain = (run.strain.size - start) // nb * chunk_strain
     out.update(
         gammadot=run.gammadot, n_particles=run.n, steady=steady, extensions=run.extensions,
@@ -172,6 +175,22 @@ def summarise(run: ShearRun, protocol: ShearProtocol) -> dict:
     )
     out["steady"] = bool(steady and state_is_valid(out, protocol, run))  # granflow.dem.validity
     return out
+
+
+def _relaxation_strain(temperature: np.ndarray, chunk_strain: float) -> float:
+    """Integrated autocorrelation strain of T (``tau_int`` x chunk strain), at least half a chunk.
+
+    A relaxing temperature has positive correlations, ``tau_int >= 1/2`` chunks. An estimate below 1/2
+    (anticorrelated chunk means: noise of a series that forgets within a chunk, or an oscillation) is
+    logged and raised to half a chunk, the resolution of the series; ``inf`` (the window never closes)
+    stays ``inf``, so such a state is never ``decorrelated``.
+    """
+    tau = integrated_autocorrelation(temperature)
+    if tau < 0.5:
+        log.warning("relaxation strain: integrated autocorrelation of T is %.3g chunks (anticorrelated); "
+                    "taken as half a chunk", tau)
+        tau = 0.5
+    return tau * chunk_strain
 
 
 def _bookkeeping_blocks(run: ShearRun, heat: np.ndarray, start: int, n_blocks: int) -> tuple[np.ndarray, np.ndarray]:

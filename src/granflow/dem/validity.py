@@ -32,6 +32,7 @@ from typing import Mapping
 import numpy as np
 
 from ..hard_spheres import PHI_RCP
+from .energy import find_contacts
 
 __all__ = ["Limits", "LIMITS", "check_protocol", "state_problems", "state_is_valid", "max_overlap",
            "typical_overlap", "protocol_defaults"]
@@ -228,6 +229,8 @@ def state_is_valid(summary: Mapping, protocol, run=None) -> bool:
 def max_overlap(x, box_matrix, origin=None, diameter: float = 1.0) -> float:
     """Largest overlap ``diameter - r_ij`` over the touching pairs of one snapshot (0 if none touch).
 
+    The pairs are those of :func:`granflow.dem.energy.find_contacts`, the search of the energy bookkeeping.
+
     Parameters
     ----------
     x : ndarray (N, 3)
@@ -241,17 +244,6 @@ def max_overlap(x, box_matrix, origin=None, diameter: float = 1.0) -> float:
     diameter : float
         Contact distance.
     """
-    from scipy.spatial import cKDTree
-
-    x = np.asarray(x, dtype=float)
-    h = np.asarray(box_matrix, dtype=float)
-    h_inv = np.linalg.inv(h)
-    s = np.mod((x - (0.0 if origin is None else np.asarray(origin))) @ h_inv.T, 1.0)
-    pairs = cKDTree(s, boxsize=1.0).query_pairs(np.linalg.norm(h_inv, 2) * diameter * (1.0 + 1e-9),
-                                                output_type="ndarray")
-    if pairs.size == 0:
-        return 0.0
-    ds = s[pairs[:, 0]] - s[pairs[:, 1]]
-    dr = (ds - np.rint(ds)) @ h.T
-    dist = np.sqrt(np.einsum("ij,ij->i", dr, dr))
-    return float(max(0.0, np.max(diameter - dist)))
+    origin = np.zeros(3) if origin is None else np.asarray(origin, dtype=float)
+    contacts = find_contacts(np.asarray(x, dtype=float), np.asarray(box_matrix, dtype=float), origin, diameter)
+    return float(contacts.overlap.max(initial=0.0))

@@ -65,7 +65,7 @@ def test_the_table_of_settings_and_the_grids_are_leaves():
 #: entry points, the analyses, the studies, the workflow side, the figures, the command line.
 LAYERS = (
     ("granflow", "granflow.errors", "granflow.variables", "granflow.hard_spheres", "granflow.inelasticity",
-     "granflow.io", "granflow.xarray_dask", "granflow.progress", "granflow.parallel", "granflow.registry",
+     "granflow.io", "granflow.package_data", "granflow.xarray_dask", "granflow.progress", "granflow.parallel", "granflow.registry",
      "granflow.grids", "granflow.presets", "granflow.extrema", "granflow.knob_checks", "granflow.doc_blocks"),
     ("granflow.kinetic",),
     ("granflow.mct",),

@@ -18,12 +18,12 @@ from __future__ import annotations
 
 import ast
 import json
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from .. import package_data
 from ..doc_blocks import write_block
 from ..presets import PRESETS, resolve
 
@@ -40,13 +40,12 @@ _SUMMARIES = ("max_error_mu", "max_error_pressure", "max_error_pe_max", "total_w
 
 def path(name: str = "accuracy_presets.nc"):
     """Location of a versioned summary inside the installed package (default: this one's)."""
-    return resources.files("granflow") / "data" / name
+    return package_data.path(name)
 
 
 def load(name: str = "accuracy_presets.nc") -> xr.Dataset:
     """A versioned summary (default: this one's, dim ``name``) as an in-memory Dataset."""
-    with resources.as_file(path(name)) as p, xr.open_dataset(p) as ds:
-        return ds.load()
+    return package_data.load(name)
 
 
 def build(presets: xr.Dataset, reference: xr.Dataset, note: str = "") -> xr.Dataset:

@@ -12,8 +12,9 @@ part of the runs' rerun hash; the building of the file is not. Cheap to import (
 from __future__ import annotations
 
 from functools import lru_cache
-from importlib import resources
 from typing import TYPE_CHECKING
+
+from .. import package_data
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only: the paths are read at parse time, without xarray
     import xarray as xr
@@ -23,7 +24,7 @@ __all__ = ["load", "path", "flow_path", "load_flow"]
 
 def path():
     """Location of the reference file inside the installed package."""
-    return resources.files("granflow") / "data" / "dem_reference.nc"
+    return package_data.path("dem_reference.nc")
 
 
 @lru_cache(maxsize=1)
@@ -33,24 +34,15 @@ def load() -> xr.Dataset:
     ``pe`` is the simulated Bagnold Peclet number Pe_max; ``valid`` marks the steady, homogeneous,
     size-converged states the verdicts use (docs/dem.md §5, §9).
     """
-    import xarray as xr
-
-    with resources.as_file(path()) as p, xr.open_dataset(p) as ds:
-        return ds.load()
+    return package_data.load("dem_reference.nc")
 
 
 def flow_path():
     """Location of the versioned flow curves below the Bagnold point (:mod:`granflow.dem.flow_curve`)."""
-    return resources.files("granflow") / "data" / "dem_flow_curves.nc"
+    return package_data.path("dem_flow_curves.nc")
 
 
 @lru_cache(maxsize=1)
 def load_flow() -> xr.Dataset | None:
     """The simulated flow curves (dims ``eps``, ``phi``, ``ratio``; ``snakemake -j2 dem_flow``), or None if absent."""
-    with resources.as_file(flow_path()) as p:
-        if not p.exists():
-            return None
-        import xarray as xr
-
-        with xr.open_dataset(p) as ds:
-            return ds.load()
+    return package_data.load("dem_flow_curves.nc", missing_ok=True)

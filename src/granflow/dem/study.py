@@ -28,7 +28,7 @@ from collections.abc import Mapping
 __all__ = ["state_path", "state_paths", "dataset_path", "size_path", "stiffness_path", "knobs_path",
            "study_paths", "size_study_paths", "phi_values", "size_phi", "protocol_options", "protocol_json", "ranks", "kn_variant",
            "knob_states", "REFERENCE_PATH", "FLOW_REFERENCE_PATH", "driven_path", "flow_curve_path",
-           "driving_check_path", "flow_ratios", "flow_curve_states", "driving_check_states", "sample_collisions", "driven_json",
+           "driving_check_path", "same_value", "flow_ratios", "flow_curve_states", "driving_check_states", "sample_collisions", "driven_json",
            "flow_curve_eps",
            "DAMPING_COLLISIONS", "nominal_damping", "bagnold_values"]
 
@@ -186,7 +186,8 @@ def flow_curve_eps(dem: Mapping) -> list[float]:
     return [float(e) for e in dem.get("flow_curves", {}).get("eps", [])]
 
 
-def _same(a: float, b: float) -> bool:
+def same_value(a: float, b: float) -> bool:
+    """Whether two config numbers (eps, phi, a ratio) name the same state: equal to 1e-9."""
     return abs(float(a) - float(b)) < 1e-9
 
 
@@ -201,8 +202,8 @@ def flow_ratios(dem: Mapping, eps: float, phi: float) -> list[float]:
     flow = dem["flow_curves"]
     ratios = [float(r) for r in flow["ratios"]]
     for entry in flow.get("extra_ratios") or []:
-        if _same(entry["eps"], eps) and _same(entry["phi"], phi):
-            ratios += [float(r) for r in entry["ratios"] if not any(_same(r, q) for q in ratios)]
+        if same_value(entry["eps"], eps) and same_value(entry["phi"], phi):
+            ratios += [float(r) for r in entry["ratios"] if not any(same_value(r, q) for q in ratios)]
     return sorted(ratios)
 
 
@@ -229,7 +230,7 @@ def sample_collisions(dem: Mapping, eps: float, phi: float, ratio: float) -> flo
     the square root of the sampled time (docs/dem.md §13 gives the factors and their basis).
     """
     for entry in dem.get("flow_curves", {}).get("longer_sampling") or []:
-        if _same(entry["eps"], eps) and _same(entry["phi"], phi) and any(_same(r, ratio) for r in entry["ratios"]):
+        if same_value(entry["eps"], eps) and same_value(entry["phi"], phi) and any(same_value(r, ratio) for r in entry["ratios"]):
             return float(entry["sample_collisions"])
     return None
 

@@ -288,18 +288,18 @@ def _check_flow_curves(flow: Mapping | None) -> None:
     state that runs (:func:`granflow.dem.study.flow_ratios`): a state that is not run would be a silent no-op."""
     if not flow:
         return
-    from ..dem.study import flow_ratios
+    from ..dem.study import flow_ratios, same_value
 
     grid = {"eps": [float(e) for e in flow["eps"]], "phi": [float(p) for p in flow["phi"]]}
     for key in ("extra_ratios", "longer_sampling"):
         for k, entry in enumerate(flow.get(key) or []):
             where = f"dem.flow_curves.{key}[{k}]"
             for name, values in grid.items():
-                if not any(abs(float(entry[name]) - v) < 1e-9 for v in values):
+                if not any(same_value(entry[name], v) for v in values):
                     raise _refuse(where, ValueError(f"{name} = {entry[name]} is not one of flow_curves.{name} = {values}"))
             if key == "longer_sampling":
                 run = flow_ratios({"flow_curves": flow}, float(entry["eps"]), float(entry["phi"]))
-                missing = [r for r in entry["ratios"] if not any(abs(float(r) - q) < 1e-9 for q in run)]
+                missing = [r for r in entry["ratios"] if not any(same_value(r, q) for q in run)]
                 if missing:
                     raise _refuse(where, ValueError(
                         f"ratios {missing} are not run at eps = {entry['eps']}, phi = {entry['phi']} (its ratios: {run}; "

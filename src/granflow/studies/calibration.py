@@ -41,12 +41,12 @@ import logging
 import math
 import time
 from dataclasses import dataclass, replace
-from importlib import resources
 from functools import lru_cache
 
 import numpy as np
 import xarray as xr
 
+from .. import package_data
 from ..dem.comparison import REGIMES, _good, at_eps, model_distance
 from ..gitt.bagnold import bagnold_chain
 from ..gitt.kernel import GAMMA_C_ISOTROPIC
@@ -437,14 +437,13 @@ def assemble(parts) -> xr.Dataset:
 
 def path():
     """Location of the versioned calibration file inside the installed package."""
-    return resources.files("granflow") / "data" / DATA_FILE
+    return package_data.path(DATA_FILE)
 
 
 @lru_cache(maxsize=1)
 def load() -> xr.Dataset:
     """The versioned calibration map (:data:`DATA_FILE`) as an in-memory Dataset."""
-    with resources.as_file(path()) as p, xr.open_dataset(p) as ds:
-        return ds.load()
+    return package_data.load(DATA_FILE)
 
 
 def markdown_table(ds: xr.Dataset) -> str:

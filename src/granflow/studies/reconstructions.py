@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field, replace
-from importlib import resources
 
 import numpy as np
 import xarray as xr
 
+from .. import package_data
 from ..parallel import map_points
 from ..variables import Variable
 from ..gitt.bagnold import bagnold_chain
@@ -302,13 +302,12 @@ _ACCURACY_ATTRS = ("grid_M", "grid_dq", "accuracy_preset", "accuracy_knobs", "ac
 
 def stored_path():
     """Location of the versioned reconstruction readings inside the installed package."""
-    return resources.files("granflow") / "data" / STORED_FILE
+    return package_data.path(STORED_FILE)
 
 
-def load_stored(path=None) -> xr.Dataset:
-    """The versioned reconstruction readings (:data:`STORED_FILE`, or ``path``) as an in-memory Dataset."""
-    with resources.as_file(stored_path() if path is None else path) as p, xr.open_dataset(p) as ds:
-        return ds.load()
+def load_stored() -> xr.Dataset:
+    """The versioned reconstruction readings (:data:`STORED_FILE`) as an in-memory Dataset."""
+    return package_data.load(STORED_FILE)
 
 
 def with_stored(computed: xr.Dataset, stored: xr.Dataset, names) -> xr.Dataset:

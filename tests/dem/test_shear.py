@@ -92,3 +92,15 @@ def test_decomposition_settings_change_no_force():
     assert np.abs(f1).max() > 1.0                      # contacts are loaded
     np.testing.assert_allclose(f2, f1, rtol=0, atol=1e-9 * np.abs(f1).max())
     assert p2 == pytest.approx(p1, rel=1e-12)
+
+
+def test_lammps_runs_one_openmp_thread_per_rank(monkeypatch):
+    """Snakemake sets OMP_NUM_THREADS to a job's threads (its MPI ranks): LAMMPS must not take them as threads."""
+    from granflow.dem.engine import open_lammps
+
+    monkeypatch.setenv("OMP_NUM_THREADS", "2")
+    lmp = open_lammps()
+    try:
+        assert lmp.extract_setting("nthreads") == 1
+    finally:
+        lmp.close()

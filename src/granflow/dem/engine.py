@@ -32,7 +32,8 @@ def _preload_mpi() -> str | None:
 
 
 def open_lammps():
-    """A fresh ``lammps.lammps`` instance (no log file, no screen output, no citation note).
+    """A fresh ``lammps.lammps`` instance (no log file, no screen output, no citation note), one OpenMP
+    thread per MPI rank (the ranks are the parallelism of a DEM job).
 
     Raises
     ------
@@ -40,6 +41,10 @@ def open_lammps():
         If the ``lammps`` or ``mpich`` package is missing (``pip install -e ".[dem]"``).
     """
     _preload_mpi()
+    # One OpenMP thread per MPI rank: LAMMPS reads OMP_NUM_THREADS when an instance is created, and
+    # Snakemake sets it to a job's `threads`, which for a DEM job are its MPI ranks. Two ranks of two
+    # threads each on two cores spin in OpenMP's barriers: 8.5 times slower (docs/dem.md §6).
+    os.environ["OMP_NUM_THREADS"] = "1"
     try:
         from lammps import lammps
     except ImportError as err:                      # pragma: no cover - depends on the install

@@ -85,5 +85,6 @@ def main() -> None:
         one, two, same = (statistics.median(times[name]) for name in runs)
         print(f"{result['n']:>8} {one:>11.2f} {two:>12.2f} {one / two:>8.2f} {same:>24.2f} {same / two:>19.2f}", flush=True)
 
+
 if __name__ == "__main__":
     main()

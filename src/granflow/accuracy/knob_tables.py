@@ -21,8 +21,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .. import package_data
 from ..doc_blocks import write_block
-from . import tables
 
 __all__ = ["FILE", "path", "load", "build", "markdown", "write", "MARKERS"]
 
@@ -38,13 +38,13 @@ FILE = "accuracy_knobs.nc"
 
 def path():
     """Location of the versioned summary inside the installed package."""
-    return tables.path(FILE)
+    return package_data.path(FILE)
 
 
 def load() -> xr.Dataset | None:
     """The versioned summary (dim ``row``, one per knob setting) as an in-memory Dataset; None while no run
     has been saved."""
-    return tables.load(FILE) if path().is_file() else None
+    return package_data.load(FILE, missing_ok=True)
 
 
 def build(study: xr.Dataset, reference: xr.Dataset | None = None, note: str = "") -> xr.Dataset:
